@@ -1,0 +1,1088 @@
+#!/usr/bin/env python3
+"""Fidelity benchmark of converted INTERACTION scenarios (Lanelet2 map + track CSVs -> SUMO).
+
+The benchmark is deliberately independent of the converter: it never imports ``converters``. It reads
+the converter's *output* (``DIR/<scene>.net.xml`` with sumolib, ``DIR/recordings/NNN.rou.xml`` with
+lxml) and the dataset *input* (``ROOT/maps/<scene>.osm`` with lxml, the track CSVs with the csv module
+and numpy) and measures, per scene and recording:
+
+1. route connectivity   - share of the CSV's vehicle tracks whose route has connected consecutive edges
+2. points in route lanes - share of recorded points lying within the lanes (and junction-internal lanes)
+                           of their track's route
+3. route length error   - |route length along lanes / recorded path length - 1| (median and p90)
+4. right of way         - every Lanelet2 ``right_of_way`` regulatory element is mirrored by link states
+                           (yield lanelet -> minor links, right_of_way lanelet -> major links)
+5. conversion time      - optional wall time of ``shail-sumo convert-scenario`` pinned to one core
+
+Run ``python benchmarks/fidelity.py --help`` (or see ``benchmarks/README.md``). The process exits 0
+whenever the measurement itself ran, also when targets are missed; failures are marked in the table
+and in the JSON report.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import sumolib
+from lxml import etree
+
+# --------------------------------------------------------------------------------------------------
+# Targets and constants
+# --------------------------------------------------------------------------------------------------
+
+#: Minimum share of connected routes (of all vehicle tracks in the CSV), per scene; others use DEFAULT.
+CONNECTIVITY_TARGETS: dict[str, float] = {
+    "DR_USA_Roundabout_FT": 0.99,
+    "DR_USA_Roundabout_EP": 0.98,
+    "DR_USA_Intersection_EP0": 0.98,
+    "DR_USA_Intersection_MA": 0.98,
+}
+DEFAULT_CONNECTIVITY_TARGET: float = 0.98
+#: Minimum share of recorded points inside their route's lanes.
+POINTS_IN_LANES_TARGET: float = 0.99
+#: Maximum median relative route length error.
+LENGTH_ERROR_MEDIAN_TARGET: float = 0.05
+#: Maximum conversion wall time (s) on one core, for the scene it is stated for (FT with 5 recordings).
+CONVERSION_TIME_TARGETS: dict[str, float] = {"DR_USA_Roundabout_FT": 10.0}
+
+#: Number of ``type=regulatory_element, subtype=right_of_way`` relations in the shared maps.
+EXPECTED_RIGHT_OF_WAY_COUNTS: dict[str, int] = {
+    "DR_USA_Roundabout_FT": 7,
+    "DR_USA_Roundabout_EP": 4,
+    "DR_USA_Intersection_EP0": 2,
+    "DR_USA_Intersection_MA": 1,
+}
+
+#: A point is inside a lane when its distance to the lane's centre line is <= width / 2 + this margin.
+LANE_MARGIN_M: float = 0.5
+#: Tracks whose recorded path is shorter than this are left out of the length metric (parked cars:
+#: the ratio of two near-zero lengths says nothing).
+MIN_PATH_LENGTH_M: float = 5.0
+#: The monotone projection of the length metric uses at most this many points per track.
+MAX_PROJECTION_POINTS: int = 400
+#: ``agent_type`` values that are vehicles (pedestrian / bicycle tracks are not routed).
+VEHICLE_AGENT_TYPES: frozenset[str] = frozenset({"car", "truck"})
+
+#: SUMO link states that yield (minor ``m``, stop ``s``, all-way stop ``w``, traffic light off and
+#: blinking ``o``). ``=`` (equal / right-before-left) and ``Z`` (zipper) do not make one stream yield to
+#: the other, so they do not count as minor here.
+MINOR_LINK_STATES: frozenset[str] = frozenset({"m", "s", "w", "o"})
+#: SUMO link states of a prioritised stream.
+MAJOR_LINK_STATES: frozenset[str] = frozenset({"M"})
+
+#: Scenes and recordings measured by ``--all`` when their CSVs are present.
+ALL_SCENES: dict[str, list[int]] = {
+    "DR_USA_Roundabout_FT": [0, 1, 2, 3, 4],
+    "DR_USA_Roundabout_EP": [0],
+    "DR_USA_Intersection_EP0": [0],
+    "DR_USA_Intersection_MA": [0],
+}
+
+_REPO_ROOT = Path(__file__).resolve().parents[1]
+_INTERNAL_CHAIN_MAX = 16  # guard against malformed via chains
+
+
+class BenchmarkError(Exception):
+    """The benchmark cannot measure (missing input file, inconsistent reference data)."""
+
+
+# --------------------------------------------------------------------------------------------------
+# Inputs: recordings, tracks, routes, regulatory elements
+# --------------------------------------------------------------------------------------------------
+
+
+def parse_recordings(spec: str) -> list[int]:
+    """Parse a recording selection like ``"0-4"``, ``"3"`` or ``"0,2,4-5"`` into sorted numbers."""
+    out: set[int] = set()
+    for part in spec.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        if "-" in part:
+            lo, hi = (int(x) for x in part.split("-", 1))
+            if hi < lo:
+                raise ValueError(f"recording range {part!r} is reversed")
+            out.update(range(lo, hi + 1))
+        else:
+            out.add(int(part))
+    if not out:
+        raise ValueError(f"empty recording selection {spec!r}")
+    return sorted(out)
+
+
+def format_recordings(recordings: Sequence[int]) -> str:
+    """Inverse of :func:`parse_recordings` for the CLI of the converter (``0-4`` or ``0,2``)."""
+    recs = sorted(recordings)
+    if recs and recs == list(range(recs[0], recs[-1] + 1)) and len(recs) > 1:
+        return f"{recs[0]}-{recs[-1]}"
+    return ",".join(str(r) for r in recs)
+
+
+def track_csv_path(data_root: Path, scene: str, recording: int) -> Path:
+    """``ROOT/recorded_trackfiles/<scene>/vehicle_tracks_NNN.csv``."""
+    return data_root / "recorded_trackfiles" / scene / f"vehicle_tracks_{recording:03d}.csv"
+
+
+def available_recordings(data_root: Path, scene: str) -> list[int]:
+    """Recording numbers whose track CSV exists for ``scene`` under ``data_root``."""
+    folder = data_root / "recorded_trackfiles" / scene
+    found = []
+    for path in folder.glob("vehicle_tracks_*.csv"):
+        m = re.fullmatch(r"vehicle_tracks_(\d+)\.csv", path.name)
+        if m:
+            found.append(int(m.group(1)))
+    return sorted(found)
+
+
+def load_vehicle_tracks(csv_path: Path) -> dict[int, np.ndarray]:
+    """Read the vehicle tracks of one recording: ``track_id -> (N, 2)`` centre positions in frame order.
+
+    Rows whose ``agent_type`` is not car/truck are dropped. CSVs without an ``agent_type`` column (some
+    published copies) are taken as vehicles only.
+    """
+    if not csv_path.is_file():
+        raise BenchmarkError(f"track CSV {csv_path} not found")
+    with csv_path.open(newline="", encoding="utf-8") as fh:
+        reader = csv.reader(fh)
+        header = [h.strip() for h in next(reader)]
+        try:
+            i_id, i_frame, i_x, i_y = (header.index(k) for k in ("track_id", "frame_id", "x", "y"))
+        except ValueError as exc:
+            raise BenchmarkError(f"{csv_path}: header {header} lacks track_id/frame_id/x/y") from exc
+        i_type = header.index("agent_type") if "agent_type" in header else None
+        ids: list[int] = []
+        frames: list[int] = []
+        xs: list[float] = []
+        ys: list[float] = []
+        for row in reader:
+            if not row:
+                continue
+            if i_type is not None and row[i_type].strip().lower() not in VEHICLE_AGENT_TYPES:
+                continue
+            ids.append(int(row[i_id]))
+            frames.append(int(row[i_frame]))
+            xs.append(float(row[i_x]))
+            ys.append(float(row[i_y]))
+    if not ids:
+        return {}
+    id_arr = np.asarray(ids, dtype=np.int64)
+    frame_arr = np.asarray(frames, dtype=np.int64)
+    xy = np.column_stack([np.asarray(xs), np.asarray(ys)])
+    order = np.lexsort((frame_arr, id_arr))
+    id_arr, xy = id_arr[order], xy[order]
+    starts = np.flatnonzero(np.r_[True, id_arr[1:] != id_arr[:-1]])
+    ends = np.r_[starts[1:], len(id_arr)]
+    return {int(id_arr[s]): xy[s:e] for s, e in zip(starts, ends)}
+
+
+def _vehicle_track_id(vehicle_id: str) -> int | None:
+    """Track id of a vehicle id: the id itself when numeric, else its trailing number (``car_12``)."""
+    if vehicle_id.isdigit():
+        return int(vehicle_id)
+    m = re.search(r"(\d+)$", vehicle_id)
+    return int(m.group(1)) if m else None
+
+
+def load_routes(rou_path: Path) -> dict[int, list[str]]:
+    """Read ``track_id -> route edge ids`` from a SUMO route file.
+
+    Supports a nested ``<route edges=...>`` in the ``<vehicle>`` and a ``route="id"`` reference to a
+    top-level ``<route>``. Vehicles without resolvable edges map to an empty list.
+    """
+    if not rou_path.is_file():
+        raise BenchmarkError(f"route file {rou_path} not found")
+    root = etree.parse(str(rou_path)).getroot()
+    named: dict[str, list[str]] = {
+        r.get("id"): r.get("edges", "").split() for r in root.findall("route") if r.get("id")
+    }
+    routes: dict[int, list[str]] = {}
+    for veh in root.iter("vehicle"):
+        tid = _vehicle_track_id(veh.get("id", ""))
+        if tid is None:
+            continue
+        nested = veh.find("route")
+        if nested is not None:
+            edges = nested.get("edges", "").split()
+        else:
+            edges = list(named.get(veh.get("route", ""), []))
+        routes[tid] = edges
+    return routes
+
+
+@dataclass(frozen=True)
+class RightOfWayElement:
+    """A Lanelet2 ``right_of_way`` regulatory element: lanelets that yield and lanelets they yield to."""
+
+    element_id: str
+    yield_lanelets: tuple[str, ...]
+    right_of_way_lanelets: tuple[str, ...]
+
+
+def parse_right_of_way(osm_path: Path) -> list[RightOfWayElement]:
+    """All ``type=regulatory_element, subtype=right_of_way`` relations of a Lanelet2 OSM file."""
+    if not osm_path.is_file():
+        raise BenchmarkError(f"map {osm_path} not found")
+    root = etree.parse(str(osm_path)).getroot()
+    elements: list[RightOfWayElement] = []
+    for rel in root.iter("relation"):
+        tags = {t.get("k"): t.get("v") for t in rel.findall("tag")}
+        if tags.get("type") != "regulatory_element" or tags.get("subtype") != "right_of_way":
+            continue
+        yields: list[str] = []
+        rows: list[str] = []
+        for m in rel.findall("member"):
+            if m.get("type") != "relation":
+                continue
+            if m.get("role") == "yield":
+                yields.append(m.get("ref", ""))
+            elif m.get("role") == "right_of_way":
+                rows.append(m.get("ref", ""))
+        elements.append(RightOfWayElement(rel.get("id", ""), tuple(yields), tuple(rows)))
+    return elements
+
+
+def check_expected_right_of_way_count(scene: str, elements: Sequence[RightOfWayElement]) -> None:
+    """Raise :class:`BenchmarkError` when a shared map's element count differs from the known count."""
+    expected = EXPECTED_RIGHT_OF_WAY_COUNTS.get(scene)
+    if expected is not None and len(elements) != expected:
+        raise BenchmarkError(
+            f"{scene}: parsed {len(elements)} right_of_way elements, expected {expected}; "
+            "the OSM parser of the benchmark or the map file is wrong"
+        )
+
+
+# --------------------------------------------------------------------------------------------------
+# Geometry (numpy, vectorised)
+# --------------------------------------------------------------------------------------------------
+
+
+def polyline_segments(shape: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray]:
+    """Segment start and end points ``(M, 2)`` of a polyline; a one-point shape gives one degenerate
+    segment so that the distance to it is the distance to the point."""
+    pts = np.asarray(shape, dtype=float)[:, :2]
+    if len(pts) == 0:
+        return np.zeros((0, 2)), np.zeros((0, 2))
+    if len(pts) == 1:
+        return pts.copy(), pts.copy()
+    return pts[:-1], pts[1:]
+
+
+def point_segment_distances(
+    points: np.ndarray, seg_a: np.ndarray, seg_b: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Distances ``(N, M)`` of N points to M segments and the projection parameter ``t`` in [0, 1]."""
+    p = np.asarray(points, dtype=float)[:, None, :]
+    a = seg_a[None, :, :]
+    ab = (seg_b - seg_a)[None, :, :]
+    len2 = np.einsum("ijk,ijk->ij", ab, ab)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.einsum("ijk,ijk->ij", p - a, ab) / len2
+    t = np.where(len2 > 0.0, np.clip(t, 0.0, 1.0), 0.0)
+    proj = a + t[..., None] * ab
+    d = np.sqrt(np.einsum("ijk,ijk->ij", p - proj, p - proj))
+    return d, t
+
+
+def distances_to_polyline(points: np.ndarray, shape: Sequence[Sequence[float]]) -> np.ndarray:
+    """Distance ``(N,)`` of each point to a polyline."""
+    a, b = polyline_segments(shape)
+    if len(a) == 0:
+        return np.full(len(points), np.inf)
+    d, _ = point_segment_distances(points, a, b)
+    return d.min(axis=1)
+
+
+def recorded_path_length(points: np.ndarray) -> float:
+    """Sum of the chord lengths between consecutive recorded points."""
+    if len(points) < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+# --------------------------------------------------------------------------------------------------
+# Network access
+# --------------------------------------------------------------------------------------------------
+
+
+class NetIndex:
+    """A sumolib network (read with internal lanes) plus the lookups the metrics need.
+
+    ``lanelet_lanes`` maps a Lanelet2 lanelet id to the non-internal lanes whose ``lanelet`` param
+    names it (a param value may list several ids separated by spaces or commas).
+    """
+
+    def __init__(self, net: Any) -> None:
+        self.net = net
+        self.lanelet_lanes: dict[str, list[Any]] = {}
+        for edge in net.getEdges(withInternal=False):
+            for lane in edge.getLanes():
+                value = lane.getParam("lanelet")
+                if value is None:
+                    continue
+                for ll in re.split(r"[\s,;]+", str(value).strip()):
+                    if ll:
+                        self.lanelet_lanes.setdefault(ll, []).append(lane)
+        self._seg_cache: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+    @classmethod
+    def read(cls, net_path: Path) -> NetIndex:
+        """Read a ``.net.xml`` with internal lanes."""
+        if not net_path.is_file():
+            raise BenchmarkError(f"network {net_path} not found")
+        return cls(sumolib.net.readNet(str(net_path), withInternal=True))
+
+    def has_edge(self, edge_id: str) -> bool:
+        """Whether the network has a (non-internal or internal) edge of this id."""
+        return bool(self.net.hasEdge(edge_id))
+
+    def edge(self, edge_id: str) -> Any:
+        """The sumolib edge of this id."""
+        return self.net.getEdge(edge_id)
+
+    def segments(self, lane: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Cached segments of a lane's shape."""
+        lid = lane.getID()
+        seg = self._seg_cache.get(lid)
+        if seg is None:
+            seg = polyline_segments(lane.getShape())
+            self._seg_cache[lid] = seg
+        return seg
+
+    def via_chain(self, connection: Any) -> list[Any]:
+        """The internal lanes a connection runs over: its ``via`` lane, then the ``via`` lanes of the
+        internal lane's own connection towards the same target lane (internal junctions), in order."""
+        chain: list[Any] = []
+        target = connection.getToLane()
+        via = connection.getViaLaneID()
+        while via and len(chain) < _INTERNAL_CHAIN_MAX:
+            try:
+                lane = self.net.getLane(via)
+            except (KeyError, IndexError, ValueError):
+                break
+            chain.append(lane)
+            nxt = ""
+            outs = lane.getOutgoing()
+            for c in outs:
+                if c.getToLane() is target:
+                    nxt = c.getViaLaneID()
+                    break
+            else:
+                if outs:
+                    nxt = outs[0].getViaLaneID()
+            via = nxt
+        return chain
+
+    def connections(self, from_edge_id: str, to_edge_id: str) -> list[Any]:
+        """All connections from one (non-internal) edge to another."""
+        if not (self.has_edge(from_edge_id) and self.has_edge(to_edge_id)):
+            return []
+        return list(self.edge(from_edge_id).getConnections(self.edge(to_edge_id)))
+
+
+# --------------------------------------------------------------------------------------------------
+# Metric 1: route connectivity
+# --------------------------------------------------------------------------------------------------
+
+
+def route_connectivity(index: NetIndex, edges: Sequence[str]) -> tuple[bool, str]:
+    """Whether each consecutive pair of route edges is connected; ``(ok, reason)``.
+
+    An empty route, an unknown edge, an internal edge in the route or a missing connection fails.
+    A one-edge route is connected.
+    """
+    if not edges:
+        return False, "empty route"
+    for e in edges:
+        if not index.has_edge(e):
+            return False, f"unknown edge {e}"
+        if index.edge(e).getFunction() == "internal":
+            return False, f"internal edge {e} in route"
+    for a, b in zip(edges[:-1], edges[1:]):
+        if index.edge(b) not in index.edge(a).getOutgoing():
+            return False, f"no connection {a} -> {b}"
+    return True, ""
+
+
+# --------------------------------------------------------------------------------------------------
+# Metric 2: points in route lanes
+# --------------------------------------------------------------------------------------------------
+
+
+def route_lanes(index: NetIndex, edges: Sequence[str]) -> list[Any]:
+    """The lanes of a route: every lane of its (known) edges plus the internal lanes of every
+    connection from edge i to edge i+1, via chains included. Unknown edges are skipped."""
+    lanes: list[Any] = []
+    seen: set[str] = set()
+
+    def add(lane: Any) -> None:
+        if lane.getID() not in seen:
+            seen.add(lane.getID())
+            lanes.append(lane)
+
+    known = [e for e in edges if index.has_edge(e)]
+    for e in known:
+        for lane in index.edge(e).getLanes():
+            add(lane)
+    for a, b in zip(edges[:-1], edges[1:]):
+        for conn in index.connections(a, b):
+            for lane in index.via_chain(conn):
+                add(lane)
+    return lanes
+
+
+def points_in_lanes(
+    index: NetIndex, points: np.ndarray, lanes: Sequence[Any], margin: float = LANE_MARGIN_M
+) -> np.ndarray:
+    """Boolean mask ``(N,)``: point within ``width / 2 + margin`` of the centre line of any lane."""
+    pts = np.asarray(points, dtype=float)
+    if not len(lanes) or not len(pts):
+        return np.zeros(len(pts), dtype=bool)
+    seg_a, seg_b, thr = [], [], []
+    for lane in lanes:
+        a, b = index.segments(lane)
+        seg_a.append(a)
+        seg_b.append(b)
+        thr.append(np.full(len(a), lane.getWidth() / 2.0 + margin))
+    a_all, b_all, t_all = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(thr)
+    inside = np.zeros(len(pts), dtype=bool)
+    chunk = max(1, 2_000_000 // max(1, len(a_all)))  # bound the (N, M) matrix
+    for s in range(0, len(pts), chunk):
+        d, _ = point_segment_distances(pts[s : s + chunk], a_all, b_all)
+        inside[s : s + chunk] = (d <= t_all[None, :]).any(axis=1)
+    return inside
+
+
+# --------------------------------------------------------------------------------------------------
+# Metric 3: route length along lanes vs recorded path length
+# --------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class LaneChain:
+    """The lane polylines a track follows along its route, as one list of segments.
+
+    ``seg_start`` is the arc length at each segment's start. Consecutive pieces (edge lane, internal
+    lanes, next edge lane) are joined without a connecting segment, so a lateral jump between two lanes
+    (lane change at a connection) adds no length.
+    """
+
+    lane_ids: list[str]
+    seg_a: np.ndarray
+    seg_b: np.ndarray
+    seg_len: np.ndarray
+    seg_start: np.ndarray
+
+    @property
+    def length(self) -> float:
+        """Total arc length of the chain."""
+        return float(self.seg_len.sum())
+
+
+def choose_lane(index: NetIndex, edge: Any, points: np.ndarray, margin: float = LANE_MARGIN_M) -> Any:
+    """The lane of a (multi-lane) edge closest to a track.
+
+    Points within ``max half width + margin`` of the edge vote for their nearest lane (ties: smaller mean
+    distance of those points); with no such point, the lane nearest to any point wins.
+    """
+    lanes = edge.getLanes()
+    if len(lanes) == 1:
+        return lanes[0]
+    dist = np.vstack([distances_to_polyline(points, lane.getShape()) for lane in lanes])  # (L, N)
+    near = dist.min(axis=0) <= max(lane.getWidth() for lane in lanes) / 2.0 + margin
+    if near.any():
+        dn = dist[:, near]
+        votes = np.bincount(dn.argmin(axis=0), minlength=len(lanes))
+        best = np.flatnonzero(votes == votes.max())
+        return lanes[int(best[np.argmin(dn[best].mean(axis=1))])]
+    return lanes[int(dist.min(axis=1).argmin())]
+
+
+def build_lane_chain(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> LaneChain:
+    """Chain of lane shapes along a route for one track: per edge the lane closest to the track, then the
+    internal lanes of the connection to the next edge (preferring the connection between the chosen
+    lanes, then any from the chosen lane, then any to the chosen next lane, then any between the edges).
+    Unknown edges are skipped."""
+    known = [e for e in edges if index.has_edge(e)]
+    chosen = [choose_lane(index, index.edge(e), points) for e in known]
+    pieces: list[Any] = []
+    for i, lane in enumerate(chosen):
+        pieces.append(lane)
+        if i + 1 == len(chosen):
+            break
+        nxt = chosen[i + 1]
+        conns = index.connections(known[i], known[i + 1])
+        if not conns:
+            continue
+        ranked = sorted(
+            conns,
+            key=lambda c: (c.getFromLane() is not lane, c.getToLane() is not nxt),
+        )
+        pieces.extend(index.via_chain(ranked[0]))
+    seg_a, seg_b = [], []
+    for lane in pieces:
+        a, b = index.segments(lane)
+        seg_a.append(a)
+        seg_b.append(b)
+    a_all = np.concatenate(seg_a) if seg_a else np.zeros((0, 2))
+    b_all = np.concatenate(seg_b) if seg_b else np.zeros((0, 2))
+    seg_len = np.linalg.norm(b_all - a_all, axis=1)
+    seg_start = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]]) if len(seg_len) else np.zeros(0)
+    return LaneChain([p.getID() for p in pieces], a_all, b_all, seg_len, seg_start)
+
+
+def monotone_projection(chain: LaneChain, points: np.ndarray) -> np.ndarray:
+    """Arc positions of the points on the chain, with segment indices non-decreasing along the track.
+
+    Minimises the summed point-to-segment distance over monotone segment assignments (dynamic
+    programming, O(N*M)); this keeps a roundabout's entry and exit, or any loop, from being confused
+    with each other the way an unconstrained nearest projection would.
+    """
+    pts = np.asarray(points, dtype=float)
+    if len(chain.seg_len) == 0:
+        raise ValueError("empty lane chain")
+    d, t = point_segment_distances(pts, chain.seg_a, chain.seg_b)
+    n, m = d.shape
+    back = np.zeros((n, m), dtype=np.int64)
+    cost = d[0].copy()
+    idx = np.arange(m)
+    for k in range(1, n):
+        pmin = np.minimum.accumulate(cost)
+        back[k] = np.maximum.accumulate(np.where(cost <= pmin, idx, 0))
+        cost = d[k] + pmin
+    j = np.empty(n, dtype=np.int64)
+    j[-1] = int(cost.argmin())
+    for k in range(n - 1, 0, -1):
+        j[k - 1] = back[k, j[k]]
+    rows = np.arange(n)
+    return chain.seg_start[j] + t[rows, j] * chain.seg_len[j]
+
+
+def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
+    """Arc length along the route's lane chain between the projections of the first and last point.
+
+    ``None`` when no route edge is known. Long tracks are thinned to ``MAX_PROJECTION_POINTS`` (first
+    and last point always kept) for the projection.
+    """
+    pts = np.asarray(points, dtype=float)
+    chain = build_lane_chain(index, edges, pts)
+    if len(chain.seg_len) == 0 or len(pts) == 0:
+        return None
+    if len(pts) > MAX_PROJECTION_POINTS:
+        keep = np.unique(np.linspace(0, len(pts) - 1, MAX_PROJECTION_POINTS).round().astype(int))
+        pts = pts[keep]
+    s = monotone_projection(chain, pts)
+    return max(0.0, float(s[-1] - s[0]))
+
+
+def route_length_error(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
+    """``|route length along lanes / recorded path length - 1|``; ``None`` when the recorded path is
+    shorter than ``MIN_PATH_LENGTH_M`` or the route has no known edge."""
+    recorded = recorded_path_length(points)
+    if recorded < MIN_PATH_LENGTH_M:
+        return None
+    along = route_length_along_lanes(index, edges, points)
+    if along is None:
+        return None
+    return abs(along / recorded - 1.0)
+
+
+# --------------------------------------------------------------------------------------------------
+# Metric 4: right of way
+# --------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class RightOfWayResult:
+    """Outcome of one right_of_way element: ``passed``, the junction it was checked at and why it failed."""
+
+    element_id: str
+    passed: bool
+    reason: str
+    junction: str | None = None
+
+
+def _conn_label(conn: Any) -> str:
+    return f"{conn.getFromLane().getID()}->{conn.getToLane().getID()}={conn.getState()}"
+
+
+def check_right_of_way(index: NetIndex, element: RightOfWayElement) -> RightOfWayResult:
+    """Check one right_of_way element against the network's link states.
+
+    It holds when some junction J has, among its incoming lanes (lanes whose edge ends at J), a lane of a
+    yield lanelet and a lane of a right_of_way lanelet, and at J every connection leaving a yield-lanelet
+    lane is minor (:data:`MINOR_LINK_STATES`) and every connection leaving a right_of_way-lanelet lane is
+    major (:data:`MAJOR_LINK_STATES`). Junctions where the yield lanes (or the priority lanes) have no
+    connection at all do not count as holding. When no junction holds, the reason of the first
+    candidate junction (by id) is reported.
+    """
+    yl = [lane for ll in element.yield_lanelets for lane in index.lanelet_lanes.get(ll, [])]
+    rl = [lane for ll in element.right_of_way_lanelets for lane in index.lanelet_lanes.get(ll, [])]
+    eid = element.element_id
+    if not yl:
+        return RightOfWayResult(eid, False, f"no lane carries yield lanelet(s) {list(element.yield_lanelets)}")
+    if not rl:
+        return RightOfWayResult(
+            eid, False, f"no lane carries right_of_way lanelet(s) {list(element.right_of_way_lanelets)}"
+        )
+
+    def end_junction(lane: Any) -> str:
+        return lane.getEdge().getToNode().getID()
+
+    candidates = sorted({end_junction(x) for x in yl} & {end_junction(x) for x in rl})
+    if not candidates:
+        return RightOfWayResult(eid, False, "no common junction")
+    first_failure: RightOfWayResult | None = None
+    for jid in candidates:
+        y_conns = [c for lane in yl if end_junction(lane) == jid for c in lane.getOutgoing()]
+        r_conns = [c for lane in rl if end_junction(lane) == jid for c in lane.getOutgoing()]
+        bad_y = [c for c in y_conns if c.getState() not in MINOR_LINK_STATES]
+        bad_r = [c for c in r_conns if c.getState() not in MAJOR_LINK_STATES]
+        if not y_conns:
+            reason = "yield lanes have no connection at the junction"
+        elif not r_conns:
+            reason = "priority lanes have no connection at the junction"
+        elif bad_y:
+            reason = "yield connection not minor (" + ", ".join(_conn_label(c) for c in bad_y) + ")"
+        elif bad_r:
+            reason = "priority connection not major (" + ", ".join(_conn_label(c) for c in bad_r) + ")"
+        else:
+            return RightOfWayResult(eid, True, "", jid)
+        if first_failure is None:
+            first_failure = RightOfWayResult(eid, False, reason, jid)
+    assert first_failure is not None
+    return first_failure
+
+
+# --------------------------------------------------------------------------------------------------
+# Per recording / per scene measurement
+# --------------------------------------------------------------------------------------------------
+
+
+def _percent(num: int, den: int) -> float | None:
+    return None if den == 0 else num / den
+
+
+@dataclass
+class RecordingMetrics:
+    """Metrics 1-3 of one recording."""
+
+    recording: int
+    tracks: int = 0  # vehicle tracks in the CSV
+    routed: int = 0  # of those, present in the rou.xml
+    connected: int = 0
+    connected_share: float | None = None
+    connectivity_failures: dict[str, str] = field(default_factory=dict)  # track id -> reason
+    extra_vehicles: int = 0  # vehicles in the rou.xml without a vehicle track in the CSV
+    points_total: int = 0
+    points_inside: int = 0
+    points_share: float | None = None
+    worst_point_tracks: dict[str, float] = field(default_factory=dict)  # track id -> share inside
+    length_errors: dict[str, float] = field(default_factory=dict)  # track id -> |ratio - 1|
+    length_skipped_short: int = 0
+    length_unmeasured: int = 0
+    length_error_median: float | None = None
+    length_error_p90: float | None = None
+    error: str | None = None
+    seconds: float = 0.0
+
+
+def measure_recording(
+    index: NetIndex, tracks: dict[int, np.ndarray], routes: dict[int, list[str]] | None, recording: int
+) -> RecordingMetrics:
+    """Metrics 1-3 for one recording. ``routes=None`` means the route file is missing (all tracks fail)."""
+    t0 = time.perf_counter()
+    res = RecordingMetrics(recording=recording, tracks=len(tracks))
+    routes = routes if routes is not None else {}
+    res.extra_vehicles = len(set(routes) - set(tracks))
+    per_track_inside: dict[str, float] = {}
+    for tid in sorted(tracks):
+        pts = tracks[tid]
+        key = str(tid)
+        if tid not in routes:
+            res.connectivity_failures[key] = "missing from rou.xml"
+            continue
+        edges = routes[tid]
+        res.routed += 1
+        ok, reason = route_connectivity(index, edges)
+        if ok:
+            res.connected += 1
+        else:
+            res.connectivity_failures[key] = reason
+        inside = points_in_lanes(index, pts, route_lanes(index, edges))
+        res.points_total += len(pts)
+        res.points_inside += int(inside.sum())
+        per_track_inside[key] = float(inside.mean()) if len(pts) else 1.0
+        if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
+            res.length_skipped_short += 1
+            continue
+        err = route_length_error(index, edges, pts)
+        if err is None:
+            res.length_unmeasured += 1
+        else:
+            res.length_errors[key] = round(err, 6)
+    res.connected_share = _percent(res.connected, res.tracks)
+    res.points_share = _percent(res.points_inside, res.points_total)
+    worst = sorted(per_track_inside.items(), key=lambda kv: kv[1])[:10]
+    res.worst_point_tracks = {k: round(v, 4) for k, v in worst if v < 1.0}
+    if res.length_errors:
+        errs = np.fromiter(res.length_errors.values(), dtype=float)
+        res.length_error_median = float(np.median(errs))
+        res.length_error_p90 = float(np.percentile(errs, 90))
+    res.seconds = time.perf_counter() - t0
+    return res
+
+
+@dataclass
+class ConversionResult:
+    """Outcome of one timed converter run."""
+
+    command: list[str]
+    seconds: float
+    returncode: int
+    out_dir: str
+    pinned: bool
+    stderr_tail: str = ""
+
+
+@dataclass
+class SceneReport:
+    """Everything measured for one scene."""
+
+    scene: str
+    scenario_dir: str | None
+    recordings: list[RecordingMetrics] = field(default_factory=list)
+    right_of_way: list[RightOfWayResult] = field(default_factory=list)
+    right_of_way_expected: int | None = None
+    conversion: ConversionResult | None = None
+    error: str | None = None
+
+    @property
+    def right_of_way_passed(self) -> int:
+        """Number of right_of_way elements that hold."""
+        return sum(r.passed for r in self.right_of_way)
+
+
+def find_net_file(scenario_dir: Path, scene: str) -> Path:
+    """``DIR/<scene>.net.xml``, else a ``net`` entry of the manifest, else the only ``*.net.xml``."""
+    direct = scenario_dir / f"{scene}.net.xml"
+    if direct.is_file():
+        return direct
+    manifest = scenario_dir / "manifest.json"
+    if manifest.is_file():
+        try:
+            data = json.loads(manifest.read_text(encoding="utf-8"))
+            for key in ("net", "net_file", "network"):
+                if isinstance(data.get(key), str) and (scenario_dir / data[key]).is_file():
+                    return scenario_dir / data[key]
+        except (ValueError, AttributeError):
+            pass
+    nets = sorted(scenario_dir.glob("*.net.xml"))
+    if len(nets) == 1:
+        return nets[0]
+    raise BenchmarkError(f"no {scene}.net.xml in {scenario_dir}")
+
+
+def measure_scene(
+    scene: str,
+    data_root: Path,
+    scenario_dir: Path | None,
+    recordings: Sequence[int],
+    conversion: ConversionResult | None = None,
+) -> SceneReport:
+    """Measure metrics 1-4 for one scene (and attach a conversion result when given).
+
+    Raises :class:`BenchmarkError` only when the map's right_of_way count contradicts the known count;
+    a missing network or route file is recorded in the report.
+    """
+    report = SceneReport(scene=scene, scenario_dir=str(scenario_dir) if scenario_dir else None)
+    report.conversion = conversion
+    osm = data_root / "maps" / f"{scene}.osm"
+    elements = parse_right_of_way(osm)
+    check_expected_right_of_way_count(scene, elements)
+    report.right_of_way_expected = len(elements)
+    if scenario_dir is None:
+        report.error = "no scenario"
+        return report
+    try:
+        index = NetIndex.read(find_net_file(scenario_dir, scene))
+    except BenchmarkError as exc:
+        report.error = str(exc)
+        return report
+    report.right_of_way = [check_right_of_way(index, el) for el in elements]
+    for rec in recordings:
+        csv_path = track_csv_path(data_root, scene, rec)
+        try:
+            tracks = load_vehicle_tracks(csv_path)
+        except BenchmarkError as exc:
+            report.recordings.append(RecordingMetrics(recording=rec, error=str(exc)))
+            continue
+        rou = scenario_dir / "recordings" / f"{rec:03d}.rou.xml"
+        routes = load_routes(rou) if rou.is_file() else None
+        metrics = measure_recording(index, tracks, routes, rec)
+        if routes is None:
+            metrics.error = f"route file {rou} missing"
+        report.recordings.append(metrics)
+    return report
+
+
+# --------------------------------------------------------------------------------------------------
+# Metric 5: conversion time
+# --------------------------------------------------------------------------------------------------
+
+
+def find_cli() -> str:
+    """The ``shail-sumo`` executable: the project's venv, then the running interpreter's, then PATH."""
+    for cand in (_REPO_ROOT / ".venv" / "bin" / "shail-sumo", Path(sys.executable).parent / "shail-sumo"):
+        if cand.is_file() and os.access(cand, os.X_OK):
+            return str(cand)
+    found = shutil.which("shail-sumo")
+    if found:
+        return found
+    raise BenchmarkError("shail-sumo executable not found (run 'make install')")
+
+
+def run_conversion(
+    scene: str, data_root: Path, recordings: Sequence[int], out_dir: Path, timeout_s: float = 600.0
+) -> ConversionResult:
+    """Run ``taskset -c 0 shail-sumo convert-scenario ...`` into ``out_dir`` and time it (wall clock).
+
+    Without ``taskset`` the run is not pinned (``pinned=False``). With no recordings, ``--recordings`` is
+    left out (map-only scene). A CLI that does not exist yet gives a non-zero return code, not an error.
+    """
+    cmd = [find_cli(), "convert-scenario", "--scene", scene, "--data-root", str(data_root), "--out", str(out_dir)]
+    if recordings:
+        cmd[6:6] = ["--recordings", format_recordings(recordings)]
+    taskset = shutil.which("taskset")
+    if taskset:
+        cmd = [taskset, "-c", "0", *cmd]
+    t0 = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
+        rc, err = proc.returncode, proc.stderr
+    except subprocess.TimeoutExpired as exc:
+        rc, err = -9, f"timed out after {timeout_s:.0f} s: {exc.stderr or ''}"
+    seconds = time.perf_counter() - t0
+    return ConversionResult(cmd, seconds, rc, str(out_dir), bool(taskset), str(err)[-2000:])
+
+
+# --------------------------------------------------------------------------------------------------
+# Verdicts, report, CLI
+# --------------------------------------------------------------------------------------------------
+
+
+def recording_failures(scene: str, m: RecordingMetrics) -> list[str]:
+    """Names of the targets a recording misses (empty: all met)."""
+    fails: list[str] = []
+    if m.error:
+        fails.append("error")
+    target = CONNECTIVITY_TARGETS.get(scene, DEFAULT_CONNECTIVITY_TARGET)
+    if m.connected_share is None or m.connected_share < target:
+        fails.append("connectivity")
+    if m.points_share is None or m.points_share < POINTS_IN_LANES_TARGET:
+        fails.append("points")
+    if m.length_error_median is None or m.length_error_median > LENGTH_ERROR_MEDIAN_TARGET:
+        fails.append("length")
+    return fails
+
+
+def scene_failures(report: SceneReport) -> list[str]:
+    """Names of the scene-level targets missed: right of way, conversion (time / exit code), errors."""
+    fails: list[str] = []
+    if report.error:
+        fails.append("error")
+    if report.right_of_way_expected and report.right_of_way_passed < report.right_of_way_expected:
+        fails.append("right-of-way")
+    conv = report.conversion
+    if conv is not None:
+        if conv.returncode != 0:
+            fails.append("conversion")
+        limit = CONVERSION_TIME_TARGETS.get(report.scene)
+        if limit is not None and conv.seconds > limit:
+            fails.append("conversion-time")
+    return fails
+
+
+def report_to_json(reports: Sequence[SceneReport]) -> dict[str, Any]:
+    """JSON-serialisable summary (targets, per scene, per recording, verdicts)."""
+    scenes = []
+    for rep in reports:
+        d = asdict(rep)
+        d["right_of_way_passed"] = rep.right_of_way_passed
+        d["failures"] = scene_failures(rep)
+        for rd, rm in zip(d["recordings"], rep.recordings):
+            rd["failures"] = recording_failures(rep.scene, rm)
+        d["passed"] = not d["failures"] and all(not r["failures"] for r in d["recordings"])
+        scenes.append(d)
+    return {
+        "targets": {
+            "connectivity": CONNECTIVITY_TARGETS,
+            "connectivity_default": DEFAULT_CONNECTIVITY_TARGET,
+            "points_in_lanes": POINTS_IN_LANES_TARGET,
+            "length_error_median": LENGTH_ERROR_MEDIAN_TARGET,
+            "conversion_seconds": CONVERSION_TIME_TARGETS,
+            "lane_margin_m": LANE_MARGIN_M,
+            "min_path_length_m": MIN_PATH_LENGTH_M,
+        },
+        "scenes": scenes,
+        "passed": all(s["passed"] for s in scenes),
+    }
+
+
+def _fmt_pct(x: float | None) -> str:
+    return "—" if x is None else f"{100.0 * x:.1f} %"
+
+
+def print_report(reports: Sequence[SceneReport]) -> None:
+    """Print the summary table and a table of right-of-way elements (rich)."""
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console()
+    table = Table(title="Scenario fidelity")
+    for col in ("scene", "rec", "tracks", "connected", "points in lanes", "len err med / p90",
+                "right of way", "convert", "verdict"):
+        table.add_column(col, justify="left" if col in ("scene", "verdict") else "right")
+    for rep in reports:
+        sfails = scene_failures(rep)
+        row_txt = (
+            f"{rep.right_of_way_passed}/{rep.right_of_way_expected}"
+            if rep.right_of_way_expected is not None else "—"
+        )
+        if rep.right_of_way_expected and rep.right_of_way_passed < rep.right_of_way_expected:
+            row_txt = f"[red]{row_txt}[/red]"
+        conv = rep.conversion
+        conv_txt = "—" if conv is None else (
+            f"{conv.seconds:.1f} s" + ("" if conv.returncode == 0 else f" [red]rc={conv.returncode}[/red]")
+        )
+        rows = rep.recordings or [None]
+        for m in rows:
+            fails = list(sfails) + (recording_failures(rep.scene, m) if m is not None else [])
+            if m is None and rep.error:
+                fails.append(rep.error)
+            verdict = "[green]PASS[/green]" if not fails else "[red]FAIL " + ", ".join(fails) + "[/red]"
+            if m is None:
+                table.add_row(rep.scene, "—", "—", "—", "—", "—", row_txt, conv_txt, verdict)
+                continue
+            length = (
+                "—" if m.length_error_median is None
+                else f"{100 * m.length_error_median:.1f} / {100 * (m.length_error_p90 or 0.0):.1f} %"
+            )
+            table.add_row(
+                rep.scene, f"{m.recording:03d}", str(m.tracks),
+                f"{_fmt_pct(m.connected_share)} ({m.connected}/{m.tracks})",
+                _fmt_pct(m.points_share), length, row_txt, conv_txt, verdict,
+            )
+    console.print(table)
+    row_table = Table(title="Right-of-way elements")
+    for col in ("scene", "element", "junction", "result"):
+        row_table.add_column(col)
+    for rep in reports:
+        for r in rep.right_of_way:
+            result = "[green]pass[/green]" if r.passed else f"[red]fail: {r.reason}[/red]"
+            row_table.add_row(rep.scene, r.element_id, r.junction or "—", result)
+    if row_table.row_count:
+        console.print(row_table)
+    for rep in reports:
+        if rep.conversion is not None and rep.conversion.returncode != 0:
+            console.print(f"[red]{rep.scene}: conversion failed[/red] ({' '.join(rep.conversion.command)}):\n"
+                          f"{rep.conversion.stderr_tail.strip()}", markup=False)
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        description="Fidelity benchmark of converted INTERACTION scenarios (reads only the converter's "
+        "output and the dataset).",
+    )
+    p.add_argument("--data-root", type=Path, required=True, help="dataset root with maps/ and recorded_trackfiles/")
+    p.add_argument("--scene", help="scene name, e.g. DR_USA_Roundabout_FT")
+    p.add_argument("--scenario", type=Path, help="converted scenario directory (manifest.json, <scene>.net.xml, recordings/)")
+    p.add_argument("--recordings", help="recordings to measure, e.g. 0-4 (default: all CSVs of the scene)")
+    p.add_argument("--convert", action="store_true",
+                   help="also time 'shail-sumo convert-scenario' on core 0 into a temp dir "
+                        "(measured when --scenario is not given)")
+    p.add_argument("--all", action="store_true", help="convert and measure every scene of the data root")
+    p.add_argument("--work", type=Path, help="output folder of --all (one sub-folder per scene)")
+    p.add_argument("--json", type=Path, help="write the JSON report here")
+    return p
+
+
+def _scenes_for_all(data_root: Path) -> list[tuple[str, list[int]]]:
+    """Scenes of ``--all``: those of :data:`ALL_SCENES` with their recordings present, then every other
+    map of the data root (map-only: right of way only)."""
+    maps = sorted(p.stem for p in (data_root / "maps").glob("*.osm"))
+    out: list[tuple[str, list[int]]] = []
+    for scene in maps:
+        present = set(available_recordings(data_root, scene))
+        wanted = ALL_SCENES.get(scene, [])
+        out.append((scene, [r for r in wanted if r in present]))
+    return out
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """CLI entry point; 0 when measured (targets may fail), 2 when the benchmark could not run."""
+    args = _build_parser().parse_args(argv)
+    data_root: Path = args.data_root
+    reports: list[SceneReport] = []
+    try:
+        if args.all:
+            if args.work is None:
+                raise BenchmarkError("--all needs --work DIR")
+            args.work.mkdir(parents=True, exist_ok=True)
+            for scene, recs in _scenes_for_all(data_root):
+                out = args.work / scene
+                if out.exists():
+                    shutil.rmtree(out)
+                conv = run_conversion(scene, data_root, recs, out)
+                reports.append(measure_scene(scene, data_root, out if conv.returncode == 0 else None, recs, conv))
+                if conv.returncode != 0:
+                    reports[-1].error = "conversion failed"
+        else:
+            if not args.scene:
+                raise BenchmarkError("--scene is required (or use --all)")
+            if args.scenario is None and not args.convert:
+                raise BenchmarkError("--scenario DIR is required (or --convert)")
+            recs = parse_recordings(args.recordings) if args.recordings else available_recordings(data_root, args.scene)
+            with tempfile.TemporaryDirectory(prefix="fidelity_") as tmp:
+                conv = None
+                scenario = args.scenario
+                if args.convert:
+                    conv = run_conversion(args.scene, data_root, recs, Path(tmp) / args.scene)
+                    if scenario is None:
+                        scenario = Path(tmp) / args.scene if conv.returncode == 0 else None
+                reports.append(measure_scene(args.scene, data_root, scenario, recs, conv))
+    except (BenchmarkError, ValueError) as exc:
+        print(f"fidelity: {exc}", file=sys.stderr)
+        return 2
+    print_report(reports)
+    payload = report_to_json(reports)
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(payload, indent=2, default=_json_default), encoding="utf-8")
+    return 0
+
+
+def _json_default(obj: object) -> object:
+    if isinstance(obj, (np.floating, np.integer)):
+        return obj.item()
+    if isinstance(obj, float) and math.isnan(obj):
+        return None
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

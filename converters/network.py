@@ -1,0 +1,764 @@
+"""Lanelet2 map -> SUMO network (plain XML written here, compiled by the packaged netconvert).
+
+How the map becomes a network
+-----------------------------
+1. *Units.* Same-direction lanelets that share a whole boundary way are bundled into one multi-lane
+   unit (lane 0 = rightmost); every other lanelet is a unit of its own. Lane changes are allowed
+   only across dashed boundaries.
+2. *Conflict zones.* Each unit is sampled every ~0.5 m along normalised arc length (lane centre
+   lines and widths from the two bounds). Where a unit's centre line runs inside another unit's
+   lanelet (merges, diverges, crossings; never its own predecessor or successor) both are marked as
+   junction samples there. Marks are padded and small gaps closed.
+3. *Pieces and nodes.* Each unit is cut into runs: junction runs become internal lanes of a SUMO
+   junction, road runs become edges (split again where a lane's width varies by more than
+   ``width_tolerance``, since SUMO has one width per lane). Junction runs that overlap or follow one
+   another form one junction (union-find); a lanelet that merges into the middle of another cuts it.
+4. *Right of way.* For every ``right_of_way`` regulatory element, the junction where a road piece of
+   the yielding lanelet and one of the priority lanelet both end is found (junction runs are grown
+   along the priority/yield chains until such a junction exists) and the edge priorities there make
+   the yielding connections minor.
+5. *Connections* follow lanelet successors through the junction runs; their internal-lane shapes are
+   the lanelet centre lines. SUMO x, y equal dataset x, y (no offset normalisation).
+Every non-internal lane carries ``<param key="lanelet" value="ID"/>``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import subprocess
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+from lxml import etree
+
+from converters.geometry import cumulative_length, point_in_polygon, resample_normalised, simplify_keep
+from converters.lanelet2 import Lanelet, LaneletMap
+from shail_sumo.errors import ConfigError, ConversionError
+from shail_sumo.sumo_home import sumo_binary
+
+DEFAULT_SPEED = 13.89  # m/s where the map has no speed limit
+
+
+@dataclass(frozen=True)
+class NetworkConfig:
+    """Tunable geometry of the conversion (metres)."""
+
+    sample_spacing: float = 0.5
+    junction_pad: float = 0.75
+    min_road_piece: float = 2.0
+    width_tolerance: float = 1.0
+    min_width_piece: float = 3.0
+    overlap_margin: float = 0.3
+    successor_tolerance: float = 0.3
+
+    def __post_init__(self) -> None:
+        for name in ("sample_spacing", "min_road_piece", "width_tolerance", "min_width_piece"):
+            if getattr(self, name) <= 0:
+                raise ConfigError(f"NetworkConfig.{name}={getattr(self, name)} must be > 0; use a positive length")
+        if self.junction_pad < 0 or self.overlap_margin < 0 or self.successor_tolerance < 0:
+            raise ConfigError("NetworkConfig pads and tolerances must be >= 0; use non-negative lengths")
+
+
+# --------------------------------------------------------------------------------------------
+# topology
+
+
+def lanelet_successors(m: LaneletMap, tol: float = 0.3) -> dict[int, list[int]]:
+    """Successors by shared end/start nodes, falling back to coincident end/start cross-sections."""
+    by_start: dict[tuple[int, int], list[int]] = defaultdict(list)
+    for lt in m.lanelets.values():
+        by_start[lt.start_nodes].append(lt.id)
+    succ: dict[int, list[int]] = {}
+    starts = {lt.id: (lt.left.xy[0], lt.right.xy[0]) for lt in m.lanelets.values()}
+    for lt in m.lanelets.values():
+        s = [x for x in by_start.get(lt.end_nodes, []) if x != lt.id]
+        if not s:
+            el, er = lt.left.xy[-1], lt.right.xy[-1]
+            for oid, (sl, sr) in starts.items():
+                if oid != lt.id and np.hypot(*(el - sl)) < tol and np.hypot(*(er - sr)) < tol:
+                    s.append(oid)
+        succ[lt.id] = sorted(s)
+    return succ
+
+
+@dataclass
+class Unit:
+    """A bundle of parallel same-direction lanelets sampled on a common normalised parameter."""
+
+    id: str
+    lanelets: tuple[int, ...]  # right -> left
+    centres: np.ndarray  # (K, M, 2)
+    widths: np.ndarray  # (K, M)
+    lefts: np.ndarray  # (K, M, 2)
+    rights: np.ndarray  # (K, M, 2)
+    s: np.ndarray  # (M,) arc length along the unit's middle line
+    mark: np.ndarray = field(default=None)  # (M,) bool junction samples
+    forced_road: np.ndarray = field(default=None)  # (M,) bool samples that must stay road
+
+    @property
+    def length(self) -> float:
+        return float(self.s[-1])
+
+    @property
+    def middle(self) -> np.ndarray:
+        return self.centres.mean(axis=0)
+
+
+def build_units(m: LaneletMap, cfg: NetworkConfig) -> tuple[list[Unit], dict[int, tuple[int, int]]]:
+    """Bundle lanelets into units; returns the units and lanelet id -> (unit index, lane index)."""
+    left_of: dict[int, int] = {}  # lanelet -> lanelet on its left sharing the whole boundary
+    by_right_way: dict[tuple[int, ...], int] = {}
+    for lt in m.lanelets.values():
+        by_right_way[lt.right.nodes] = lt.id
+    for lt in m.lanelets.values():
+        other = by_right_way.get(lt.left.nodes)
+        if other is not None and other != lt.id:
+            left_of[lt.id] = other
+    has_right = set(left_of.values())
+    units: list[Unit] = []
+    where: dict[int, tuple[int, int]] = {}
+    seen: set[int] = set()
+    for lid in sorted(m.lanelets):
+        if lid in seen or lid in has_right:
+            continue
+        chain = [lid]
+        while chain[-1] in left_of and left_of[chain[-1]] not in chain:
+            chain.append(left_of[chain[-1]])
+        units.append(_sample_unit([m.lanelets[x] for x in chain], cfg))
+        for k, x in enumerate(chain):
+            where[x] = (len(units) - 1, k)
+            seen.add(x)
+    for lid in sorted(m.lanelets):  # cycles of neighbours (should not happen) become single units
+        if lid not in seen:
+            units.append(_sample_unit([m.lanelets[lid]], cfg))
+            where[lid] = (len(units) - 1, 0)
+    return units, where
+
+
+def _sample_unit(lanes: Sequence[Lanelet], cfg: NetworkConfig) -> Unit:
+    from converters.geometry import polyline_length
+
+    length = max(max(polyline_length(lt.left.xy), polyline_length(lt.right.xy)) for lt in lanes)
+    n = max(3, int(math.ceil(length / cfg.sample_spacing)) + 1)
+    t = np.linspace(0.0, 1.0, n)
+    lefts = np.stack([resample_normalised(lt.left.xy, t) for lt in lanes])
+    rights = np.stack([resample_normalised(lt.right.xy, t) for lt in lanes])
+    centres = (lefts + rights) / 2.0
+    widths = np.hypot(*(lefts - rights).transpose(2, 0, 1))
+    s = cumulative_length(centres.mean(axis=0))
+    uid = "+".join(str(lt.id) for lt in lanes)
+    u = Unit(uid, tuple(lt.id for lt in lanes), centres, widths, lefts, rights, s)
+    u.mark = np.zeros(n, dtype=bool)
+    u.forced_road = np.zeros(n, dtype=bool)
+    return u
+
+
+# --------------------------------------------------------------------------------------------
+# conflict zones
+
+
+def _lane_polygon(u: Unit, k: int, margin: float) -> np.ndarray:
+    """Lane k's polygon shrunk by ``margin`` towards its centre line."""
+    c, left, right, w = u.centres[k], u.lefts[k], u.rights[k], u.widths[k]
+    f = np.clip(1.0 - 2.0 * margin / np.maximum(w, 1e-6), 0.1, 1.0)[:, None]
+    return np.vstack([c + (left - c) * f, (c + (right - c) * f)[::-1]])
+
+
+def find_overlaps(units: list[Unit], related: set[tuple[int, int]], cfg: NetworkConfig) -> list[tuple[int, int, int, int]]:
+    """Samples (unit a, sample i) whose lane centre lies inside unit b's lanes, with b's nearest sample j."""
+    boxes = []
+    for u in units:
+        pts = np.concatenate([u.lefts.reshape(-1, 2), u.rights.reshape(-1, 2)])
+        boxes.append((pts.min(axis=0), pts.max(axis=0)))
+    polys = [[_lane_polygon(u, k, cfg.overlap_margin) for k in range(len(u.lanelets))] for u in units]
+    out: list[tuple[int, int, int, int]] = []
+    for a, ua in enumerate(units):
+        for b, ub in enumerate(units):
+            if a == b or (a, b) in related:
+                continue
+            (alo, ahi), (blo, bhi) = boxes[a], boxes[b]
+            if np.any(ahi < blo) or np.any(bhi < alo):
+                continue
+            inside = np.zeros(len(ua.s), dtype=bool)
+            for k in range(len(ua.lanelets)):
+                c = ua.centres[k]
+                for poly in polys[b]:
+                    inside |= point_in_polygon(c[:, 0], c[:, 1], poly)
+            if not inside.any():
+                continue
+            idx = np.flatnonzero(inside)
+            mid_b = ub.middle
+            pa = ua.middle[idx]
+            d = np.hypot(pa[:, None, 0] - mid_b[None, :, 0], pa[:, None, 1] - mid_b[None, :, 1])
+            js = np.argmin(d, axis=1)
+            out.extend((a, int(i), b, int(j)) for i, j in zip(idx, js))
+    return out
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int, bool]]:
+    """Runs of equal values as (first, last, value), inclusive sample indices."""
+    out = []
+    start = 0
+    for i in range(1, len(mask) + 1):
+        if i == len(mask) or mask[i] != mask[start]:
+            out.append((start, i - 1, bool(mask[start])))
+            start = i
+    return out
+
+
+def _pad_and_close(u: Unit, cfg: NetworkConfig) -> None:
+    """Dilate junction marks by ``junction_pad`` and absorb road runs shorter than ``min_road_piece``."""
+    mark = u.mark.copy()
+    if mark.any():
+        idx = np.flatnonzero(u.mark)
+        for i in idx:
+            lo = np.searchsorted(u.s, u.s[i] - cfg.junction_pad, side="left")
+            hi = np.searchsorted(u.s, u.s[i] + cfg.junction_pad, side="right")
+            mark[lo:hi] = True
+    for first, last, val in _runs(mark):
+        if val:
+            continue
+        run_len = u.s[last] - u.s[first] + (cfg.sample_spacing if (first == 0 or last == len(mark) - 1) else 0)
+        touches_j = (first > 0 and mark[first - 1]) or (last < len(mark) - 1 and mark[last + 1])
+        if touches_j and run_len < cfg.min_road_piece and not u.forced_road[first : last + 1].any():
+            mark[first : last + 1] = True
+    mark &= ~u.forced_road
+    u.mark = mark
+
+
+# --------------------------------------------------------------------------------------------
+# pieces, nodes, edges
+
+
+class _UnionFind:
+    def __init__(self) -> None:
+        self.parent: dict[object, object] = {}
+
+    def find(self, x: object) -> object:
+        self.parent.setdefault(x, x)
+        root = x
+        while self.parent[root] != root:
+            root = self.parent[root]
+        while self.parent[x] != root:
+            self.parent[x], x = root, self.parent[x]
+        return root
+
+    def union(self, a: object, b: object) -> None:
+        ra, rb = self.find(a), self.find(b)
+        if ra != rb:
+            self.parent[rb] = ra
+
+
+@dataclass
+class Piece:
+    unit: int
+    index: int  # position within the unit's piece list
+    first: int  # first sample (inclusive)
+    last: int  # last sample (inclusive)
+    junction: bool
+    edge_id: str = ""
+
+
+@dataclass
+class NetworkBuild:
+    """Everything produced for netconvert, kept for diagnostics and tests."""
+
+    units: list[Unit]
+    where: dict[int, tuple[int, int]]
+    pieces: list[list[Piece]]
+    node_of: dict[object, str]
+    edges: dict[str, dict]
+    connections: list[dict]
+    nodes: dict[str, dict]
+    right_of_way: list[dict]
+    successors: dict[int, list[int]]
+
+
+def _split_road(u: Unit, first: int, last: int, cfg: NetworkConfig) -> list[tuple[int, int]]:
+    """Split a road run where any lane's width varies by more than ``width_tolerance``."""
+    out = []
+    start = first
+    lo = u.widths[:, start].copy()
+    hi = lo.copy()
+    for i in range(first + 1, last + 1):
+        w = u.widths[:, i]
+        nlo, nhi = np.minimum(lo, w), np.maximum(hi, w)
+        if np.any(nhi - nlo > cfg.width_tolerance) and u.s[i] - u.s[start] >= cfg.min_width_piece and u.s[last] - u.s[i] >= cfg.min_width_piece:
+            out.append((start, i))
+            start = i
+            lo, hi = w.copy(), w.copy()
+        else:
+            lo, hi = nlo, nhi
+    out.append((start, last))
+    return out
+
+
+def _make_pieces(units: list[Unit], cfg: NetworkConfig) -> list[list[Piece]]:
+    pieces: list[list[Piece]] = []
+    for ui, u in enumerate(units):
+        lst: list[Piece] = []
+        for first, last, val in _runs(u.mark):
+            if val:
+                lst.append(Piece(ui, len(lst), first, last, True))
+            else:
+                # road pieces share their boundary samples with neighbouring junction runs
+                a = first - 1 if first > 0 else first
+                b = last + 1 if last < len(u.s) - 1 else last
+                for p0, p1 in _split_road(u, a, b, cfg):
+                    lst.append(Piece(ui, len(lst), p0, p1, False))
+        pieces.append(lst)
+    return pieces
+
+
+def _assign_nodes(
+    m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
+    overlaps: list[tuple[int, int, int, int]], succ: dict[int, list[int]],
+) -> tuple[_UnionFind, dict[tuple[int, int], int]]:
+    """Union-find over junction runs and cross-sections; returns it and (unit, sample) -> piece index of junction runs."""
+    uf = _UnionFind()
+    jpiece: dict[tuple[int, int], int] = {}
+    for ui, lst in enumerate(pieces):
+        for p in lst:
+            if p.junction:
+                for i in range(p.first, p.last + 1):
+                    jpiece[(ui, i)] = p.index
+    for ui, u in enumerate(units):
+        lst = pieces[ui]
+        start_key = ("X", m.lanelets[u.lanelets[0]].start_nodes)
+        end_key = ("X", m.lanelets[u.lanelets[0]].end_nodes)
+        for lid in u.lanelets[1:]:
+            uf.union(start_key, ("X", m.lanelets[lid].start_nodes))
+            uf.union(end_key, ("X", m.lanelets[lid].end_nodes))
+        if lst[0].junction:
+            uf.union(("J", ui, 0), start_key)
+        if lst[-1].junction:
+            uf.union(("J", ui, lst[-1].index), end_key)
+        for p in lst:
+            uf.find(("J", ui, p.index) if p.junction else ("S", ui, p.index))
+    for lid, ss in succ.items():
+        for s in ss:
+            uf.union(("X", m.lanelets[lid].end_nodes), ("X", m.lanelets[s].start_nodes))
+    for a, i, b, j in overlaps:
+        pa, pb = jpiece.get((a, i)), jpiece.get((b, j))
+        if pa is not None and pb is not None:
+            uf.union(("J", a, pa), ("J", b, pb))
+    return uf, jpiece
+
+
+def _piece_keys(m: LaneletMap, units: list[Unit], pieces: list[list[Piece]], p: Piece) -> tuple[object, object]:
+    """Union-find keys of a road piece's start and end."""
+    u = units[p.unit]
+    lst = pieces[p.unit]
+    if p.index == 0:
+        start = ("X", m.lanelets[u.lanelets[0]].start_nodes)
+    else:
+        prev = lst[p.index - 1]
+        start = ("J", p.unit, prev.index) if prev.junction else ("S", p.unit, prev.index)
+    if p.index == len(lst) - 1:
+        end = ("X", m.lanelets[u.lanelets[0]].end_nodes)
+    else:
+        nxt = lst[p.index + 1]
+        end = ("J", p.unit, nxt.index) if nxt.junction else ("S", p.unit, p.index)
+    return start, end
+
+
+def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> NetworkBuild:
+    """Compute units, junction runs, edges, nodes and connections (no I/O)."""
+    succ = lanelet_successors(m, cfg.successor_tolerance)
+    units, where = build_units(m, cfg)
+    related: set[tuple[int, int]] = set()
+    for lid, ss in succ.items():
+        for s in ss:
+            a, b = where[lid][0], where[s][0]
+            related.add((a, b))
+            related.add((b, a))
+    overlaps = find_overlaps(units, related, cfg)
+    for a, i, b, j in overlaps:
+        units[a].mark[i] = True
+        units[b].mark[j] = True
+    for u in units:
+        _pad_and_close(u, cfg)
+
+    row_notes: list[dict] = []
+    for _ in range(4):  # grow junctions until every right-of-way element meets at one junction
+        pieces = _make_pieces(units, cfg)
+        uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
+        changed, row_notes = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg)
+        if not changed:
+            break
+    pieces = _make_pieces(units, cfg)
+    uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
+    # self-loops (a road piece starting and ending at one junction) become part of that junction
+    for _ in range(3):
+        loop = False
+        for ui, lst in enumerate(pieces):
+            for p in lst:
+                if not p.junction:
+                    a, b = _piece_keys(m, units, pieces, p)
+                    if uf.find(a) == uf.find(b) and len(lst) > 1:
+                        units[ui].mark[p.first : p.last + 1] = True
+                        loop = True
+        if not loop:
+            break
+        pieces = _make_pieces(units, cfg)
+        uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
+    _, row_notes = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg, apply=False)
+    return _emit(m, units, where, pieces, uf, succ, row_notes)
+
+
+def _road_ends(units: list[Unit], pieces: list[list[Piece]], m: LaneletMap, uf: _UnionFind, ui: int) -> list[tuple[Piece, object]]:
+    """(road piece, root of its end node) for every road piece of unit ``ui``."""
+    out = []
+    for p in pieces[ui]:
+        if not p.junction:
+            _, end = _piece_keys(m, units, pieces, p)
+            out.append((p, uf.find(end)))
+    return out
+
+
+def _enforce_right_of_way(
+    m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
+    uf: _UnionFind, succ: dict[int, list[int]], cfg: NetworkConfig, apply: bool = True,
+) -> tuple[bool, list[dict]]:
+    """Make the yield and priority lanelets of each element end in one common junction.
+
+    Returns whether marks changed and, per element, the junction root and the two road pieces found.
+    """
+    changed = False
+    notes: list[dict] = []
+    for row in m.right_of_way:
+        found = None
+        for y in row.yield_:
+            for pr in row.priority:
+                uy, up = where[y][0], where[pr][0]
+                ends_y = _road_ends(units, pieces, m, uf, uy)
+                ends_p = {root: p for p, root in _road_ends(units, pieces, m, uf, up)}
+                for py, root in ends_y:
+                    if root in ends_p and _is_junction_root(root, uf, pieces):
+                        found = (y, pr, py, ends_p[root], root)
+                        break
+                if found:
+                    break
+            if found:
+                break
+        if found:
+            notes.append({"id": row.id, "yield": found[0], "priority": found[1], "yield_piece": found[2],
+                          "priority_piece": found[3], "root": found[4]})
+            continue
+        notes.append({"id": row.id, "yield": row.yield_[0] if row.yield_ else None,
+                      "priority": row.priority[0] if row.priority else None, "root": None})
+        if not apply or not row.yield_ or not row.priority:
+            continue
+        changed |= _grow_towards_meeting(m, units, where, succ, row.yield_[0], row.priority[0], cfg)
+    return changed, notes
+
+
+def _is_junction_root(root: object, uf: _UnionFind, pieces: list[list[Piece]]) -> bool:
+    for ui, lst in enumerate(pieces):
+        for p in lst:
+            if p.junction and uf.find(("J", ui, p.index)) == root:
+                return True
+    return False
+
+
+def _downstream(succ: dict[int, list[int]], start: int, depth: int) -> dict[int, list[int]]:
+    """Lanelets reachable from ``start`` within ``depth`` successor steps -> the path (excl. start)."""
+    paths = {start: []}
+    frontier = [start]
+    for _ in range(depth):
+        nxt = []
+        for x in frontier:
+            for s in succ.get(x, []):
+                if s not in paths:
+                    paths[s] = paths[x] + [s]
+                    nxt.append(s)
+        frontier = nxt
+    return paths
+
+
+def _grow_towards_meeting(
+    m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], succ: dict[int, list[int]],
+    y: int, p: int, cfg: NetworkConfig,
+) -> bool:
+    """Mark the lanelets between the yield/priority lanelets and their meeting point as junction.
+
+    The meeting point is the first lanelet reached from both (a merge) or the first pair of lanelets
+    downstream of each that overlap. The yield and priority lanelets keep a road piece at their start.
+    """
+    dy, dp = _downstream(succ, y, 3), _downstream(succ, p, 3)
+    best = None
+    common = set(dy) & set(dp)
+    for c in common:
+        if c in (y, p):
+            continue
+        cost = len(dy[c]) + len(dp[c])
+        if best is None or cost < best[0]:
+            best = (cost, dy[c][:-1], dp[c][:-1])
+    if best is None:
+        for a in dy:
+            for b in dp:
+                ua, ub = units[where[a][0]], units[where[b][0]]
+                if ua.mark.any() and ub.mark.any():
+                    cost = len(dy[a]) + len(dp[b])
+                    if best is None or cost < best[0]:
+                        best = (cost, dy[a], dp[b])
+    if best is None:
+        return False
+    changed = False
+    for lid in best[1] + best[2]:
+        u = units[where[lid][0]]
+        if lid in (y, p):
+            continue
+        if not u.mark.all():
+            u.mark[:] = True
+            changed = True
+    for lid in (y, p):
+        u = units[where[lid][0]]
+        # the tail of the yield/priority lanelet belongs to the junction, its start stays road
+        keep = max(cfg.min_road_piece, 0.25 * u.length)
+        n_keep = int(np.searchsorted(u.s, keep))
+        tail = np.zeros_like(u.mark)
+        tail[n_keep:] = u.mark[n_keep:] | (u.s[n_keep:] >= u.length - cfg.junction_pad)
+        if u.mark[:n_keep].any() or not u.forced_road[:n_keep].all():
+            u.mark[:n_keep] = False
+            u.forced_road[:n_keep] = True
+            changed = True
+        if (tail & ~u.mark).any():
+            u.mark |= tail
+            changed = True
+    return changed
+
+
+def _emit(
+    m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
+    uf: _UnionFind, succ: dict[int, list[int]], row_notes: list[dict],
+) -> NetworkBuild:
+    # node ids
+    node_of: dict[object, str] = {}
+    node_pts: dict[str, list[np.ndarray]] = defaultdict(list)
+    node_kind: dict[str, str] = {}
+
+    def node_id(key: object) -> str:
+        root = uf.find(key)
+        if root not in node_of:
+            node_of[root] = f"n{len(node_of)}"
+        return node_of[root]
+
+    for ui, lst in enumerate(pieces):
+        for p in lst:
+            if p.junction:
+                nid = node_id(("J", ui, p.index))
+                u = units[ui]
+                node_pts[nid].append(np.concatenate([u.lefts[:, p.first : p.last + 1].reshape(-1, 2),
+                                                     u.rights[:, p.first : p.last + 1].reshape(-1, 2)]))
+                node_kind[nid] = "junction"
+    edges: dict[str, dict] = {}
+    for ui, lst in enumerate(pieces):
+        u = units[ui]
+        roads = [p for p in lst if not p.junction]
+        for k, p in enumerate(roads):
+            p.edge_id = u.id if len(roads) == 1 else f"{u.id}#{k}"
+            a, b = _piece_keys(m, units, pieces, p)
+            fr, to = node_id(a), node_id(b)
+            sl = slice(p.first, p.last + 1)
+            for nid, idx in ((fr, p.first), (to, p.last)):
+                node_pts[nid].append(np.concatenate([u.lefts[:, idx], u.rights[:, idx]]).reshape(-1, 2))
+                node_kind.setdefault(nid, "simple")
+            lanes = []
+            for k_lane, lid in enumerate(u.lanelets):
+                lt = m.lanelets[lid]
+                change_left = k_lane < len(u.lanelets) - 1 and lt.left.dashed
+                change_right = k_lane > 0 and lt.right.dashed
+                lanes.append({
+                    "lanelet": lid,
+                    "shape": simplify_keep(u.centres[k_lane, sl], 0.02),
+                    "width": float(np.mean(u.widths[k_lane, sl])),
+                    "speed": lt.speed_limit or DEFAULT_SPEED,
+                    "change_left": change_left,
+                    "change_right": change_right,
+                })
+            edges[p.edge_id] = {
+                "from": fr, "to": to, "unit": ui, "piece": p.index,
+                "shape": simplify_keep(u.middle[sl], 0.02), "lanes": lanes, "priority": 2,
+                "speed": max(ln["speed"] for ln in lanes),
+            }
+    # right of way -> edge priorities at the meeting junction
+    row_out = []
+    for note in row_notes:
+        rec = {"id": note["id"], "yield": note["yield"], "priority": note["priority"], "junction": None,
+               "yield_edge": None, "priority_edge": None}
+        if note.get("root") is not None:
+            rec["junction"] = node_of.get(note["root"])
+            rec["yield_edge"] = note["yield_piece"].edge_id
+            rec["priority_edge"] = note["priority_piece"].edge_id
+        row_out.append(rec)
+    low: set[str] = {r["yield_edge"] for r in row_out if r["yield_edge"]}
+    high: set[str] = {r["priority_edge"] for r in row_out if r["priority_edge"]}
+    for eid in low:
+        edges[eid]["priority"] = 1
+    for eid in high - low:
+        edges[eid]["priority"] = 3
+    # connections: follow lanelet successors through junction runs
+    connections = []
+    for ui, lst in enumerate(pieces):
+        u = units[ui]
+        for p in lst:
+            if p.junction:
+                continue
+            for k_lane, lid in enumerate(u.lanelets):
+                for to_piece, to_lane, pts in _trace(m, units, where, pieces, succ, ui, p.index, lid, k_lane):
+                    shape = np.vstack([u.centres[k_lane, p.last][None, :]] + pts +
+                                      [units[to_piece.unit].centres[to_lane, to_piece.first][None, :]])
+                    connections.append({"from": p.edge_id, "fromLane": k_lane, "to": to_piece.edge_id,
+                                        "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": bool(pts)})
+    nodes: dict[str, dict] = {}
+    for nid, pts_list in node_pts.items():
+        pts = np.concatenate(pts_list)
+        centre = pts.mean(axis=0)
+        nodes[nid] = {"x": float(centre[0]), "y": float(centre[1]), "kind": node_kind[nid], "points": pts}
+    return NetworkBuild(units, where, pieces, node_of, edges, connections, nodes, row_out, succ)
+
+
+def _trace(
+    m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
+    succ: dict[int, list[int]], ui: int, index: int, lid: int, k_lane: int, depth: int = 0,
+) -> Iterable[tuple[Piece, int, list[np.ndarray]]]:
+    """From the end of piece ``index`` of unit ``ui`` along lanelet ``lid``: reachable road pieces."""
+    if depth > 12:
+        return
+    lst = pieces[ui]
+    if index + 1 < len(lst):
+        nxt = lst[index + 1]
+        if not nxt.junction:
+            yield nxt, k_lane, []
+            return
+        pts = units[ui].centres[k_lane, nxt.first + 1 : nxt.last + 1]
+        for res in _trace(m, units, where, pieces, succ, ui, nxt.index, lid, k_lane, depth + 1):
+            yield res[0], res[1], [pts] + res[2]
+        return
+    for s in succ.get(lid, []):
+        vi, k2 = where[s]
+        first = pieces[vi][0]
+        if not first.junction:
+            yield first, k2, []
+            continue
+        pts = units[vi].centres[k2, first.first : first.last + 1]
+        for res in _trace(m, units, where, pieces, succ, vi, first.index, s, k2, depth + 1):
+            yield res[0], res[1], [pts] + res[2]
+
+
+# --------------------------------------------------------------------------------------------
+# plain XML + netconvert
+
+
+def _fmt_shape(xy: np.ndarray) -> str:
+    return " ".join(f"{x:.3f},{y:.3f}" for x, y in xy)
+
+
+def _hull(points: np.ndarray) -> np.ndarray:
+    """Convex hull (monotone chain) of (n, 2) points, counter-clockwise."""
+    pts = np.unique(np.round(points, 3), axis=0)
+    if len(pts) < 3:
+        return pts
+    pts = pts[np.lexsort((pts[:, 1], pts[:, 0]))]
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list = []
+    for p in pts[::-1]:
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def write_plain_xml(build: NetworkBuild, prefix: Path) -> dict[str, Path]:
+    """Write ``prefix.nod.xml``, ``.edg.xml``, ``.con.xml``; returns the paths."""
+    nod = etree.Element("nodes")
+    for nid, n in build.nodes.items():
+        attrs = {"id": nid, "x": f"{n['x']:.3f}", "y": f"{n['y']:.3f}", "type": "priority"}
+        if n["kind"] == "junction":
+            attrs["shape"] = _fmt_shape(_hull(n["points"]))
+            attrs["rightOfWay"] = "edgePriority"
+        else:
+            c = np.array([n["x"], n["y"]])
+            sq = c + 0.3 * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]])
+            attrs["shape"] = _fmt_shape(sq)
+        etree.SubElement(nod, "node", attrs)
+    edg = etree.Element("edges")
+    for eid, e in build.edges.items():
+        el = etree.SubElement(edg, "edge", {
+            "id": eid, "from": e["from"], "to": e["to"], "priority": str(e["priority"]),
+            "numLanes": str(len(e["lanes"])), "speed": f"{e['speed']:.2f}", "spreadType": "center",
+            "shape": _fmt_shape(e["shape"]),
+        })
+        for k, ln in enumerate(e["lanes"]):
+            la = {"index": str(k), "width": f"{ln['width']:.2f}", "speed": f"{ln['speed']:.2f}"}
+            if len(e["lanes"]) > 1:
+                la["shape"] = _fmt_shape(ln["shape"])
+                la["changeLeft"] = "all" if ln["change_left"] else "ignoring"
+                la["changeRight"] = "all" if ln["change_right"] else "ignoring"
+            lane = etree.SubElement(el, "lane", la)
+            etree.SubElement(lane, "param", {"key": "lanelet", "value": str(ln["lanelet"])})
+        etree.SubElement(el, "param", {"key": "lanelets", "value": " ".join(str(ln["lanelet"]) for ln in e["lanes"])})
+    con = etree.Element("connections")
+    for c in build.connections:
+        attrs = {"from": c["from"], "to": c["to"], "fromLane": str(c["fromLane"]), "toLane": str(c["toLane"])}
+        if c["internal"]:
+            attrs["shape"] = _fmt_shape(c["shape"])
+        etree.SubElement(con, "connection", attrs)
+    paths = {"nod": prefix.with_suffix(".nod.xml"), "edg": prefix.with_suffix(".edg.xml"), "con": prefix.with_suffix(".con.xml")}
+    for key, tree in (("nod", nod), ("edg", edg), ("con", con)):
+        etree.ElementTree(tree).write(str(paths[key]), pretty_print=True, xml_declaration=True, encoding="UTF-8")
+    return paths
+
+
+NETCONVERT_OPTIONS = (
+    "--offset.disable-normalization", "true",
+    "--no-turnarounds", "true",
+    "--junctions.corner-detail", "5",
+    "--junctions.internal-link-detail", "20",
+    "--default.junctions.radius", "0.1",
+    "--junctions.limit-turn-speed", "-1",
+    "--geometry.avoid-overlap", "false",
+    "--check-lane-foes.all", "true",
+    "--no-warnings", "false",
+)
+
+
+def run_netconvert(paths: dict[str, Path], net_path: Path) -> list[str]:
+    """Compile plain XML into ``net_path``; returns netconvert's warnings, raises on errors."""
+    cmd = [sumo_binary("netconvert"), "-n", str(paths["nod"]), "-e", str(paths["edg"]), "-x", str(paths["con"]),
+           "-o", str(net_path), *NETCONVERT_OPTIONS]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "LC_ALL": "C"})
+    text = proc.stdout + proc.stderr
+    errors = [ln for ln in text.splitlines() if ln.startswith("Error")]
+    if proc.returncode != 0 or errors:
+        first = errors[0] if errors else text.strip().splitlines()[-1] if text.strip() else f"exit {proc.returncode}"
+        raise ConversionError(f"netconvert failed on {paths['edg'].name}: {first}; report the map that triggers it")
+    return [re.sub(r"\s+", " ", ln.strip()) for ln in text.splitlines() if ln.startswith("Warning")]
+
+
+def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False) -> tuple[NetworkBuild, list[str]]:
+    """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings."""
+    build = build_network_plan(m, cfg)
+    prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
+    paths = write_plain_xml(build, prefix)
+    try:
+        warnings = run_netconvert(paths, net_path)
+    finally:
+        if not keep_plain:
+            for p in paths.values():
+                p.unlink(missing_ok=True)
+    return build, warnings
