@@ -302,4 +302,25 @@ def _orient_bounds(left: Way, right: Way) -> tuple[Way, Way]:
     flip = np.hypot(*(l0 - r1)) + np.hypot(*(l1 - r0))
     if flip < same:
         right = _reversed(right)
+    # Which side is left: sample both bounds at matching fractions and take the mean cross product of
+    # the travel direction with (left - right). A negative value means the bounds describe the lanelet
+    # driven the other way (the left bound lies on the right): reverse both.
+    t = np.linspace(0.0, 1.0, 11)
+    lx = _resample(left.xy, t)
+    rx = _resample(right.xy, t)
+    centre = (lx + rx) / 2.0
+    direction = np.gradient(centre, axis=0)
+    lateral = lx - rx
+    cross = direction[:, 0] * lateral[:, 1] - direction[:, 1] * lateral[:, 0]
+    if float(np.sum(cross)) < 0.0:
+        left, right = _reversed(right), _reversed(left)
     return left, right
+
+
+def _resample(xy: np.ndarray, t: np.ndarray) -> np.ndarray:
+    seg = np.hypot(*np.diff(xy, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    if s[-1] <= 0:
+        return np.repeat(xy[:1], len(t), axis=0)
+    u = t * s[-1]
+    return np.column_stack([np.interp(u, s, xy[:, 0]), np.interp(u, s, xy[:, 1])])

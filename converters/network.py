@@ -400,7 +400,7 @@ def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> N
             for p in lst:
                 if not p.junction:
                     a, b = _piece_keys(m, units, pieces, p)
-                    if uf.find(a) == uf.find(b) and len(lst) > 1:
+                    if uf.find(a) == uf.find(b) and _root_has_junction(uf.find(a), uf, pieces):
                         units[ui].mark[p.first : p.last + 1] = True
                         loop = True
         if not loop:
@@ -456,6 +456,10 @@ def _enforce_right_of_way(
             continue
         changed |= _grow_towards_meeting(m, units, where, succ, row.yield_[0], row.priority[0], cfg)
     return changed, notes
+
+
+def _root_has_junction(root: object, uf: _UnionFind, pieces: list[list[Piece]]) -> bool:
+    return _is_junction_root(root, uf, pieces)
 
 
 def _is_junction_root(root: object, uf: _UnionFind, pieces: list[list[Piece]]) -> bool:
@@ -587,22 +591,6 @@ def _emit(
                 "shape": simplify_keep(u.middle[sl], 0.02), "lanes": lanes, "priority": 2,
                 "speed": max(ln["speed"] for ln in lanes),
             }
-    # right of way -> edge priorities at the meeting junction
-    row_out = []
-    for note in row_notes:
-        rec = {"id": note["id"], "yield": note["yield"], "priority": note["priority"], "junction": None,
-               "yield_edge": None, "priority_edge": None}
-        if note.get("root") is not None:
-            rec["junction"] = node_of.get(note["root"])
-            rec["yield_edge"] = note["yield_piece"].edge_id
-            rec["priority_edge"] = note["priority_piece"].edge_id
-        row_out.append(rec)
-    low: set[str] = {r["yield_edge"] for r in row_out if r["yield_edge"]}
-    high: set[str] = {r["priority_edge"] for r in row_out if r["priority_edge"]}
-    for eid in low:
-        edges[eid]["priority"] = 1
-    for eid in high - low:
-        edges[eid]["priority"] = 3
     # connections: follow lanelet successors through junction runs
     connections = []
     for ui, lst in enumerate(pieces):
@@ -611,11 +599,13 @@ def _emit(
             if p.junction:
                 continue
             for k_lane, lid in enumerate(u.lanelets):
-                for to_piece, to_lane, pts in _trace(m, units, where, pieces, succ, ui, p.index, lid, k_lane):
+                for to_piece, to_lane, pts, via in _trace(m, units, where, pieces, succ, ui, p.index, lid, k_lane):
                     shape = np.vstack([u.centres[k_lane, p.last][None, :]] + pts +
                                       [units[to_piece.unit].centres[to_lane, to_piece.first][None, :]])
                     connections.append({"from": p.edge_id, "fromLane": k_lane, "to": to_piece.edge_id,
-                                        "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": bool(pts)})
+                                        "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": bool(pts),
+                                        "from_lanelet": lid, "via": via, "node": edges[p.edge_id]["to"]})
+    row_out = _assign_right_of_way(m, edges, connections)
     nodes: dict[str, dict] = {}
     for nid, pts_list in node_pts.items():
         pts = np.concatenate(pts_list)
@@ -627,29 +617,86 @@ def _emit(
 def _trace(
     m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
     succ: dict[int, list[int]], ui: int, index: int, lid: int, k_lane: int, depth: int = 0,
-) -> Iterable[tuple[Piece, int, list[np.ndarray]]]:
-    """From the end of piece ``index`` of unit ``ui`` along lanelet ``lid``: reachable road pieces."""
+) -> Iterable[tuple[Piece, int, list[np.ndarray], list[int]]]:
+    """From the end of piece ``index`` of unit ``ui`` along lanelet ``lid``: reachable road pieces.
+
+    Yields (road piece, lane index, centre-line points inside the junction, lanelets traversed there).
+    """
     if depth > 12:
         return
     lst = pieces[ui]
     if index + 1 < len(lst):
         nxt = lst[index + 1]
         if not nxt.junction:
-            yield nxt, k_lane, []
+            yield nxt, k_lane, [], []
             return
         pts = units[ui].centres[k_lane, nxt.first + 1 : nxt.last + 1]
-        for res in _trace(m, units, where, pieces, succ, ui, nxt.index, lid, k_lane, depth + 1):
-            yield res[0], res[1], [pts] + res[2]
+        for piece, lane, rest, via in _trace(m, units, where, pieces, succ, ui, nxt.index, lid, k_lane, depth + 1):
+            yield piece, lane, [pts] + rest, _dedup([lid] + via)
         return
     for s in succ.get(lid, []):
         vi, k2 = where[s]
         first = pieces[vi][0]
         if not first.junction:
-            yield first, k2, []
+            yield first, k2, [], []
             continue
         pts = units[vi].centres[k2, first.first : first.last + 1]
-        for res in _trace(m, units, where, pieces, succ, vi, first.index, s, k2, depth + 1):
-            yield res[0], res[1], [pts] + res[2]
+        for piece, lane, rest, via in _trace(m, units, where, pieces, succ, vi, first.index, s, k2, depth + 1):
+            yield piece, lane, [pts] + rest, _dedup([s] + via)
+
+
+def _dedup(xs: list[int]) -> list[int]:
+    out: list[int] = []
+    for x in xs:
+        if not out or out[-1] != x:
+            out.append(x)
+    return out
+
+
+def _assign_right_of_way(m: LaneletMap, edges: dict[str, dict], connections: list[dict]) -> list[dict]:
+    """Give each right_of_way element its junction and make the yielding connections minor there.
+
+    A connection *follows* a lanelet when its lane carries it or its junction passage runs through it.
+    The element's junction is the one where a connection following the yield lanelet and one following
+    the priority lanelet meet; their incoming edges get low and high priority (netconvert's
+    ``rightOfWay="edgePriority"``). ``lane_level`` says whether both incoming lanes carry the lanelets.
+    """
+    by_node: dict[str, list[dict]] = defaultdict(list)
+    for c in connections:
+        by_node[c["node"]].append(c)
+
+    def follows(c: dict, lid: int) -> bool:
+        return c["from_lanelet"] == lid or lid in c["via"]
+
+    out = []
+    low: set[str] = set()
+    high: set[str] = set()
+    for row in m.right_of_way:
+        best = None
+        for node, cs in by_node.items():
+            ys = [c for c in cs if any(follows(c, y) for y in row.yield_)]
+            ps = [c for c in cs if any(follows(c, p) for p in row.priority)]
+            ys = [c for c in ys if c not in ps]
+            if not ys or not ps:
+                continue
+            lane_level = any(c["from_lanelet"] in row.yield_ for c in ys) and any(c["from_lanelet"] in row.priority for c in ps)
+            score = (lane_level, -sum(len(c["via"]) for c in ys + ps))
+            if best is None or score > best[0]:
+                best = (score, node, ys, ps, lane_level)
+        rec = {"id": row.id, "yield": list(row.yield_), "priority": list(row.priority), "junction": None,
+               "yield_edges": [], "priority_edges": [], "lane_level": False}
+        if best is not None:
+            _, node, ys, ps, lane_level = best
+            rec.update(junction=node, lane_level=lane_level,
+                       yield_edges=sorted({c["from"] for c in ys}), priority_edges=sorted({c["from"] for c in ps}))
+            low.update(rec["yield_edges"])
+            high.update(rec["priority_edges"])
+        out.append(rec)
+    for eid in high:
+        edges[eid]["priority"] = 3
+    for eid in low - high:
+        edges[eid]["priority"] = 1
+    return out
 
 
 # --------------------------------------------------------------------------------------------
@@ -717,7 +764,9 @@ def write_plain_xml(build: NetworkBuild, prefix: Path) -> dict[str, Path]:
         attrs = {"from": c["from"], "to": c["to"], "fromLane": str(c["fromLane"]), "toLane": str(c["toLane"])}
         if c["internal"]:
             attrs["shape"] = _fmt_shape(c["shape"])
-        etree.SubElement(con, "connection", attrs)
+        el = etree.SubElement(con, "connection", attrs)
+        if c["via"]:
+            etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in c["via"])})
     paths = {"nod": prefix.with_suffix(".nod.xml"), "edg": prefix.with_suffix(".edg.xml"), "con": prefix.with_suffix(".con.xml")}
     for key, tree in (("nod", nod), ("edg", edg), ("con", con)):
         etree.ElementTree(tree).write(str(paths[key]), pretty_print=True, xml_declaration=True, encoding="UTF-8")

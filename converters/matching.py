@@ -1,0 +1,312 @@
+"""Map-match recorded tracks to connected sequences of SUMO edges (their routes).
+
+Hidden-Markov matching over *states*: normal edges and junction passages (a connection from edge e
+to edge f through its internal lanes). Each (thinned) recorded point scores its candidate states by
+how far it lies outside the state's lanes and by heading agreement; transitions follow the network
+(stay, go to a connected state, skip one) and anything else costs a large jump penalty. The best
+state sequence is collapsed to edges and any remaining gap is bridged by a shortest path, so every
+route is connected. Vehicles that cut across wide lanelets or wobble (tracking noise) only pay
+emission cost, never break the route.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from converters.geometry import point_segment_distance, wrap_angle
+from converters.sumonet import NetLane, SumoNet
+from converters.tracks import Track
+
+
+@dataclass(frozen=True)
+class MatchConfig:
+    """Scoring of the matcher (metres, radians)."""
+
+    thin_spacing: float = 1.0  # keep one point per this much travel
+    search_radius: float = 3.0  # beyond half the lane width
+    sigma_out: float = 0.75  # metres outside a lane that cost 1
+    heading_weight: float = 3.0
+    off_cost: float = 30.0  # a point with no candidate
+    jump_cost: float = 60.0
+    skip_cost: float = 3.0
+    step_cost: float = 0.3
+    cell: float = 4.0
+
+    def __post_init__(self) -> None:
+        from shail_sumo.errors import ConfigError
+
+        if self.thin_spacing <= 0 or self.cell <= 0 or self.search_radius < 0:
+            raise ConfigError("MatchConfig spacing, cell and radius must be positive; use lengths in metres > 0")
+
+
+@dataclass(frozen=True)
+class State:
+    """An edge (``to`` is None) or a passage from ``edge`` to ``to`` through internal lanes."""
+
+    edge: str
+    to: str | None
+    lanes: tuple[NetLane, ...] = field(repr=False)
+
+
+@dataclass(frozen=True)
+class MatchResult:
+    track_id: int
+    edges: tuple[str, ...]
+    ok: bool
+    reason: str
+    depart_lane: int
+    depart_pos: float
+    arrival_pos: float
+    in_lane_fraction: float  # of thinned points within their state's lanes (half width + 0.5 m)
+    mean_offset: float  # mean distance outside the lanes (m)
+    repaired_gaps: int
+
+    def quality(self) -> dict:
+        return {
+            "ok": self.ok, "reason": self.reason, "edges": len(self.edges),
+            "in_lane_fraction": round(self.in_lane_fraction, 4), "mean_offset_m": round(self.mean_offset, 3),
+            "repaired_gaps": self.repaired_gaps,
+        }
+
+
+class Matcher:
+    """Pre-indexes a network once; :meth:`match` then runs per track."""
+
+    def __init__(self, net: SumoNet, cfg: MatchConfig = MatchConfig()) -> None:
+        self.net = net
+        self.cfg = cfg
+        states: list[State] = [State(e, None, lanes) for e, lanes in net.edges.items()]
+        seen: set[tuple[str, str]] = set()
+        passage_lanes: dict[tuple[str, str], list[NetLane]] = {}
+        for c in net.connections:
+            if c.via:
+                passage_lanes.setdefault((c.from_edge, c.to_edge), []).extend(net.internal[v] for v in c.via)
+        for key, lanes in passage_lanes.items():
+            if key not in seen:
+                seen.add(key)
+                states.append(State(key[0], key[1], tuple(lanes)))
+        self.states = states
+        self.index = {(s.edge, s.to): i for i, s in enumerate(states)}
+        n = len(states)
+        succ_edges = net.successors()
+        self.edge_succ = succ_edges
+        trans = np.full((n, n), cfg.jump_cost)
+        np.fill_diagonal(trans, 0.0)
+        nxt: list[set[int]] = [set() for _ in range(n)]
+        for i, s in enumerate(states):
+            if s.to is None:
+                for f in succ_edges.get(s.edge, ()):
+                    nxt[i].add(self.index[(f, None)])
+                    if (s.edge, f) in self.index:
+                        nxt[i].add(self.index[(s.edge, f)])
+            else:
+                nxt[i].add(self.index[(s.to, None)])
+        for i in range(n):
+            for j in nxt[i]:
+                trans[i, j] = min(trans[i, j], cfg.step_cost)
+                for k in nxt[j]:
+                    if k != i:
+                        trans[i, k] = min(trans[i, k], cfg.skip_cost)
+        self.trans = trans
+        # segments of every state, for vectorised distances
+        seg_a, seg_b, seg_w, seg_state = [], [], [], []
+        for i, s in enumerate(states):
+            for ln in s.lanes:
+                if len(ln.shape) < 2:
+                    continue
+                seg_a.append(ln.shape[:-1])
+                seg_b.append(ln.shape[1:])
+                seg_w.append(np.full(len(ln.shape) - 1, ln.width))
+                seg_state.append(np.full(len(ln.shape) - 1, i))
+        self.seg_a = np.concatenate(seg_a)
+        self.seg_b = np.concatenate(seg_b)
+        self.seg_w = np.concatenate(seg_w)
+        self.seg_state = np.concatenate(seg_state)
+        d = self.seg_b - self.seg_a
+        self.seg_heading = np.arctan2(d[:, 1], d[:, 0])
+        # grid index: cell -> segment indices within reach
+        lo = np.minimum(self.seg_a, self.seg_b).min(axis=0) - 20.0
+        self.origin = lo
+        reach = self.seg_w / 2 + cfg.search_radius
+        cmin = np.floor((np.minimum(self.seg_a, self.seg_b) - reach[:, None] - lo) / cfg.cell).astype(int)
+        cmax = np.floor((np.maximum(self.seg_a, self.seg_b) + reach[:, None] - lo) / cfg.cell).astype(int)
+        grid: dict[tuple[int, int], list[int]] = {}
+        for k in range(len(self.seg_a)):
+            for gx in range(cmin[k, 0], cmax[k, 0] + 1):
+                for gy in range(cmin[k, 1], cmax[k, 1] + 1):
+                    grid.setdefault((gx, gy), []).append(k)
+        self.grid = {key: np.array(v) for key, v in grid.items()}
+
+    # ----------------------------------------------------------------------------------------
+    def _candidates(self, p: np.ndarray, psi: float, moving: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Candidate states of one point: (state ids, emission costs, distance outside lane)."""
+        key = tuple(np.floor((p - self.origin) / self.cfg.cell).astype(int))
+        segs = self.grid.get(key)
+        if segs is None:
+            return np.zeros(0, int), np.zeros(0), np.zeros(0)
+        d, _ = point_segment_distance(p[None, :], self.seg_a[segs], self.seg_b[segs])
+        d = d[0]
+        outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
+        ok = outside <= self.cfg.search_radius
+        if not ok.any():
+            return np.zeros(0, int), np.zeros(0), np.zeros(0)
+        segs, d, outside = segs[ok], d[ok], outside[ok]
+        cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
+        if moving:
+            cost = cost + self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi))) * 2.0
+        st = self.seg_state[segs]
+        order = np.lexsort((cost, st))
+        st, cost, outside = st[order], cost[order], outside[order]
+        first = np.concatenate([[True], st[1:] != st[:-1]])
+        return st[first], cost[first], outside[first]
+
+    def _thin(self, tr: Track) -> np.ndarray:
+        xy = np.column_stack([tr.x, tr.y])
+        keep = [0]
+        acc = 0.0
+        step = np.hypot(*np.diff(xy, axis=0).T) if len(xy) > 1 else np.zeros(0)
+        for i, ds in enumerate(step, start=1):
+            acc += ds
+            if acc >= self.cfg.thin_spacing:
+                keep.append(i)
+                acc = 0.0
+        if keep[-1] != len(xy) - 1:
+            keep.append(len(xy) - 1)
+        return np.array(keep)
+
+    def match(self, tr: Track) -> MatchResult:
+        """Match one track; the result's ``ok`` is False (with a reason) when no connected route exists."""
+        idx = self._thin(tr)
+        xy = np.column_stack([tr.x[idx], tr.y[idx]])
+        psi = tr.psi[idx]
+        speed = tr.speed[idx]
+        cands = [self._candidates(xy[i], psi[i], speed[i] > 1.0) for i in range(len(idx))]
+        # Viterbi; an empty candidate set is an "off" state carrying the previous best forward
+        prev_states: np.ndarray | None = None
+        prev_cost: np.ndarray | None = None
+        back: list[tuple[np.ndarray, np.ndarray]] = []
+        off_points = 0
+        for st, em, _ in cands:
+            if len(st) == 0:
+                off_points += 1
+                back.append((np.zeros(0, int), np.zeros(0, int)))
+                if prev_cost is not None:
+                    prev_cost = prev_cost + self.cfg.off_cost
+                continue
+            if prev_states is None:
+                cost = em.copy()
+                arg = np.full(len(st), -1)
+            else:
+                tot = prev_cost[:, None] + self.trans[np.ix_(prev_states, st)]
+                arg = np.argmin(tot, axis=0)
+                cost = tot[arg, np.arange(len(st))] + em
+            back.append((st, arg))
+            prev_states, prev_cost = st, cost
+        if prev_states is None:
+            return MatchResult(tr.track_id, (), False, "no recorded point lies near any lane", 0, 0.0, 0.0, 0.0, float("nan"), 0)
+        # backtrack
+        seq: list[int] = [-1] * len(back)
+        j = int(np.argmin(prev_cost))
+        for t in range(len(back) - 1, -1, -1):
+            st, arg = back[t]
+            if len(st) == 0:
+                continue
+            seq[t] = int(st[j])
+            if arg[j] >= 0:
+                j = int(arg[j])
+            else:
+                # the first non-empty step; earlier entries are all empty
+                break
+        point_states = seq
+        # quality of the chosen states
+        outs = []
+        for t, s in enumerate(point_states):
+            if s < 0:
+                continue
+            st, _, out = cands[t]
+            k = np.flatnonzero(st == s)
+            outs.append(float(out[k[0]]) if len(k) else self.cfg.search_radius)
+        outs_a = np.array(outs) if outs else np.array([np.inf])
+        in_lane = float(np.mean(outs_a <= 0.5)) * (len(outs) / len(point_states))
+        # collapse to edges
+        edges: list[str] = []
+        for s in point_states:
+            if s < 0:
+                continue
+            state = self.states[s]
+            for e in (state.edge, state.to) if state.to else (state.edge,):
+                if not edges or edges[-1] != e:
+                    edges.append(e)
+        # drop a trailing passage target the vehicle never reached? keep: the route must include it
+        route, gaps, ok, reason = self._repair(edges)
+        if not ok:
+            return MatchResult(tr.track_id, tuple(route), False, reason, 0, 0.0, 0.0, in_lane, float(np.mean(outs_a)), gaps)
+        first_state = self.states[next(s for s in point_states if s >= 0)]
+        depart_lane, depart_pos = self._depart(tr, first_state)
+        arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
+        return MatchResult(tr.track_id, tuple(route), True, "", depart_lane, depart_pos, arrival_pos, in_lane,
+                           float(np.mean(outs_a)), gaps)
+
+    def _repair(self, edges: list[str]) -> tuple[list[str], int, bool, str]:
+        if not edges:
+            return [], 0, False, "no edge matched"
+        route = [edges[0]]
+        gaps = 0
+        for e in edges[1:]:
+            if e == route[-1]:
+                continue
+            if e in self.edge_succ.get(route[-1], ()):
+                route.append(e)
+                continue
+            path = self._shortest(route[-1], e)
+            if path is None:
+                # a back-and-forth (re-entering an earlier edge) is tracking noise: drop the detour
+                if e in route:
+                    del route[route.index(e) + 1 :]
+                    continue
+                return route, gaps, False, f"no connection from edge {route[-1]} to {e}"
+            route.extend(path[1:])
+            gaps += 1
+        return route, gaps, True, ""
+
+    def _shortest(self, a: str, b: str, max_depth: int = 8) -> list[str] | None:
+        prev = {a: None}
+        q = deque([(a, 0)])
+        while q:
+            x, d = q.popleft()
+            if x == b:
+                out = [b]
+                while prev[out[-1]] is not None:
+                    out.append(prev[out[-1]])
+                return out[::-1]
+            if d >= max_depth:
+                continue
+            for y in self.edge_succ.get(x, ()):
+                if y not in prev:
+                    prev[y] = x
+                    q.append((y, d + 1))
+        return None
+
+    def _position(self, edge: str, p: np.ndarray) -> tuple[int, float]:
+        """Closest lane of ``edge`` to ``p`` and the position along it (clipped to the lane)."""
+        best = (np.inf, 0, 0.0)
+        for ln in self.net.edges[edge]:
+            d, u = point_segment_distance(p[None, :], ln.shape[:-1], ln.shape[1:])
+            k = int(np.argmin(d[0]))
+            seg = np.hypot(*np.diff(ln.shape, axis=0).T)
+            pos = float(seg[:k].sum() + u[0, k] * seg[k])
+            pos *= ln.length / max(seg.sum(), 1e-9)
+            if d[0, k] < best[0]:
+                best = (float(d[0, k]), ln.index, min(max(pos, 0.0), ln.length))
+        return best[1], best[2]
+
+    def _depart(self, tr: Track, first: State) -> tuple[int, float]:
+        """Depart lane and front-bumper position on the route's first edge."""
+        front = np.array([tr.x[0], tr.y[0]]) + 0.5 * tr.length * np.array([np.cos(tr.psi[0]), np.sin(tr.psi[0])])
+        lane, pos = self._position(first.edge, front)
+        if first.to is not None:  # starts inside a junction: enter at the end of the incoming edge
+            pos = self.net.edges[first.edge][lane].length
+        return lane, pos

@@ -1,0 +1,279 @@
+"""The converter's single entry point: INTERACTION map (+ recordings) -> SUMO scenario directory.
+
+Output layout (a contract other tools read)::
+
+    DIR/manifest.json            sources with sha256, converter version, counts, per-track match quality
+    DIR/<scene>.net.xml
+    DIR/recordings/NNN.rou.xml   one <vehicle id="<track_id>"> per matched track
+    DIR/recordings/NNN.tracks.npz recorded trajectories for exact replay (see ``write_tracks``)
+    DIR/recordings/NNN.sumocfg   ``sumo-gui -c`` on it opens the scene and plays the traffic
+
+Writing is atomic: everything is built in a hidden sibling directory and swapped in at the end, so a
+failed run leaves no partial DIR and never damages an earlier good one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+from lxml import etree
+
+from converters import CONVERTER_VERSION
+from converters.lanelet2 import LaneletMap, Origin, read_lanelet_map
+from converters.matching import MatchConfig, Matcher, MatchResult
+from converters.network import NetworkBuild, NetworkConfig, build_network
+from converters.sumonet import read_sumo_net
+from converters.tracks import Recording, read_tracks
+from shail_sumo.errors import ConversionError, InputError
+
+#: A recording fits its map when at least this share of its (thinned) points lies in the matched lanes.
+MIN_FIT_FRACTION = 0.5
+
+# vType parameters: the SHAIL paper's IDM (v0 8.94 m/s, s0 3 m, T 0.5 s, a 3 m/s2, b 2.5 m/s2, delta 4)
+IDM_VTYPE = {"carFollowModel": "IDM", "accel": "3.0", "decel": "2.5", "tau": "0.5", "minGap": "3.0",
+             "delta": "4", "emergencyDecel": "9.0", "sigma": "0", "speedFactor": "1", "vClass": "passenger"}
+
+
+@dataclass(frozen=True)
+class ConvertRequest:
+    """What to convert: a map, optional recordings (number -> CSV path), where to write."""
+
+    map_path: Path
+    out_dir: Path
+    recordings: dict[int, Path] = field(default_factory=dict)
+    scene: str | None = None
+    origin: Origin = Origin()
+    network: NetworkConfig = NetworkConfig()
+    matching: MatchConfig = MatchConfig()
+
+    def __post_init__(self) -> None:
+        for n in self.recordings:
+            if not 0 <= n <= 999:
+                raise InputError(f"recording number {n} is outside 0-999; use 3-digit recording numbers")
+
+    @property
+    def scene_name(self) -> str:
+        return self.scene or self.map_path.stem
+
+
+def recordings_from_root(data_root: Path, scene: str, numbers: Sequence[int]) -> tuple[Path, dict[int, Path]]:
+    """Resolve ``maps/<scene>.osm`` and ``recorded_trackfiles/<scene>/vehicle_tracks_NNN.csv``."""
+    map_path = data_root / "maps" / f"{scene}.osm"
+    if not map_path.is_file():
+        avail = sorted(p.stem for p in (data_root / "maps").glob("*.osm")) if (data_root / "maps").is_dir() else []
+        hint = f"scenes there: {', '.join(avail)}" if avail else "the data root needs maps/<scene>.osm"
+        raise InputError(f"{map_path}: map not found; {hint}")
+    recs = {}
+    for n in numbers:
+        p = data_root / "recorded_trackfiles" / scene / f"vehicle_tracks_{n:03d}.csv"
+        if not p.is_file():
+            raise InputError(f"{p}: recording {n:03d} of {scene} not found; check --recordings")
+        recs[n] = p
+    return map_path, recs
+
+
+def sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+Progress = Callable[[str, float], None]
+
+
+def convert_scenario(req: ConvertRequest, progress: Progress | None = None) -> dict:
+    """Convert and write ``req.out_dir`` atomically; returns the manifest."""
+    say = progress or (lambda msg, frac: None)
+    out = req.out_dir.resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    tmp.chmod(0o755)
+    try:
+        manifest = _convert_into(req, tmp, say)
+        _swap_in(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return manifest
+
+
+def _swap_in(tmp: Path, out: Path) -> None:
+    backup = None
+    if out.exists():
+        backup = out.parent / f".{out.name}.old-{os.getpid()}"
+        out.rename(backup)
+    try:
+        tmp.rename(out)
+    except BaseException:
+        if backup is not None:
+            backup.rename(out)
+        raise
+    if backup is not None:
+        shutil.rmtree(backup, ignore_errors=True)
+
+
+def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
+    t0 = time.perf_counter()
+    scene = req.scene_name
+    say("reading map", 0.0)
+    lmap = read_lanelet_map(req.map_path, req.origin)
+    recordings: dict[int, Recording] = {}
+    for k, (n, path) in enumerate(sorted(req.recordings.items())):
+        say(f"reading recording {n:03d}", 0.05 + 0.05 * k / max(1, len(req.recordings)))
+        recordings[n] = read_tracks(path)
+    say("building network", 0.1)
+    net_path = work / f"{scene}.net.xml"
+    build, warnings = build_network(lmap, net_path, req.network)
+    net = read_sumo_net(net_path)
+    matcher = Matcher(net, req.matching) if recordings else None
+    manifest: dict = {
+        "format": "shail-sumo-scenario/1",
+        "converter_version": CONVERTER_VERSION,
+        "sumo_version": _sumo_version(),
+        "scene": scene,
+        "origin": {"lat": req.origin.lat, "lon": req.origin.lon},
+        "sources": [{"role": "map", "name": req.map_path.name, "sha256": sha256(req.map_path)}],
+        "network": {
+            "file": net_path.name,
+            "counts": {"edges": len(net.edges), "internal_lanes": len(net.internal), "connections": len(net.connections),
+                       "junctions": sum(1 for n in build.nodes.values() if n["kind"] == "junction")},
+            "map_counts": lmap.counts(),
+            "map_skipped": dict(lmap.skipped),
+            "right_of_way": [_jsonable(r) for r in build.right_of_way],
+            "netconvert_warnings": warnings,
+            "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},
+        },
+        "recordings": {},
+    }
+    if recordings:
+        (work / "recordings").mkdir()
+    for k, (n, rec) in enumerate(sorted(recordings.items())):
+        say(f"matching recording {n:03d}", 0.3 + 0.65 * k / len(recordings))
+        results = [matcher.match(tr) for tr in rec.tracks]
+        _check_fit(rec, results)
+        tag = f"{n:03d}"
+        write_routes(rec, results, work / "recordings" / f"{tag}.rou.xml")
+        write_tracks(rec, work / "recordings" / f"{tag}.tracks.npz")
+        write_sumocfg(work / "recordings" / f"{tag}.sumocfg", net_path.name, f"{tag}.rou.xml", rec)
+        manifest["sources"].append({"role": f"recording {tag}", "name": rec.path.name, "sha256": sha256(rec.path)})
+        matched = [r for r in results if r.ok]
+        manifest["recordings"][tag] = {
+            "csv": rec.path.name,
+            "routes": f"recordings/{tag}.rou.xml",
+            "tracks": f"recordings/{tag}.tracks.npz",
+            "sumocfg": f"recordings/{tag}.sumocfg",
+            "counts": {"rows": rec.n_rows, "vehicle_tracks": len(rec.tracks), "matched": len(matched),
+                       "failed": len(results) - len(matched), "skipped_agents": dict(rec.skipped)},
+            "time": {"start_s": rec.t_min, "end_s": rec.t_max},
+            "match_quality": {str(r.track_id): r.quality() for r in results},
+        }
+    manifest["elapsed_s"] = round(time.perf_counter() - t0, 3)
+    (work / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=False) + "\n")
+    say("done", 1.0)
+    return manifest
+
+
+def _jsonable(obj: object) -> object:
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def _sumo_version() -> str:
+    try:
+        from importlib.metadata import version
+
+        return version("eclipse-sumo")
+    except Exception:  # pragma: no cover
+        return "unknown"
+
+
+def _check_fit(rec: Recording, results: list[MatchResult]) -> None:
+    """Recordings that do not fit the map at all (wrong scene or origin) are an input error."""
+    if not results:
+        return
+    fit = float(np.mean([r.in_lane_fraction for r in results]))
+    if fit < MIN_FIT_FRACTION:
+        raise ConversionError(
+            f"{rec.path}: only {100 * fit:.0f} % of recorded points lie on the map's lanes; "
+            "the recording belongs to another scene or map origin (check --scene / --map and --origin)"
+        )
+
+
+def write_routes(rec: Recording, results: list[MatchResult], path: Path) -> None:
+    """One vType and one vehicle per matched track, sorted by departure."""
+    root = etree.Element("routes")
+    by_id = {tr.track_id: tr for tr in rec.tracks}
+    ok = sorted((r for r in results if r.ok), key=lambda r: (by_id[r.track_id].t[0], r.track_id))
+    for r in ok:
+        tr = by_id[r.track_id]
+        attrs = {"id": f"t{r.track_id}", "length": f"{tr.length:.2f}", "width": f"{tr.width:.2f}",
+                 "maxSpeed": f"{max(15.0, float(tr.speed.max()) * 1.2):.2f}", **IDM_VTYPE}
+        etree.SubElement(root, "vType", attrs)
+    for r in ok:
+        tr = by_id[r.track_id]
+        veh = etree.SubElement(root, "vehicle", {
+            "id": str(r.track_id), "type": f"t{r.track_id}", "depart": f"{tr.t[0]:.1f}",
+            "departLane": str(r.depart_lane), "departPos": f"{r.depart_pos:.2f}",
+            "departSpeed": f"{max(0.0, float(tr.speed[0])):.2f}", "arrivalPos": f"{r.arrival_pos:.2f}",
+        })
+        etree.SubElement(veh, "route", {"edges": " ".join(r.edges)})
+    etree.ElementTree(root).write(str(path), pretty_print=True, xml_declaration=True, encoding="UTF-8")
+
+
+def write_tracks(rec: Recording, path: Path) -> None:
+    """Recorded trajectories for exact replay, concatenated per track.
+
+    Arrays: ``track_id``, ``length``, ``width`` (n,); ``offsets`` (n+1,) so that track k's samples are
+    ``offsets[k]:offsets[k+1]``; per sample ``frame``, ``t`` (s), ``x``, ``y`` (centre, m), ``speed``
+    (m/s), ``heading`` (rad, counter-clockwise from +x), ``vx``, ``vy``.
+    """
+    tr = rec.tracks
+    offsets = np.concatenate([[0], np.cumsum([len(t) for t in tr])]).astype(np.int64)
+
+    def cat(name: str) -> np.ndarray:
+        return np.concatenate([getattr(t, name) for t in tr]) if tr else np.zeros(0)
+
+    np.savez_compressed(
+        path,
+        track_id=np.array([t.track_id for t in tr], dtype=np.int64),
+        length=np.array([t.length for t in tr]), width=np.array([t.width for t in tr]),
+        offsets=offsets, frame=cat("frame").astype(np.int64), t=cat("t"), x=cat("x"), y=cat("y"),
+        speed=np.concatenate([t.speed for t in tr]) if tr else np.zeros(0), heading=cat("psi"),
+        vx=cat("vx"), vy=cat("vy"),
+    )
+
+
+def write_sumocfg(path: Path, net_name: str, routes_name: str, rec: Recording) -> None:
+    """A configuration ``sumo-gui -c`` opens: the scene with its traffic, 0.1 s steps, no teleports."""
+    cfg = etree.Element("configuration")
+    inp = etree.SubElement(cfg, "input")
+    etree.SubElement(inp, "net-file", {"value": f"../{net_name}"})
+    etree.SubElement(inp, "route-files", {"value": routes_name})
+    tm = etree.SubElement(cfg, "time")
+    etree.SubElement(tm, "begin", {"value": f"{np.floor(rec.t_min):.0f}" if rec.tracks else "0"})
+    etree.SubElement(tm, "end", {"value": f"{np.ceil(rec.t_max) + 60:.0f}" if rec.tracks else "3600"})
+    etree.SubElement(tm, "step-length", {"value": "0.1"})
+    proc = etree.SubElement(cfg, "processing")
+    etree.SubElement(proc, "time-to-teleport", {"value": "-1"})
+    etree.SubElement(proc, "collision.action", {"value": "warn"})
+    etree.SubElement(proc, "collision.mingap-factor", {"value": "0"})
+    etree.SubElement(proc, "default.speeddev", {"value": "0"})
+    rep = etree.SubElement(cfg, "report")
+    etree.SubElement(rep, "no-step-log", {"value": "true"})
+    etree.ElementTree(cfg).write(str(path), pretty_print=True, xml_declaration=True, encoding="UTF-8")

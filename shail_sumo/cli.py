@@ -1,0 +1,173 @@
+"""The ``shail-sumo`` command line. Heavy imports live inside the subcommand that needs them."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Sequence
+
+from shail_sumo.errors import ShailSumoError
+
+
+def _add_convert(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "convert-scenario",
+        help="convert an INTERACTION map (+ recordings) into a SUMO scenario directory",
+        description="Either --scene NAME (read from the data root) or --map FILE.osm [--tracks CSV ...].",
+    )
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--scene", help="scene name, e.g. DR_USA_Roundabout_FT (read from the data root)")
+    src.add_argument("--map", type=Path, help="a Lanelet2 .osm map file")
+    p.add_argument("--data-root", help="dataset root (maps/, recorded_trackfiles/); default $SHAIL_SUMO_DATA_ROOT "
+                                       "or ../shared/interaction")
+    p.add_argument("--recordings", default=None, help="with --scene: recording numbers, e.g. 0-4 or 0,2 (default: all found)")
+    p.add_argument("--tracks", type=Path, nargs="*", default=[], help="with --map: vehicle_tracks_NNN.csv files")
+    p.add_argument("--origin", default="0,0", help="map origin 'lat,lon' (default 0,0 as INTERACTION)")
+    p.add_argument("--out", type=Path, required=True, help="output scenario directory (replaced atomically)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    p.set_defaults(func=cmd_convert)
+
+
+def _parse_origin(text: str):
+    from converters.lanelet2 import Origin
+    from shail_sumo.errors import InputError
+
+    try:
+        lat, lon = (float(v) for v in text.split(","))
+    except ValueError:
+        raise InputError(f"--origin {text!r} is not 'lat,lon'; use e.g. --origin 0,0") from None
+    return Origin(lat, lon)
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    import re
+
+    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
+    from shail_sumo.errors import InputError
+    from shail_sumo.paths import parse_recordings, resolve_data_root
+
+    origin = _parse_origin(args.origin)
+    if args.scene:
+        if args.tracks:
+            raise InputError("--tracks goes with --map; with --scene use --recordings")
+        root = resolve_data_root(args.data_root)
+        if args.recordings is None:
+            folder = root / "recorded_trackfiles" / args.scene
+            numbers = sorted(int(m.group(1)) for f in folder.glob("vehicle_tracks_*.csv")
+                             if (m := re.fullmatch(r"vehicle_tracks_(\d{3})\.csv", f.name))) if folder.is_dir() else []
+        else:
+            numbers = parse_recordings(args.recordings)
+        map_path, recs = recordings_from_root(root, args.scene, numbers)
+        req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin)
+    else:
+        if args.recordings is not None:
+            raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
+        if not args.map.is_file():
+            raise InputError(f"{args.map}: map file not found; pass an existing Lanelet2 .osm file")
+        recs = {}
+        for k, path in enumerate(args.tracks):
+            m = re.search(r"(\d{3})\.csv$", path.name)
+            n = int(m.group(1)) if m else k
+            if n in recs:
+                raise InputError(f"{path}: recording number {n:03d} given twice; name files vehicle_tracks_NNN.csv")
+            recs[n] = path
+        req = ConvertRequest(args.map, args.out, recs, origin=origin)
+    manifest = _run_with_progress(req, args.quiet)
+    if not args.quiet:
+        print_summary(manifest, args.out)
+    return 0
+
+
+def _run_with_progress(req, quiet: bool) -> dict:
+    from converters.scenario import convert_scenario
+
+    if quiet:
+        return convert_scenario(req)
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(), transient=True) as bar:
+        task = bar.add_task("converting", total=1.0)
+        return convert_scenario(req, lambda msg, frac: bar.update(task, description=msg, completed=frac))
+
+
+def print_summary(manifest: dict, out: Path) -> None:
+    """The summary table of a conversion."""
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console()
+    net = manifest["network"]
+    row_ok = sum(1 for r in net["right_of_way"] if r["junction"])
+    con.print(f"[bold]{manifest['scene']}[/] -> {out}  ({manifest['elapsed_s']:.2f} s)")
+    con.print(f"network: {net['counts']['edges']} edges, {net['counts']['junctions']} junctions, "
+              f"{net['counts']['connections']} connections; right of way {row_ok}/{len(net['right_of_way'])} elements; "
+              f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+    if manifest["recordings"]:
+        t = Table(title="recordings")
+        for col in ("rec", "vehicle tracks", "matched", "failed", "skipped agents", "points in lanes"):
+            t.add_column(col, justify="right")
+        for tag, r in manifest["recordings"].items():
+            q = r["match_quality"].values()
+            frac = sum(v["in_lane_fraction"] for v in q) / max(1, len(r["match_quality"]))
+            c = r["counts"]
+            t.add_row(tag, str(c["vehicle_tracks"]), str(c["matched"]), str(c["failed"]),
+                      str(sum(c["skipped_agents"].values())), f"{100 * frac:.1f} %")
+        con.print(t)
+
+
+def _add_demo(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("demo", help="convert the embedded synthetic roundabout and replay one recording headless")
+    p.add_argument("--out", type=Path, default=None, help="scenario directory (default: a temporary one)")
+    p.add_argument("--recording", type=int, default=0)
+    p.set_defaults(func=cmd_demo)
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    import tempfile
+
+    from converters.scenario import ConvertRequest, recordings_from_root
+    from shail_sumo.paths import SYNTHETIC_ROOT, SYNTHETIC_SCENE
+    from shail_sumo.replay import replay_headless
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = args.out or Path(tmp) / SYNTHETIC_SCENE
+        map_path, recs = recordings_from_root(SYNTHETIC_ROOT, SYNTHETIC_SCENE, [0, 1, 2, 3, 4])
+        manifest = _run_with_progress(ConvertRequest(map_path, out, recs, scene=SYNTHETIC_SCENE), False)
+        print_summary(manifest, out)
+        stats = replay_headless(out, args.recording)
+        from rich.console import Console
+        from rich.table import Table
+
+        t = Table(title=f"headless SUMO replay of recording {args.recording:03d}")
+        t.add_column("quantity")
+        t.add_column("value", justify="right")
+        for k, v in stats.items():
+            t.add_row(k, str(v))
+        Console().print(t)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="shail-sumo", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_convert(sub)
+    _add_demo(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ShailSumoError as exc:
+        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"shail-sumo {args.command}: error: {msg}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
