@@ -266,6 +266,87 @@ def check_expected_right_of_way_count(scene: str, elements: Sequence[RightOfWayE
         )
 
 
+_EARTH_M_PER_DEG = 111_320.0
+#: Bound end points closer than this (m) make two lanelets successive (lanelet topology of the map).
+SUCCESSOR_TOLERANCE_M: float = 0.5
+
+
+@dataclass(frozen=True)
+class LaneletEnds:
+    """Start and end points (m, local equirectangular) of a lanelet's left and right bound, oriented
+    in the driving direction (the left bound lies left of the right bound)."""
+
+    left_start: tuple[float, float]
+    left_end: tuple[float, float]
+    right_start: tuple[float, float]
+    right_end: tuple[float, float]
+
+
+def _signed_area(poly: np.ndarray) -> float:
+    x, y = poly[:, 0], poly[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+
+def parse_lanelet_ends(osm_path: Path) -> dict[str, LaneletEnds]:
+    """Bound end points of every ``type=lanelet`` relation of a Lanelet2 OSM file.
+
+    Coordinates are a local equirectangular projection of lat/lon (enough for matching end points and
+    for the orientation sign). The left bound is reversed when it runs against the right bound; both are
+    reversed when the left bound then lies to the right (negative signed area of right + reversed left).
+    """
+    root = etree.parse(str(osm_path)).getroot()
+    lat0 = 0.0
+    nodes: dict[str, tuple[float, float]] = {}
+    for n in root.iter("node"):
+        nodes[n.get("id", "")] = (float(n.get("lat", "nan")), float(n.get("lon", "nan")))
+    if nodes:
+        lat0 = float(np.nanmean([v[0] for v in nodes.values()]))
+    kx = _EARTH_M_PER_DEG * math.cos(math.radians(lat0))
+    ways: dict[str, np.ndarray] = {}
+    for w in root.iter("way"):
+        pts = [nodes[nd.get("ref", "")] for nd in w.findall("nd") if nd.get("ref", "") in nodes]
+        if pts:
+            arr = np.asarray(pts, dtype=float)
+            ways[w.get("id", "")] = np.column_stack([arr[:, 1] * kx, arr[:, 0] * _EARTH_M_PER_DEG])
+    out: dict[str, LaneletEnds] = {}
+    for rel in root.iter("relation"):
+        tags = {t.get("k"): t.get("v") for t in rel.findall("tag")}
+        if tags.get("type") != "lanelet":
+            continue
+        bounds = {m.get("role"): m.get("ref", "") for m in rel.findall("member") if m.get("type") == "way"}
+        left, right = ways.get(bounds.get("left", "")), ways.get(bounds.get("right", ""))
+        if left is None or right is None:
+            continue
+        same = np.linalg.norm(left[0] - right[0]) + np.linalg.norm(left[-1] - right[-1])
+        crossed = np.linalg.norm(left[0] - right[-1]) + np.linalg.norm(left[-1] - right[0])
+        if crossed < same:
+            left = left[::-1]
+        if _signed_area(np.vstack([right, left[::-1]])) < 0.0:
+            left, right = left[::-1], right[::-1]
+        out[rel.get("id", "")] = LaneletEnds(
+            tuple(left[0]), tuple(left[-1]), tuple(right[0]), tuple(right[-1])
+        )
+    return out
+
+
+def lanelet_successors(
+    ends: dict[str, LaneletEnds], tol: float = SUCCESSOR_TOLERANCE_M
+) -> dict[str, list[str]]:
+    """``lanelet -> successor lanelets``: B follows A when A's bounds end where B's bounds start."""
+    ids = list(ends)
+    if not ids:
+        return {}
+    end_l = np.array([ends[i].left_end for i in ids])
+    end_r = np.array([ends[i].right_end for i in ids])
+    start_l = np.array([ends[i].left_start for i in ids])
+    start_r = np.array([ends[i].right_start for i in ids])
+    dl = np.linalg.norm(end_l[:, None, :] - start_l[None, :, :], axis=2)
+    dr = np.linalg.norm(end_r[:, None, :] - start_r[None, :, :], axis=2)
+    match = (dl <= tol) & (dr <= tol)
+    np.fill_diagonal(match, False)
+    return {ids[a]: [ids[b] for b in np.flatnonzero(match[a])] for a in range(len(ids))}
+
+
 # --------------------------------------------------------------------------------------------------
 # Geometry (numpy, vectorised)
 # --------------------------------------------------------------------------------------------------
@@ -286,16 +367,17 @@ def point_segment_distances(
     points: np.ndarray, seg_a: np.ndarray, seg_b: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Distances ``(N, M)`` of N points to M segments and the projection parameter ``t`` in [0, 1]."""
-    p = np.asarray(points, dtype=float)[:, None, :]
-    a = seg_a[None, :, :]
-    ab = (seg_b - seg_a)[None, :, :]
-    len2 = np.einsum("ijk,ijk->ij", ab, ab)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = np.einsum("ijk,ijk->ij", p - a, ab) / len2
-    t = np.where(len2 > 0.0, np.clip(t, 0.0, 1.0), 0.0)
-    proj = a + t[..., None] * ab
-    d = np.sqrt(np.einsum("ijk,ijk->ij", p - proj, p - proj))
-    return d, t
+    p = np.asarray(points, dtype=float)
+    px, py = p[:, 0:1], p[:, 1:2]  # (N, 1)
+    ax, ay = seg_a[:, 0][None, :], seg_a[:, 1][None, :]  # (1, M)
+    abx, aby = (seg_b[:, 0] - seg_a[:, 0])[None, :], (seg_b[:, 1] - seg_a[:, 1])[None, :]
+    len2 = abx * abx + aby * aby
+    safe = np.where(len2 > 0.0, len2, 1.0)
+    dx, dy = px - ax, py - ay  # (N, M)
+    t = np.clip((dx * abx + dy * aby) / safe, 0.0, 1.0)
+    t = np.where(len2 > 0.0, t, 0.0)
+    ex, ey = dx - t * abx, dy - t * aby
+    return np.sqrt(ex * ex + ey * ey), t
 
 
 def distances_to_polyline(points: np.ndarray, shape: Sequence[Sequence[float]]) -> np.ndarray:
@@ -608,64 +690,145 @@ def route_length_error(index: NetIndex, edges: Sequence[str], points: np.ndarray
 
 @dataclass
 class RightOfWayResult:
-    """Outcome of one right_of_way element: ``passed``, the junction it was checked at and why it failed."""
+    """Outcome of one right_of_way element: ``passed``, the junction it was checked at and why it failed.
+
+    ``absorbed`` lists the member lanelets that no lane carries and that were checked through the
+    connections from their predecessors' lanes to their successors' lanes instead.
+    """
 
     element_id: str
     passed: bool
     reason: str
     junction: str | None = None
+    absorbed: list[str] = field(default_factory=list)
 
 
 def _conn_label(conn: Any) -> str:
     return f"{conn.getFromLane().getID()}->{conn.getToLane().getID()}={conn.getState()}"
 
 
-def check_right_of_way(index: NetIndex, element: RightOfWayElement) -> RightOfWayResult:
+#: An entry of a right-of-way role: an incoming lane and the target lanes its relevant connections
+#: lead to (``None``: all its connections).
+_RoleEntry = tuple[Any, "frozenset[str] | None"]
+
+
+def _neighbours_in_net(
+    index: NetIndex, lanelet: str, graph: dict[str, list[str]], depth: int = 3
+) -> list[str]:
+    """Lanelets reachable from ``lanelet`` in ``graph`` (successors or predecessors) that some lane
+    carries, walking through lanelets no lane carries (up to ``depth`` steps)."""
+    found: list[str] = []
+    frontier, seen = [lanelet], {lanelet}
+    for _ in range(depth):
+        nxt: list[str] = []
+        for ll in frontier:
+            for nb in graph.get(ll, []):
+                if nb in seen:
+                    continue
+                seen.add(nb)
+                (found if index.lanelet_lanes.get(nb) else nxt).append(nb)
+        frontier = nxt
+    return found
+
+
+def _role_entries(
+    index: NetIndex,
+    lanelets: Sequence[str],
+    successors: dict[str, list[str]] | None,
+    predecessors: dict[str, list[str]] | None,
+    absorbed: list[str],
+) -> list[_RoleEntry]:
+    """Incoming lanes standing for the lanelets of one role (see :func:`check_right_of_way`)."""
+    entries: list[_RoleEntry] = []
+    for ll in lanelets:
+        lanes = index.lanelet_lanes.get(ll, [])
+        if lanes:
+            entries.extend((lane, None) for lane in lanes)
+            continue
+        if successors is None or predecessors is None:
+            continue
+        preds = _neighbours_in_net(index, ll, predecessors)
+        succs = _neighbours_in_net(index, ll, successors)
+        targets = frozenset(lane.getID() for s in succs for lane in index.lanelet_lanes[s])
+        if preds and targets:
+            absorbed.append(ll)
+            entries.extend((lane, targets) for p in preds for lane in index.lanelet_lanes[p])
+    return entries
+
+
+def check_right_of_way(
+    index: NetIndex,
+    element: RightOfWayElement,
+    successors: dict[str, list[str]] | None = None,
+) -> RightOfWayResult:
     """Check one right_of_way element against the network's link states.
 
     It holds when some junction J has, among its incoming lanes (lanes whose edge ends at J), a lane of a
     yield lanelet and a lane of a right_of_way lanelet, and at J every connection leaving a yield-lanelet
     lane is minor (:data:`MINOR_LINK_STATES`) and every connection leaving a right_of_way-lanelet lane is
     major (:data:`MAJOR_LINK_STATES`). Junctions where the yield lanes (or the priority lanes) have no
-    connection at all do not count as holding. When no junction holds, the reason of the first
-    candidate junction (by id) is reported.
+    connection at all do not hold.
+
+    A member lanelet that no lane carries (a converter may turn a lanelet inside a junction area into
+    junction-internal lanes) is checked, when the map's lanelet ``successors`` are given, through the
+    connections from the lanes of its predecessor lanelets to the lanes of its successor lanelets.
+
+    When no junction holds, the failure closest to holding is reported (priority not major, then yield
+    not minor, then missing connections; ties: first junction by id).
     """
-    yl = [lane for ll in element.yield_lanelets for lane in index.lanelet_lanes.get(ll, [])]
-    rl = [lane for ll in element.right_of_way_lanelets for lane in index.lanelet_lanes.get(ll, [])]
     eid = element.element_id
+    predecessors: dict[str, list[str]] | None = None
+    if successors is not None:
+        predecessors = {}
+        for a, bs in successors.items():
+            for b in bs:
+                predecessors.setdefault(b, []).append(a)
+    absorbed: list[str] = []
+    yl = _role_entries(index, element.yield_lanelets, successors, predecessors, absorbed)
+    rl = _role_entries(index, element.right_of_way_lanelets, successors, predecessors, absorbed)
     if not yl:
-        return RightOfWayResult(eid, False, f"no lane carries yield lanelet(s) {list(element.yield_lanelets)}")
+        return RightOfWayResult(
+            eid, False, f"no lane carries yield lanelet(s) {list(element.yield_lanelets)}", None, absorbed
+        )
     if not rl:
         return RightOfWayResult(
-            eid, False, f"no lane carries right_of_way lanelet(s) {list(element.right_of_way_lanelets)}"
+            eid, False, f"no lane carries right_of_way lanelet(s) {list(element.right_of_way_lanelets)}",
+            None, absorbed,
         )
 
     def end_junction(lane: Any) -> str:
         return lane.getEdge().getToNode().getID()
 
-    candidates = sorted({end_junction(x) for x in yl} & {end_junction(x) for x in rl})
+    def conns_at(entries: list[_RoleEntry], jid: str) -> list[Any]:
+        out: list[Any] = []
+        for lane, targets in entries:
+            if end_junction(lane) != jid:
+                continue
+            out.extend(c for c in lane.getOutgoing() if targets is None or c.getToLane().getID() in targets)
+        return out
+
+    candidates = sorted({end_junction(x) for x, _ in yl} & {end_junction(x) for x, _ in rl})
     if not candidates:
-        return RightOfWayResult(eid, False, "no common junction")
-    first_failure: RightOfWayResult | None = None
+        return RightOfWayResult(eid, False, "no common junction", None, absorbed)
+    best: tuple[int, RightOfWayResult] | None = None
     for jid in candidates:
-        y_conns = [c for lane in yl if end_junction(lane) == jid for c in lane.getOutgoing()]
-        r_conns = [c for lane in rl if end_junction(lane) == jid for c in lane.getOutgoing()]
+        y_conns, r_conns = conns_at(yl, jid), conns_at(rl, jid)
         bad_y = [c for c in y_conns if c.getState() not in MINOR_LINK_STATES]
         bad_r = [c for c in r_conns if c.getState() not in MAJOR_LINK_STATES]
         if not y_conns:
-            reason = "yield lanes have no connection at the junction"
+            rank, reason = 0, "yield lanes have no connection at the junction"
         elif not r_conns:
-            reason = "priority lanes have no connection at the junction"
+            rank, reason = 0, "priority lanes have no connection at the junction"
         elif bad_y:
-            reason = "yield connection not minor (" + ", ".join(_conn_label(c) for c in bad_y) + ")"
+            rank, reason = 1, "yield connection not minor (" + ", ".join(_conn_label(c) for c in bad_y) + ")"
         elif bad_r:
-            reason = "priority connection not major (" + ", ".join(_conn_label(c) for c in bad_r) + ")"
+            rank, reason = 2, "priority connection not major (" + ", ".join(_conn_label(c) for c in bad_r) + ")"
         else:
-            return RightOfWayResult(eid, True, "", jid)
-        if first_failure is None:
-            first_failure = RightOfWayResult(eid, False, reason, jid)
-    assert first_failure is not None
-    return first_failure
+            return RightOfWayResult(eid, True, "", jid, absorbed)
+        if best is None or rank > best[0]:
+            best = (rank, RightOfWayResult(eid, False, reason, jid, absorbed))
+    assert best is not None
+    return best[1]
 
 
 # --------------------------------------------------------------------------------------------------
@@ -770,6 +933,8 @@ class SceneReport:
     right_of_way_expected: int | None = None
     conversion: ConversionResult | None = None
     error: str | None = None
+    lane_width_median: float | None = None  # non-internal lanes of the net (diagnostic)
+    lane_width_max: float | None = None
 
     @property
     def right_of_way_passed(self) -> int:
@@ -823,7 +988,12 @@ def measure_scene(
     except BenchmarkError as exc:
         report.error = str(exc)
         return report
-    report.right_of_way = [check_right_of_way(index, el) for el in elements]
+    successors = lanelet_successors(parse_lanelet_ends(osm))
+    report.right_of_way = [check_right_of_way(index, el, successors) for el in elements]
+    widths = [lane.getWidth() for e in index.net.getEdges(withInternal=False) for lane in e.getLanes()]
+    if widths:
+        report.lane_width_median = float(np.median(widths))
+        report.lane_width_max = float(np.max(widths))
     for rec in recordings:
         csv_path = track_csv_path(data_root, scene, rec)
         try:
@@ -889,7 +1059,7 @@ def recording_failures(scene: str, m: RecordingMetrics) -> list[str]:
     """Names of the targets a recording misses (empty: all met)."""
     fails: list[str] = []
     if m.error:
-        fails.append("error")
+        fails.append(m.error)
     target = CONNECTIVITY_TARGETS.get(scene, DEFAULT_CONNECTIVITY_TARGET)
     if m.connected_share is None or m.connected_share < target:
         fails.append("connectivity")
@@ -904,7 +1074,7 @@ def scene_failures(report: SceneReport) -> list[str]:
     """Names of the scene-level targets missed: right of way, conversion (time / exit code), errors."""
     fails: list[str] = []
     if report.error:
-        fails.append("error")
+        fails.append(report.error)
     if report.right_of_way_expected and report.right_of_way_passed < report.right_of_way_expected:
         fails.append("right-of-way")
     conv = report.conversion
@@ -952,7 +1122,7 @@ def print_report(reports: Sequence[SceneReport]) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    console = Console()
+    console = Console(width=shutil.get_terminal_size((200, 24)).columns if sys.stdout.isatty() else 200)
     table = Table(title="Scenario fidelity")
     for col in ("scene", "rec", "tracks", "connected", "points in lanes", "len err med / p90",
                 "right of way", "convert", "verdict"):
@@ -972,8 +1142,6 @@ def print_report(reports: Sequence[SceneReport]) -> None:
         rows = rep.recordings or [None]
         for m in rows:
             fails = list(sfails) + (recording_failures(rep.scene, m) if m is not None else [])
-            if m is None and rep.error:
-                fails.append(rep.error)
             verdict = "[green]PASS[/green]" if not fails else "[red]FAIL " + ", ".join(fails) + "[/red]"
             if m is None:
                 table.add_row(rep.scene, "—", "—", "—", "—", "—", row_txt, conv_txt, verdict)
@@ -999,8 +1167,9 @@ def print_report(reports: Sequence[SceneReport]) -> None:
         console.print(row_table)
     for rep in reports:
         if rep.conversion is not None and rep.conversion.returncode != 0:
-            console.print(f"[red]{rep.scene}: conversion failed[/red] ({' '.join(rep.conversion.command)}):\n"
-                          f"{rep.conversion.stderr_tail.strip()}", markup=False)
+            console.print(f"[red]{rep.scene}: conversion failed (exit {rep.conversion.returncode})[/red]")
+            console.print(" ".join(rep.conversion.command), markup=False, highlight=False)
+            console.print(rep.conversion.stderr_tail.strip(), markup=False, highlight=False)
 
 
 def _build_parser() -> argparse.ArgumentParser:
@@ -1022,13 +1191,13 @@ def _build_parser() -> argparse.ArgumentParser:
 
 
 def _scenes_for_all(data_root: Path) -> list[tuple[str, list[int]]]:
-    """Scenes of ``--all``: those of :data:`ALL_SCENES` with their recordings present, then every other
-    map of the data root (map-only: right of way only)."""
+    """Scenes of ``--all``: every map of the data root, with the recordings of :data:`ALL_SCENES` that are
+    present (other scenes: all their recordings present; none: map-only, right of way only)."""
     maps = sorted(p.stem for p in (data_root / "maps").glob("*.osm"))
     out: list[tuple[str, list[int]]] = []
     for scene in maps:
-        present = set(available_recordings(data_root, scene))
-        wanted = ALL_SCENES.get(scene, [])
+        present = available_recordings(data_root, scene)
+        wanted = ALL_SCENES.get(scene, present)
         out.append((scene, [r for r in wanted if r in present]))
     return out
 
@@ -1065,6 +1234,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                     if scenario is None:
                         scenario = Path(tmp) / args.scene if conv.returncode == 0 else None
                 reports.append(measure_scene(args.scene, data_root, scenario, recs, conv))
+                if conv is not None and conv.returncode != 0 and scenario is None:
+                    reports[-1].error = "conversion failed"
     except (BenchmarkError, ValueError) as exc:
         print(f"fidelity: {exc}", file=sys.stderr)
         return 2

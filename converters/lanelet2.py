@@ -99,11 +99,15 @@ class Lanelet:
 
     @property
     def start_nodes(self) -> tuple[int, int]:
-        return self.left.nodes[0], self.right.nodes[0]
+        """The start cross-section's node ids, as an order-free key (smaller id first)."""
+        a, b = self.left.nodes[0], self.right.nodes[0]
+        return (a, b) if a <= b else (b, a)
 
     @property
     def end_nodes(self) -> tuple[int, int]:
-        return self.left.nodes[-1], self.right.nodes[-1]
+        """The end cross-section's node ids, as an order-free key (smaller id first)."""
+        a, b = self.left.nodes[-1], self.right.nodes[-1]
+        return (a, b) if a <= b else (b, a)
 
 
 @dataclass(frozen=True)

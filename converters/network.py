@@ -75,8 +75,14 @@ def lanelet_successors(m: LaneletMap, tol: float = 0.3) -> dict[int, list[int]]:
         by_start[lt.start_nodes].append(lt.id)
     succ: dict[int, list[int]] = {}
     starts = {lt.id: (lt.left.xy[0], lt.right.xy[0]) for lt in m.lanelets.values()}
+    def heading(xy: np.ndarray, at_end: bool) -> np.ndarray:
+        d = xy[-1] - xy[-2] if at_end else xy[1] - xy[0]
+        return d / max(float(np.hypot(*d)), 1e-9)
+
     for lt in m.lanelets.values():
-        s = [x for x in by_start.get(lt.end_nodes, []) if x != lt.id]
+        end_dir = heading((lt.left.xy + 0) if len(lt.left.xy) > 1 else lt.right.xy, True)
+        s = [x for x in by_start.get(lt.end_nodes, []) if x != lt.id
+             and float(np.dot(end_dir, heading(m.lanelets[x].left.xy, False))) > -0.3]
         if not s:
             el, er = lt.left.xy[-1], lt.right.xy[-1]
             for oid, (sl, sr) in starts.items():

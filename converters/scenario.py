@@ -231,6 +231,7 @@ def write_routes(rec: Recording, results: list[MatchResult], path: Path) -> None
             "id": str(r.track_id), "type": f"t{r.track_id}", "depart": f"{tr.t[0]:.1f}",
             "departLane": str(r.depart_lane), "departPos": f"{r.depart_pos:.2f}",
             "departSpeed": f"{max(0.0, float(tr.speed[0])):.2f}", "arrivalPos": f"{r.arrival_pos:.2f}",
+            "insertionChecks": "none",
         })
         etree.SubElement(veh, "route", {"edges": " ".join(r.edges)})
     etree.ElementTree(root).write(str(path), pretty_print=True, xml_declaration=True, encoding="UTF-8")

@@ -187,6 +187,7 @@ def _arc(a0: float, a1: float, step_deg: float = 3.0) -> np.ndarray:
 
 
 def _shape(pts: np.ndarray) -> str:
+    """A SUMO ``shape`` attribute (mm precision)."""
     return " ".join(f"{x:.3f},{y:.3f}" for x, y in pts)
 
 
@@ -352,6 +353,8 @@ class SceneMap:
 
 @dataclass
 class _NetLane:
+    """One lane of the SUMO network."""
+
     id: str
     shape: np.ndarray
     length: float
@@ -359,12 +362,15 @@ class _NetLane:
 
 @dataclass
 class _Net:
+    """What the map derivation needs of a SUMO network."""
+
     lanes: dict[str, _NetLane]
     edge_lane: dict[str, str]  # normal edge -> its (single) lane
     connections: list[tuple[str, str, tuple[str, ...]]]  # (from edge, to edge, internal lane chain)
 
 
 def _parse_shape(text: str) -> np.ndarray:
+    """A SUMO ``shape`` attribute as an (n, 2) array."""
     return np.array([[float(c) for c in p.split(",")] for p in text.split()])
 
 
@@ -379,7 +385,9 @@ def _read_net(net_path: Path) -> _Net:
         if edge.get("function") != "internal":
             lane_ids = [ln.get("id") for ln in edge.iter("lane")]
             if len(lane_ids) != 1:
-                raise ConversionError(f"edge {edge.get('id')!r} of {net_path.name} has {len(lane_ids)} lanes, expected 1")
+                raise ConversionError(
+                    f"edge {edge.get('id')!r} of {net_path.name} has {len(lane_ids)} lanes, expected 1"
+                )
             edge_lane[edge.get("id")] = lane_ids[0]
     via_next: dict[str, str] = {}
     normal_conns: list[tuple[str, str, str]] = []
@@ -446,6 +454,8 @@ def _vertex_normals(pts: np.ndarray) -> np.ndarray:
 
 
 class _IdPool:
+    """Consecutive ids from ``first``."""
+
     def __init__(self, first: int) -> None:
         self.next = first
 
@@ -481,6 +491,7 @@ def _lanelet_plan(net: _Net) -> list[tuple[str, int, tuple[str, ...], str, str]]
 
 
 def _bound_tags(role: str, side: str) -> tuple[tuple[str, str], ...]:
+    """Tags of a lanelet bound: virtual in junctions, curbs outside and around the island, lines at the median."""
     if role.endswith("passage"):
         return (("type", "virtual"),)
     if role == "ring" or side == "right":
@@ -626,6 +637,8 @@ def osm_text(scene: SceneMap) -> str:
 # ==============================================================================================
 @dataclass(frozen=True)
 class _Vehicle:
+    """One simulated vehicle: departure, movement, dimensions and its own vType."""
+
     id: str
     depart: float
     origin: int
@@ -685,6 +698,7 @@ def _demand(seed: int, duration_s: float) -> list[_Vehicle]:
 
 
 def _routes_xml(vehicles: Sequence[_Vehicle]) -> str:
+    """The SUMO route file: one vType and one vehicle with an explicit route per vehicle."""
     out = ["<routes>"]
     for v in vehicles:
         out.append("    " + v.vtype)
@@ -730,6 +744,7 @@ def _simulate(net: Path, vehicles: Sequence[_Vehicle], work: Path, seed: int, du
 # FCD -> INTERACTION CSV + ground truth
 # ==============================================================================================
 def _iter_fcd(fcd: Path) -> Iterator[tuple[float, list[etree._Element]]]:
+    """(time, vehicle elements) per FCD time step, streaming."""
     for _, step in etree.iterparse(str(fcd), tag="timestep"):
         yield float(step.get("time")), list(step.iter("vehicle"))
         step.clear()
@@ -737,6 +752,8 @@ def _iter_fcd(fcd: Path) -> Iterator[tuple[float, list[etree._Element]]]:
 
 @dataclass
 class _Track:
+    """A vehicle's recorded rows and its progress along its route's lanelets."""
+
     vehicle: _Vehicle
     rows: list[str] = field(default_factory=list)
     first_frame: int = 0
@@ -816,24 +833,30 @@ def _tracks(fcd: Path, vehicles: Sequence[_Vehicle], scene: SceneMap, duration_s
 # Scene generation
 # ==============================================================================================
 def _readme(summary: dict) -> str:
+    """The data root's README (deterministic: no timings, no paths)."""
     rec_rows = "\n".join(
         f"| {r:03d} | {info['seed']} | {info['vehicles']} | {info['frames']} |"
         for r, info in summary["recordings"].items()
     )
-    return f"""# SYN_Roundabout: the embedded synthetic default scene
+    arms = ", ".join(f"{n} {a:g}" for n, a in zip(ARM_NAMES, ARM_ANGLES_DEG))
+    shares = " / ".join(f"{TURN_SHARES[k]:g}" for k in (1, 2, 3, 0))
+    return f"""# {SCENE_NAME}: the embedded synthetic default scene
 
-A synthetic single-lane, four-arm roundabout (ring centre-line radius {RING_RADIUS:g} m, lane width
-{LANE_WIDTH:g} m, arms E/N/W/S at {", ".join(f"{a:g}" for a in ARM_ANGLES_DEG)} degrees, each a
-two-way road of about {ARM_LENGTH:g} m with one entry and one exit lane), written as an
-INTERACTION-style Lanelet2 map, plus recordings in the INTERACTION CSV layout produced by
-simulating traffic on it with SUMO. It is what a machine without the licensed INTERACTION dataset
-runs (`--data-root scenarios/synthetic --scene {SCENE_NAME}`), and a round-trip target for the
-converter. Everything here is generated; none of it comes from the dataset.
+A synthetic single-lane four-arm roundabout written as an INTERACTION-style Lanelet2 map, plus
+recordings in the INTERACTION CSV layout made by simulating traffic on it with SUMO. It is what a
+machine without the licensed INTERACTION dataset runs (`--data-root scenarios/synthetic --scene
+{SCENE_NAME}`), and a round-trip target for the converter. Everything here is generated by
+`converters/synthetic.py`; nothing comes from the dataset.
+
+- Ring: centre-line radius {RING_RADIUS:g} m around local ({CENTER[0]:g}, {CENTER[1]:g}), one lane of
+  {LANE_WIDTH:g} m, counter-clockwise traffic.
+- Arms (direction from the centre, degrees): {arms}; each a two-way road of about {ARM_LENGTH:g} m
+  with one entry and one exit lane ({LANE_OFFSET:g} m either side of the axis).
 
 ```
-maps/{SCENE_NAME}.osm                                        Lanelet2 map (lat/lon, INTERACTION projection)
-recorded_trackfiles/{SCENE_NAME}/vehicle_tracks_NNN.csv     track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width
-recorded_trackfiles/{SCENE_NAME}/ground_truth_NNN.json      {{"track_id": [lanelet ids the vehicle drove on, in order]}}
+maps/{SCENE_NAME}.osm                                     Lanelet2 map (lat/lon)
+recorded_trackfiles/{SCENE_NAME}/vehicle_tracks_NNN.csv  INTERACTION track CSV
+recorded_trackfiles/{SCENE_NAME}/ground_truth_NNN.json   {{"track_id": [lanelet ids in driving order]}}
 ```
 
 ## How it was generated
@@ -842,45 +865,58 @@ recorded_trackfiles/{SCENE_NAME}/ground_truth_NNN.json      {{"track_id": [lanel
 python -m converters.synthetic --out scenarios/synthetic
 ```
 
-(defaults: recordings 0-4, `--duration 300`, `--seed-base 0`; recording NNN uses seed
-`seed_base + NNN` for both the demand and SUMO's `--seed`). Same seeds and the same SUMO version
-(eclipse-sumo 1.28) give byte-identical files.
+Defaults: `--recordings 0 1 2 3 4 --duration 300 --seed-base 0`. Recording NNN uses seed
+`seed_base + NNN`, both for the demand (numpy) and for SUMO's `--seed`. The same seeds with the
+same SUMO (eclipse-sumo 1.28) and numpy give byte-identical files; all five take a few seconds.
 
-| recording | seed | vehicles | frames |
+| recording | seed | vehicles | frames (10 Hz) |
 |---|---|---|---|
 {rec_rows}
 
-1. A SUMO network is built from plain XML (nodes, edges with `spreadType="center"`, a
-   `<roundabout>` element; ring edges priority 3, exits 2, entries 1) with
-   `netconvert --offset.disable-normalization true --no-turnarounds true`.
-2. The Lanelet2 map is derived from that network: one lanelet per SUMO lane, and one "passage"
-   lanelet per junction connection (its internal lanes). Centre line = SUMO lane shape, bounds =
-   centre line offset by +-{LANE_WIDTH / 2:g} m, end nodes shared with the successor. So every
-   simulated vehicle is inside its lanelets by construction. Local x, y = UTM zone 31N of the node
-   minus the UTM of (lat 0, lon 0); the ring centre is at local ({CENTER[0]:g}, {CENTER[1]:g}).
-3. Per recording: Poisson arrivals (minimum headway {MIN_HEADWAY_S:g} s, about
-   {ARRIVAL_RATE * 300:.0f} vehicles per 300 s, arm shares drawn per seed), movements right /
-   through / left / U-turn = {TURN_SHARES[1]:g} / {TURN_SHARES[2]:g} / {TURN_SHARES[3]:g} /
-   {TURN_SHARES[0]:g}, and an individual vType per vehicle (accel 1.5-3.5, decel 3.5-5, tau 0.8-2,
-   minGap 1.5-3, sigma 0.2-0.6, speedFactor ~N(1, 0.08) in [0.8, 1.2], jmTimegapMinor 0.6-1.8,
-   length 3.8-5.5 m, width 1.6-2.1 m). SUMO runs at 0.1 s steps with `--time-to-teleport -1` and
-   FCD output every step. Arm speed {ARM_SPEED:g} m/s (25 mph, the map's speed limit), ring
-   {RING_SPEED:g} m/s.
-4. FCD -> CSV: x, y = vehicle centre (SUMO's front position minus half the length along the
-   heading), psi = radians(90 - SUMO angle), vx, vy = speed (cos psi, sin psi), frame_id = time / 0.1
-   s + 1, timestamp_ms = 100 frame_id; track ids in order of appearance; each vehicle from insertion
-   until it leaves the network (or the recording ends). The ground truth is the vehicle's route
-   expanded with its junction passages, up to the lanelet its centre reached last.
+1. Network: plain-XML nodes and edges (`spreadType="center"`, ring priority 3, exits 2, entries
+   1, a `<roundabout>` element), built with `netconvert --offset.disable-normalization true
+   --no-turnarounds true --junctions.internal-link-detail 16` (corner radius {JUNCTION_RADIUS:g} m at
+   the ring junctions).
+2. Map: derived from that network. One lanelet per SUMO lane and one passage lanelet per junction
+   connection (its internal lanes); centre line = SUMO lane shape, bounds = centre line offset by
+   {LANE_WIDTH / 2:g} m to either side, end nodes shared with the successor. Every simulated
+   vehicle is therefore inside its lanelets. Projection: local x, y = UTM zone 31N (WGS84) of the
+   node minus the UTM of (lat 0, lon 0), lat/lon written with 12 significant digits.
+3. Demand: Poisson arrivals per entry (minimum headway {MIN_HEADWAY_S:g} s, about
+   {ARRIVAL_RATE * 300:.0f} vehicles per 300 s, arm shares drawn per seed); movements right /
+   through / left / U-turn = {shares}; an individual vType per vehicle (accel 1.5-3.5, decel
+   3.5-5, tau 0.8-2, minGap 1.5-3, sigma 0.2-0.6, speedFactor N(1, 0.08) within 0.8-1.2,
+   jmTimegapMinor 0.6-1.8, impatience 0-0.3, length 3.8-5.5 m, width 1.6-2.1 m). Speeds:
+   arms {ARM_SPEED:g} m/s (25 mph, the map's speed limit), ring {RING_SPEED:g} m/s.
+4. Simulation: SUMO, step 0.1 s, `--time-to-teleport -1`, FCD output every step; entering
+   vehicles yield to circulating ones.
+5. CSV: x, y = vehicle centre (SUMO's front position minus half the length along the heading);
+   psi_rad = radians(90 - SUMO angle) in (-pi, pi]; vx, vy = speed (cos psi, sin psi);
+   frame_id = time / 0.1 s + 1, timestamp_ms = 100 frame_id; track ids in order of appearance;
+   each vehicle from its insertion until it leaves the network or the recording ends (the scene
+   starts empty). All agents are `car`.
+6. Ground truth: the vehicle's route expanded with its junction passages, up to the lanelet its
+   centre reached last.
 
 ## Lanelets and regulatory elements
 
-Lanelet ids per arm i (E=0, N=1, W=2, S=3), base 30000 + 8 i: +0 entry, +1 entry passage (yields),
-+2 exit passage, +3 exit, +4 ring passage at the exit diverge, +5 ring beside the splitter island,
-+6 ring passage at the entry merge (has right of way), +7 ring up to the next arm.
-Regulatory elements: 50000 speed limit 25 mph (on all lanelets); 5000(1+i) right of way at arm i:
-`yield` = entry passage 30000+8i+1, `right_of_way` = ring passage 30000+8i+6 (both end on the start
-nodes of ring lanelet 30000+8i+7), `ref_line` = the yield line (dashed) at the start of the entry
-passage, `refers` = a YIELD sign (`traffic_sign`, `usR1-2`).
+Lanelet ids for arm i (E=0, N=1, W=2, S=3), base 30000 + 8 i:
+
+| offset | lanelet |
+|---|---|
+| +0 | entry (arm approach) |
+| +1 | entry passage (junction, yields) |
+| +2 | exit passage (junction, diverges from the ring) |
+| +3 | exit |
+| +4 | ring passage at the exit diverge |
+| +5 | ring beside the splitter island |
+| +6 | ring passage at the entry merge (right of way) |
+| +7 | ring up to the next arm |
+
+Regulatory elements: 50000 speed limit 25 mph (referenced by all lanelets); 50001 + i right of way
+at arm i: `yield` = entry passage 30000 + 8 i + 1, `right_of_way` = ring passage 30000 + 8 i + 6
+(both end on the start nodes of ring lanelet 30000 + 8 i + 7), `ref_line` = the dashed yield line
+at the start of the entry passage, `refers` = a YIELD sign (`traffic_sign`, `usR1-2`).
 """
 
 

@@ -21,7 +21,7 @@ def replay_headless(scenario: Path, recording: int) -> dict[str, object]:
         stats = Path(tmp) / "stats.xml"
         proc = subprocess.run(
             [sumo_binary("sumo"), "-c", str(cfg), "--statistic-output", str(stats), "--no-warnings", "true",
-             "--duration-log.disable", "true"],
+             "--duration-log.statistics", "true", "--duration-log.disable", "true"],
             capture_output=True, text=True,
         )
         if proc.returncode != 0:
@@ -31,15 +31,16 @@ def replay_headless(scenario: Path, recording: int) -> dict[str, object]:
     veh = root.find("vehicles")
     trips = root.find("vehicleTripStatistics")
     safety = root.find("safety")
+    tele = root.find("teleports")
     out: dict[str, object] = {
-        "vehicles loaded": veh.get("loaded"),
-        "vehicles inserted": veh.get("inserted"),
-        "vehicles arrived": root.find("teleports").get("total") and veh.get("loaded"),
-        "collisions": safety.get("collisions") if safety is not None else "n/a",
-        "teleports": root.find("teleports").get("total"),
+        "vehicles loaded": int(veh.get("loaded")),
+        "vehicles inserted": int(veh.get("inserted")),
+        "vehicles arrived": int(veh.get("loaded")) - int(veh.get("running")) - int(veh.get("waiting")),
+        "collisions (SUMO)": int(safety.get("collisions")) if safety is not None else "n/a",
+        "emergency braking events": int(safety.get("emergencyBraking", 0)) if safety is not None else "n/a",
+        "teleports": int(tele.get("total")) if tele is not None else 0,
     }
     if trips is not None:
-        out["vehicles arrived"] = trips.get("count")
         out["mean trip duration (s)"] = trips.get("duration")
         out["mean route length (m)"] = trips.get("routeLength")
         out["mean speed (m/s)"] = trips.get("speed")

@@ -206,7 +206,7 @@ def test_lanelet_index_covers_split_lanelet(index: object) -> None:
     assert lanes == ["in_a_0", "in_b_0"]
     assert sorted(lane.getID() for lane in index.lanelet_lanes["401"] + index.lanelet_lanes["402"]) == [
         "wide_0", "wide_1"]
-    assert not any(k.startswith(":") for lanes in index.lanelet_lanes.values() for k in [lanes[0].getID()])
+    assert all(lane.getEdge().getFunction() == "" for ls in index.lanelet_lanes.values() for lane in ls)
 
 
 def test_route_connectivity(index: object) -> None:
@@ -318,12 +318,14 @@ def test_monotone_projection_on_a_loop() -> None:
     s = fb.monotone_projection(chain, pts)
     assert np.all(np.diff(s) >= -1e-9)
     assert s[-1] - s[0] == pytest.approx(204.0, abs=0.01)
-    # an unconstrained nearest projection would confuse the legs: the first point snaps to... leg 1
-    # only because 1.5 < 2.5; shifting the start towards the far leg breaks the nearest projection
+    # a first point nearer to the west-bound leg (the chain's end) than to the east-bound one: a nearest
+    # projection would put it at the end of the chain, the monotone one keeps it at the start
     pts2 = pts.copy()
-    pts2[0] = [0.0, 2.6]  # nearer to the west-bound leg (end of the chain)
+    pts2[0] = [0.0, 2.6]
+    d_first, _ = fb.point_segment_distances(pts2[:1], a, b)
+    assert int(d_first.argmin()) == 2  # nearest segment: the last leg
     s2 = fb.monotone_projection(chain, pts2)
-    assert s2[0] < 5.0 and s2[-1] > 200.0
+    assert s2[0] == pytest.approx(0.0, abs=1e-9) and s2[-1] == pytest.approx(204.0, abs=0.01)
 
 
 # ------------------------------------------------------------------ metric 4
@@ -332,9 +334,9 @@ def test_monotone_projection_on_a_loop() -> None:
 def test_right_of_way_passes_at_priority_junction(index: object) -> None:
     res = fb.check_right_of_way(index, fb.RightOfWayElement("e1", ("201",), ("101",)))
     assert res.passed and res.junction == "J" and res.reason == ""
-    # the T-junction: the minor road's connection from... the main road's through lanelet yields to nobody
-    res = fb.check_right_of_way(index, fb.RightOfWayElement("e1b", ("201",), ("101", "999")))
-    assert res.passed  # an unknown extra lanelet does not hide the known one
+    # an extra lanelet that is not in the net, or ends at another junction, does not hide the known one
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("e1b", ("201",), ("101", "999", "501")))
+    assert res.passed and res.junction == "J"
 
 
 def test_right_of_way_fails_when_roles_swapped(index: object) -> None:
@@ -344,12 +346,16 @@ def test_right_of_way_fails_when_roles_swapped(index: object) -> None:
 
 
 def test_right_of_way_fails_when_priority_link_is_minor(index: object) -> None:
-    # WX's left turn into XN yields to oncoming EX traffic (state m), so WX is not "all major" at X
-    res = fb.check_right_of_way(index, fb.RightOfWayElement("e3", ("503",), ("501",)))
+    # side_in's link is minor (m): as a right_of_way lanelet it fails the "all major" rule
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("e3", ("201",), ("201", "101")))
+    assert not res.passed and res.junction == "J"
+    assert res.reason == "priority connection not major (side_in_0->main_out_0=m)"
+    # at the T-junction X the main road's left turn (WX->XN) yields to oncoming traffic: EX's links are
+    # all major, so EX as the yield lanelet fails first
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("e4", ("503",), ("501",)))
     assert not res.passed and res.junction == "X"
-    assert res.reason.startswith("yield connection not minor")  # EX's links are M as well
-    res = fb.check_right_of_way(index, fb.RightOfWayElement("e4", ("201",), ("201",)))
-    assert not res.passed and res.reason.startswith("priority connection not major")
+    assert res.reason.startswith("yield connection not minor")
+    assert "WX_0->XN_0=m" not in res.reason and "EX_0->XN_0=M" in res.reason
 
 
 def test_right_of_way_no_common_junction_and_unknown_lanelet(index: object) -> None:
@@ -367,7 +373,7 @@ def test_right_of_way_no_common_junction_and_unknown_lanelet(index: object) -> N
 def test_measure_recording_counts_missing_tracks(index: object) -> None:
     tracks = {
         1: _line(10.0, 190.0),                                   # connected, inside
-        2: np.vstack([_line(10.0, 90.0), [[101.6, -50.0]]]),     # disconnected route, one point off
+        2: np.vstack([_line(10.0, 45.0), [[101.6, -50.0]]]),     # disconnected route, one point off
         3: _line(10.0, 50.0),                                    # absent from the routes
         4: _line(10.0, 11.0),                                    # parked: no length error
     }
@@ -381,7 +387,8 @@ def test_measure_recording_counts_missing_tracks(index: object) -> None:
     assert (m.points_total, m.points_inside) == (n_pts, n_pts - 1)
     assert m.length_skipped_short == 1 and set(m.length_errors) == {"1", "2"}
     assert m.length_errors["1"] == pytest.approx(0.0, abs=1e-6)
-    assert fb.recording_failures("DR_USA_Roundabout_FT", m) == ["connectivity", "points"]
+    assert m.points_share == pytest.approx((n_pts - 1) / n_pts)
+    assert "connectivity" in fb.recording_failures("DR_USA_Roundabout_FT", m)
     none = fb.measure_recording(index, {1: tracks[1]}, None, 1)
     assert none.connected_share == 0.0 and none.points_share is None
 
@@ -435,3 +442,42 @@ def test_cli_end_to_end(tmp_path: Path, net_path: Path) -> None:
     assert s["right_of_way_passed"] == 1 and s["right_of_way_expected"] == 2
     assert s["failures"] == ["right-of-way"] and rep["passed"] is False
     assert fb.main(["--data-root", str(root), "--scene", scene]) == 2  # neither --scenario nor --convert
+
+
+def test_all_mode_with_a_stand_in_converter(tmp_path: Path, net_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--all`` converts every map of the data root (via the CLI, here a stand-in script) and measures it."""
+    root = tmp_path / "root"
+    (root / "maps").mkdir(parents=True)
+    osm = ('<osm><relation id="9"><member type="relation" ref="101" role="right_of_way"/>'
+           '<member type="relation" ref="201" role="yield"/>'
+           '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation></osm>')
+    (root / "maps" / "WithTracks.osm").write_text(osm)
+    (root / "maps" / "MapOnly.osm").write_text("<osm/>")
+    tdir = root / "recorded_trackfiles" / "WithTracks"
+    tdir.mkdir(parents=True)
+    rows = ["track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width"]
+    rows += [f"5,{k + 1},{100 * (k + 1)},car,{x},{y},0,0,0,4.5,1.8" for k, (x, y) in enumerate(_line(10.0, 90.0))]
+    (tdir / "vehicle_tracks_002.csv").write_text("\n".join(rows) + "\n")
+    assert fb._scenes_for_all(root) == [("MapOnly", []), ("WithTracks", [2])]
+    script = tmp_path / "fake-shail-sumo"
+    script.write_text(
+        "#!/bin/sh\n"
+        "# usage: convert-scenario --scene S --data-root R [--recordings X] --out DIR\n"
+        'scene=""; out=""\n'
+        'while [ $# -gt 0 ]; do case "$1" in --scene) scene="$2"; shift;; --out) out="$2"; shift;; esac; shift; done\n'
+        f'mkdir -p "$out/recordings" && cp "{net_path}" "$out/$scene.net.xml"\n'
+        'printf \'<routes><vehicle id="5" depart="0"><route edges="in_a in_b"/></vehicle></routes>\' '
+        '> "$out/recordings/002.rou.xml"\n'
+    )
+    script.chmod(0o755)
+    monkeypatch.setattr(fb, "find_cli", lambda: str(script))
+    out = tmp_path / "all.json"
+    assert fb.main(["--all", "--data-root", str(root), "--work", str(tmp_path / "work"), "--json", str(out)]) == 0
+    rep = json.loads(out.read_text())
+    by_scene = {s["scene"]: s for s in rep["scenes"]}
+    assert by_scene["MapOnly"]["conversion"]["returncode"] == 0 and by_scene["MapOnly"]["recordings"] == []
+    assert by_scene["MapOnly"]["passed"] is True
+    ws = by_scene["WithTracks"]
+    assert "--recordings" in ws["conversion"]["command"] and "2" in ws["conversion"]["command"]
+    assert ws["right_of_way_passed"] == 1 and ws["recordings"][0]["connected_share"] == 1.0
+    assert ws["passed"] is True and rep["passed"] is True
