@@ -28,7 +28,7 @@ class MatchConfig:
     thin_spacing: float = 1.0  # keep one point per this much travel
     search_radius: float = 3.0  # beyond half the lane width
     sigma_out: float = 0.75  # metres outside a lane that cost 1
-    heading_weight: float = 3.0
+    heading_weight: float = 12.0
     off_cost: float = 30.0  # a point with no candidate
     jump_cost: float = 60.0
     skip_cost: float = 3.0
@@ -156,7 +156,7 @@ class Matcher:
         segs, d, outside = segs[ok], d[ok], outside[ok]
         cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
         if moving:
-            cost = cost + self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi))) * 2.0
+            cost = cost + self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi)))
         st = self.seg_state[segs]
         order = np.lexsort((cost, st))
         st, cost, outside = st[order], cost[order], outside[order]
@@ -231,46 +231,47 @@ class Matcher:
             outs.append(float(out[k[0]]) if len(k) else self.cfg.search_radius)
         outs_a = np.array(outs) if outs else np.array([np.inf])
         in_lane = float(np.mean(outs_a <= 0.5)) * (len(outs) / len(point_states))
-        # collapse to edges
-        edges: list[str] = []
+        # collapse to edges, cutting the track where no network path joins consecutive states;
+        # the longest connected part (by points) becomes the route
+        segments: list[tuple[list[str], list[int], int]] = []  # (edges, point states, gaps repaired)
+        cur: list[str] = []
+        cur_states: list[int] = []
+        gaps = 0
         for s in point_states:
             if s < 0:
                 continue
             state = self.states[s]
-            for e in (state.edge, state.to) if state.to else (state.edge,):
-                if not edges or edges[-1] != e:
-                    edges.append(e)
-        # drop a trailing passage target the vehicle never reached? keep: the route must include it
-        route, gaps, ok, reason = self._repair(edges)
-        if not ok:
-            return MatchResult(tr.track_id, tuple(route), False, reason, 0, 0.0, 0.0, in_lane, float(np.mean(outs_a)), gaps)
+            seq = [state.edge, state.to] if state.to else [state.edge]
+            for e in seq:
+                if cur and cur[-1] == e:
+                    continue
+                if not cur or e in self.edge_succ.get(cur[-1], ()):
+                    cur.append(e)
+                    continue
+                path = self._shortest(cur[-1], e)
+                if path is not None:
+                    cur.extend(path[1:])
+                    gaps += 1
+                elif e in cur:  # back-and-forth from tracking noise: drop the detour
+                    del cur[cur.index(e) + 1 :]
+                else:
+                    segments.append((cur, cur_states, gaps))
+                    cur, cur_states, gaps = [e], [], 0
+            cur_states.append(s)
+        segments.append((cur, cur_states, gaps))
+        route, kept_states, gaps = max(segments, key=lambda g: len(g[1]))
+        reason = ""
+        if len(segments) > 1:
+            dropped = sum(len(g[1]) for g in segments) - len(kept_states)
+            reason = f"partial: {dropped} of {len(idx)} points not joined to the route ({len(segments) - 1} cut)"
+        if not route:
+            return MatchResult(tr.track_id, (), False, "no edge matched", 0, 0.0, 0.0, in_lane, float(np.mean(outs_a)), 0)
+        point_states = kept_states
         first_state = self.states[next(s for s in point_states if s >= 0)]
         depart_lane, depart_pos = self._depart(tr, first_state)
         arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
-        return MatchResult(tr.track_id, tuple(route), True, "", depart_lane, depart_pos, arrival_pos, in_lane,
+        return MatchResult(tr.track_id, tuple(route), True, reason, depart_lane, depart_pos, arrival_pos, in_lane,
                            float(np.mean(outs_a)), gaps)
-
-    def _repair(self, edges: list[str]) -> tuple[list[str], int, bool, str]:
-        if not edges:
-            return [], 0, False, "no edge matched"
-        route = [edges[0]]
-        gaps = 0
-        for e in edges[1:]:
-            if e == route[-1]:
-                continue
-            if e in self.edge_succ.get(route[-1], ()):
-                route.append(e)
-                continue
-            path = self._shortest(route[-1], e)
-            if path is None:
-                # a back-and-forth (re-entering an earlier edge) is tracking noise: drop the detour
-                if e in route:
-                    del route[route.index(e) + 1 :]
-                    continue
-                return route, gaps, False, f"no connection from edge {route[-1]} to {e}"
-            route.extend(path[1:])
-            gaps += 1
-        return route, gaps, True, ""
 
     def _shortest(self, a: str, b: str, max_depth: int = 8) -> list[str] | None:
         prev = {a: None}
