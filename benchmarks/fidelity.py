@@ -73,6 +73,8 @@ LANE_MARGIN_M: float = 0.5
 #: Tracks whose recorded path is shorter than this are left out of the length metric (parked cars:
 #: the ratio of two near-zero lengths says nothing).
 MIN_PATH_LENGTH_M: float = 5.0
+#: Half width of the informative, width-independent variant of the points metric (a 3.5 m lane).
+FIXED_HALF_WIDTH_M: float = 1.75
 #: The monotone projection of the length metric uses at most this many points per track.
 MAX_PROJECTION_POINTS: int = 400
 #: ``agent_type`` values that are vehicles (pedestrian / bicycle tracks are not routed).
@@ -283,6 +285,7 @@ class LaneletEnds:
 
 
 def _signed_area(poly: np.ndarray) -> float:
+    """Shoelace area of a closed polygon (positive when counter-clockwise)."""
     x, y = poly[:, 0], poly[:, 1]
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
@@ -527,26 +530,35 @@ def route_lanes(index: NetIndex, edges: Sequence[str]) -> list[Any]:
     return lanes
 
 
-def points_in_lanes(
-    index: NetIndex, points: np.ndarray, lanes: Sequence[Any], margin: float = LANE_MARGIN_M
-) -> np.ndarray:
-    """Boolean mask ``(N,)``: point within ``width / 2 + margin`` of the centre line of any lane."""
+def lane_distances(index: NetIndex, points: np.ndarray, lanes: Sequence[Any]) -> tuple[np.ndarray, np.ndarray]:
+    """Per point: the smallest ``distance to centre line - width / 2`` over the lanes (negative inside a
+    lane) and the smallest plain distance to a centre line. ``inf`` without lanes."""
     pts = np.asarray(points, dtype=float)
     if not len(lanes) or not len(pts):
-        return np.zeros(len(pts), dtype=bool)
-    seg_a, seg_b, thr = [], [], []
+        return np.full(len(pts), np.inf), np.full(len(pts), np.inf)
+    seg_a, seg_b, half = [], [], []
     for lane in lanes:
         a, b = index.segments(lane)
         seg_a.append(a)
         seg_b.append(b)
-        thr.append(np.full(len(a), lane.getWidth() / 2.0 + margin))
-    a_all, b_all, t_all = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(thr)
-    inside = np.zeros(len(pts), dtype=bool)
+        half.append(np.full(len(a), lane.getWidth() / 2.0))
+    a_all, b_all, h_all = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(half)
+    excess = np.empty(len(pts))
+    centre = np.empty(len(pts))
     chunk = max(1, 2_000_000 // max(1, len(a_all)))  # bound the (N, M) matrix
     for s in range(0, len(pts), chunk):
         d, _ = point_segment_distances(pts[s : s + chunk], a_all, b_all)
-        inside[s : s + chunk] = (d <= t_all[None, :]).any(axis=1)
-    return inside
+        excess[s : s + chunk] = (d - h_all[None, :]).min(axis=1)
+        centre[s : s + chunk] = d.min(axis=1)
+    return excess, centre
+
+
+def points_in_lanes(
+    index: NetIndex, points: np.ndarray, lanes: Sequence[Any], margin: float = LANE_MARGIN_M
+) -> np.ndarray:
+    """Boolean mask ``(N,)``: point within ``width / 2 + margin`` of the centre line of any lane."""
+    excess, _ = lane_distances(index, points, lanes)
+    return excess <= margin
 
 
 # --------------------------------------------------------------------------------------------------
@@ -704,6 +716,7 @@ class RightOfWayResult:
 
 
 def _conn_label(conn: Any) -> str:
+    """``from_lane->to_lane=state`` of a connection, for failure reasons."""
     return f"{conn.getFromLane().getID()}->{conn.getToLane().getID()}={conn.getState()}"
 
 
@@ -837,6 +850,7 @@ def check_right_of_way(
 
 
 def _percent(num: int, den: int) -> float | None:
+    """``num / den``, ``None`` for an empty denominator."""
     return None if den == 0 else num / den
 
 
@@ -854,6 +868,9 @@ class RecordingMetrics:
     points_total: int = 0
     points_inside: int = 0
     points_share: float | None = None
+    # informative: points within FIXED_HALF_WIDTH_M + margin of a centre line, whatever the lane width
+    points_inside_fixed_width: int = 0
+    points_share_fixed_width: float | None = None
     worst_point_tracks: dict[str, float] = field(default_factory=dict)  # track id -> share inside
     length_errors: dict[str, float] = field(default_factory=dict)  # track id -> |ratio - 1|
     length_skipped_short: int = 0
@@ -886,9 +903,11 @@ def measure_recording(
             res.connected += 1
         else:
             res.connectivity_failures[key] = reason
-        inside = points_in_lanes(index, pts, route_lanes(index, edges))
+        excess, centre = lane_distances(index, pts, route_lanes(index, edges))
+        inside = excess <= LANE_MARGIN_M
         res.points_total += len(pts)
         res.points_inside += int(inside.sum())
+        res.points_inside_fixed_width += int((centre <= FIXED_HALF_WIDTH_M + LANE_MARGIN_M).sum())
         per_track_inside[key] = float(inside.mean()) if len(pts) else 1.0
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
             res.length_skipped_short += 1
@@ -900,6 +919,7 @@ def measure_recording(
             res.length_errors[key] = round(err, 6)
     res.connected_share = _percent(res.connected, res.tracks)
     res.points_share = _percent(res.points_inside, res.points_total)
+    res.points_share_fixed_width = _percent(res.points_inside_fixed_width, res.points_total)
     worst = sorted(per_track_inside.items(), key=lambda kv: kv[1])[:10]
     res.worst_point_tracks = {k: round(v, 4) for k, v in worst if v < 1.0}
     if res.length_errors:
@@ -952,8 +972,11 @@ def find_net_file(scenario_dir: Path, scene: str) -> Path:
         try:
             data = json.loads(manifest.read_text(encoding="utf-8"))
             for key in ("net", "net_file", "network"):
-                if isinstance(data.get(key), str) and (scenario_dir / data[key]).is_file():
-                    return scenario_dir / data[key]
+                value = data.get(key)
+                if isinstance(value, dict):
+                    value = value.get("file")
+                if isinstance(value, str) and (scenario_dir / value).is_file():
+                    return scenario_dir / value
         except (ValueError, AttributeError):
             pass
     nets = sorted(scenario_dir.glob("*.net.xml"))
@@ -1106,6 +1129,7 @@ def report_to_json(reports: Sequence[SceneReport]) -> dict[str, Any]:
             "length_error_median": LENGTH_ERROR_MEDIAN_TARGET,
             "conversion_seconds": CONVERSION_TIME_TARGETS,
             "lane_margin_m": LANE_MARGIN_M,
+            "fixed_half_width_m (informative points_share_fixed_width)": FIXED_HALF_WIDTH_M,
             "min_path_length_m": MIN_PATH_LENGTH_M,
         },
         "scenes": scenes,
@@ -1114,6 +1138,7 @@ def report_to_json(reports: Sequence[SceneReport]) -> dict[str, Any]:
 
 
 def _fmt_pct(x: float | None) -> str:
+    """A share as ``12.3 %`` (``—`` for none)."""
     return "—" if x is None else f"{100.0 * x:.1f} %"
 
 
@@ -1162,6 +1187,8 @@ def print_report(reports: Sequence[SceneReport]) -> None:
     for rep in reports:
         for r in rep.right_of_way:
             result = "[green]pass[/green]" if r.passed else f"[red]fail: {r.reason}[/red]"
+            if r.absorbed:
+                result += f" (lanelets {', '.join(r.absorbed)} checked via their connections)"
             row_table.add_row(rep.scene, r.element_id, r.junction or "—", result)
     if row_table.row_count:
         console.print(row_table)
@@ -1213,9 +1240,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 raise BenchmarkError("--all needs --work DIR")
             args.work.mkdir(parents=True, exist_ok=True)
             for scene, recs in _scenes_for_all(data_root):
-                out = args.work / scene
-                if out.exists():
-                    shutil.rmtree(out)
+                out = args.work / scene  # the converter replaces it
                 conv = run_conversion(scene, data_root, recs, out)
                 reports.append(measure_scene(scene, data_root, out if conv.returncode == 0 else None, recs, conv))
                 if conv.returncode != 0:
@@ -1248,6 +1273,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _json_default(obj: object) -> object:
+    """JSON fallback for numpy scalars."""
     if isinstance(obj, (np.floating, np.integer)):
         return obj.item()
     if isinstance(obj, float) and math.isnan(obj):

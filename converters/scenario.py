@@ -31,7 +31,7 @@ from converters import CONVERTER_VERSION
 from converters.lanelet2 import LaneletMap, Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
 from converters.network import NetworkBuild, NetworkConfig, build_network
-from converters.sumonet import read_sumo_net
+from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, read_tracks
 from shail_sumo.errors import ConversionError, InputError
 
@@ -163,7 +163,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
         results = [matcher.match(tr) for tr in rec.tracks]
         _check_fit(rec, results)
         tag = f"{n:03d}"
-        write_routes(rec, results, work / "recordings" / f"{tag}.rou.xml")
+        write_routes(rec, results, work / "recordings" / f"{tag}.rou.xml", net)
         write_tracks(rec, work / "recordings" / f"{tag}.tracks.npz")
         write_sumocfg(work / "recordings" / f"{tag}.sumocfg", net_path.name, f"{tag}.rou.xml", rec)
         manifest["sources"].append({"role": f"recording {tag}", "name": rec.path.name, "sha256": sha256(rec.path)})
@@ -215,8 +215,12 @@ def _check_fit(rec: Recording, results: list[MatchResult]) -> None:
         )
 
 
-def write_routes(rec: Recording, results: list[MatchResult], path: Path) -> None:
-    """One vType and one vehicle per matched track, sorted by departure."""
+def write_routes(rec: Recording, results: list[MatchResult], path: Path, net: SumoNet) -> None:
+    """One vType and one vehicle per matched track, sorted by departure.
+
+    ``speedFactor`` lets a vehicle reach its recorded top speed on its route's slowest lane (SUMO
+    refuses a recorded departure speed above the lane limit otherwise).
+    """
     root = etree.Element("routes")
     by_id = {tr.track_id: tr for tr in rec.tracks}
     ok = sorted((r for r in results if r.ok), key=lambda r: (by_id[r.track_id].t[0], r.track_id))
@@ -227,11 +231,13 @@ def write_routes(rec: Recording, results: list[MatchResult], path: Path) -> None
         etree.SubElement(root, "vType", attrs)
     for r in ok:
         tr = by_id[r.track_id]
+        slowest = min(ln.speed for e in r.edges for ln in net.edges[e])
+        factor = max(1.0, 1.05 * float(tr.speed.max()) / max(slowest, 0.1))
         veh = etree.SubElement(root, "vehicle", {
             "id": str(r.track_id), "type": f"t{r.track_id}", "depart": f"{tr.t[0]:.1f}",
             "departLane": str(r.depart_lane), "departPos": f"{r.depart_pos:.2f}",
             "departSpeed": f"{max(0.0, float(tr.speed[0])):.2f}", "arrivalPos": f"{r.arrival_pos:.2f}",
-            "insertionChecks": "none",
+            "insertionChecks": "none", "speedFactor": f"{factor:.3f}",
         })
         etree.SubElement(veh, "route", {"edges": " ".join(r.edges)})
     etree.ElementTree(root).write(str(path), pretty_print=True, xml_declaration=True, encoding="UTF-8")

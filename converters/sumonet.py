@@ -25,6 +25,7 @@ class NetLane:
     width: float
     length: float
     lanelet: int | None
+    speed: float = 13.89
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,8 @@ def read_sumo_net(path: str | os.PathLike[str]) -> SumoNet:
                 if prm.get("key") == "lanelet":
                     lanelet = int(prm.get("value"))
             lanes.append(NetLane(ln.get("id"), eid, int(ln.get("index")), parse_shape(ln.get("shape")),
-                                 float(ln.get("width", "3.2")), float(ln.get("length")), lanelet))
+                                 float(ln.get("width", "3.2")), float(ln.get("length")), lanelet,
+                                 float(ln.get("speed", "13.89"))))
         if func == "internal":
             for lane in lanes:
                 internal[lane.id] = lane

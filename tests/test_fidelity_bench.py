@@ -182,6 +182,46 @@ def test_right_of_way_counts_of_shared_maps() -> None:
         assert len(elements) == count, scene
         assert all(e.yield_lanelets and e.right_of_way_lanelets for e in elements)
         fb.check_expected_right_of_way_count(scene, elements)
+        successors = fb.lanelet_successors(fb.parse_lanelet_ends(_SHARED / "maps" / f"{scene}.osm"))
+        for e in elements:  # every member lanelet leads somewhere (the absorbed-lanelet fallback needs it)
+            assert all(successors.get(ll) for ll in e.yield_lanelets + e.right_of_way_lanelets), (scene, e)
+    ft = fb.lanelet_successors(fb.parse_lanelet_ends(_SHARED / "maps" / "DR_USA_Roundabout_FT.osm"))
+    assert "30020" in ft["30035"] and ft["30020"] == ["30039"]  # the roundabout ring at element 50004
+
+
+def _osm_with_lanelets() -> str:
+    """Lanelets 1 -> 2 east-bound (3.5 m wide, lat 0 .. 3.5 m); lanelet 3 like 1 with its left way stored
+    backwards; lanelet 4 west-bound north of them (both bound ways stored eastwards)."""
+    deg = 1.0 / 111_320.0
+    nodes = {  # id: (x m, y m)
+        1: (0, 0), 2: (50, 0), 3: (100, 0), 4: (0, 3.5), 5: (50, 3.5), 6: (100, 3.5), 7: (0, 7), 8: (50, 7),
+    }
+    out = ['<osm>']
+    out += [f'<node id="{k}" lat="{y * deg}" lon="{x * deg}"/>' for k, (x, y) in nodes.items()]
+    ways = {11: [1, 2], 12: [4, 5], 13: [2, 3], 14: [5, 6], 15: [5, 4], 16: [7, 8]}
+    for w, nds in ways.items():
+        out.append(f'<way id="{w}">' + "".join(f'<nd ref="{n}"/>' for n in nds) + "</way>")
+    lanelets = {1: (12, 11), 2: (14, 13), 3: (15, 11), 4: (12, 16)}  # (left, right)
+    for ll, (left, right) in lanelets.items():
+        out.append(f'<relation id="{ll}"><member type="way" ref="{left}" role="left"/>'
+                   f'<member type="way" ref="{right}" role="right"/><tag k="type" v="lanelet"/></relation>')
+    out.append("</osm>")
+    return "".join(out)
+
+
+def test_lanelet_ends_orientation_and_successors(tmp_path: Path) -> None:
+    osm = tmp_path / "ll.osm"
+    osm.write_text(_osm_with_lanelets())
+    ends = fb.parse_lanelet_ends(osm)
+    assert sorted(ends) == ["1", "2", "3", "4"]
+    for ll in ("1", "2", "3"):  # east-bound; lanelet 3's backwards left way is turned round
+        e = ends[ll]
+        assert e.left_end[0] > e.left_start[0] and e.right_end[0] > e.right_start[0]
+        assert e.left_start[1] == pytest.approx(3.5, abs=1e-6) and e.right_start[1] == pytest.approx(0.0)
+    w = ends["4"]  # west-bound: its right bound (y = 7) is north, both ways reversed
+    assert w.right_start[0] > w.right_end[0] and w.right_start[1] == pytest.approx(7.0, abs=1e-6)
+    succ = fb.lanelet_successors(ends)
+    assert succ["1"] == ["2"] and succ["3"] == ["2"] and succ["2"] == [] and succ["4"] == []
 
 
 # ------------------------------------------------------------------ geometry
@@ -365,6 +405,29 @@ def test_right_of_way_no_common_junction_and_unknown_lanelet(index: object) -> N
     assert not res.passed and "no lane carries yield" in res.reason
     res = fb.check_right_of_way(index, fb.RightOfWayElement("e7", ("201",), ("999",)))
     assert not res.passed and "no lane carries right_of_way" in res.reason
+
+
+def test_right_of_way_through_absorbed_lanelets(index: object) -> None:
+    # lanelets 150 / 250 have no lane: they lie inside junction J, between 101 / 201 and 102
+    successors = {"101": ["150"], "150": ["102"], "201": ["250"], "250": ["102"], "301": ["350"], "350": ["102"]}
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("a1", ("250",), ("150",)), successors)
+    assert res.passed and res.junction == "J" and res.absorbed == ["250", "150"]
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("a2", ("150",), ("250",)), successors)
+    assert not res.passed and res.reason.startswith("yield connection not minor")
+    # far (301) has no connection to 102: its absorbed successor 350 ends elsewhere
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("a3", ("350",), ("150",)), successors)
+    assert not res.passed and res.reason == "no common junction"
+    # without the map's topology an absorbed lanelet is simply missing
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("a4", ("250",), ("150",)))
+    assert not res.passed and "no lane carries yield" in res.reason and res.absorbed == []
+
+
+def test_right_of_way_reports_the_failure_closest_to_holding(index: object) -> None:
+    # candidate junctions B (main_out = lanelet 102 ends there, no connections) and J (side_in's m link
+    # fails the priority side); B comes first by id, but J's failure is the more specific one
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("b1", ("102", "201"), ("102", "201")))
+    assert not res.passed
+    assert res.junction == "J" and res.reason.startswith("priority connection not major")
 
 
 # ------------------------------------------------------------------ per recording and CLI
