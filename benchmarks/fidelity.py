@@ -769,6 +769,29 @@ def _role_entries(
     return entries
 
 
+def _conflict_verdict(node: Any, y_conns: list[Any], r_conns: list[Any]) -> str | None:
+    """None when every conflicting (yield, priority) pair at ``node`` has the yield link waiting and the
+    priority link not; otherwise the reason. Pairs that do not conflict say nothing about priority."""
+    pairs = 0
+    for cy in y_conns:
+        for cr in r_conns:
+            if cy is cr:
+                continue
+            iy, ir = node.getLinkIndex(cy), node.getLinkIndex(cr)
+            if iy < 0 or ir < 0:
+                continue
+            if not (node.forbids(cr, cy) or node.forbids(cy, cr)):
+                continue
+            pairs += 1
+            if not node.forbids(cr, cy):
+                return f"{_conn_label(cy)} does not yield to {_conn_label(cr)}"
+            if node.forbids(cy, cr):
+                return f"{_conn_label(cr)} also yields to {_conn_label(cy)}"
+    if pairs == 0:
+        return "the yield and priority streams never conflict there"
+    return None
+
+
 def check_right_of_way(
     index: NetIndex,
     element: RightOfWayElement,
@@ -779,8 +802,11 @@ def check_right_of_way(
     It holds when some junction J has, among its incoming lanes (lanes whose edge ends at J), a lane of a
     yield lanelet and a lane of a right_of_way lanelet, and at J every connection leaving a yield-lanelet
     lane is minor (:data:`MINOR_LINK_STATES`) and every connection leaving a right_of_way-lanelet lane is
-    major (:data:`MAJOR_LINK_STATES`). Junctions where the yield lanes (or the priority lanes) have no
-    connection at all do not hold.
+    major (:data:`MAJOR_LINK_STATES`). Where the letters disagree (a link has one state for all its
+    foes, so a lanelet that yields in one element and has priority in another cannot show both), it
+    still holds when the junction's request table makes every conflicting (yield, priority) pair
+    resolve the right way: the yield link waits for the priority link and not the reverse.
+    Junctions where the yield lanes (or the priority lanes) have no connection at all do not hold.
 
     A member lanelet that no lane carries (a converter may turn a lanelet inside a junction area into
     junction-internal lanes) is checked, when the map's lanelet ``successors`` are given, through the
@@ -832,12 +858,21 @@ def check_right_of_way(
             rank, reason = 0, "yield lanes have no connection at the junction"
         elif not r_conns:
             rank, reason = 0, "priority lanes have no connection at the junction"
-        elif bad_y:
-            rank, reason = 1, "yield connection not minor (" + ", ".join(_conn_label(c) for c in bad_y) + ")"
-        elif bad_r:
-            rank, reason = 2, "priority connection not major (" + ", ".join(_conn_label(c) for c in bad_r) + ")"
-        else:
+        elif not bad_y and not bad_r:
             return RightOfWayResult(eid, True, "", jid, absorbed)
+        else:
+            # A link's state is one letter for all its foes: where a yield lanelet is also the priority
+            # side of another element, or a yield link crosses no priority link, the letters alone
+            # cannot say it. Then the junction's request table decides: every conflicting pair of a
+            # yield and a priority connection must have the yield one wait and the priority one not.
+            verdict = _conflict_verdict(index.net.getNode(jid), y_conns, r_conns)
+            if verdict is None:
+                return RightOfWayResult(eid, True, "by conflicts (link letters: " + ", ".join(
+                    _conn_label(c) for c in bad_y + bad_r) + ")", jid, absorbed)
+            if bad_y:
+                rank, reason = 1, "yield connection not minor (" + ", ".join(_conn_label(c) for c in bad_y) + "); " + verdict
+            else:
+                rank, reason = 2, "priority connection not major (" + ", ".join(_conn_label(c) for c in bad_r) + "); " + verdict
         if best is None or rank > best[0]:
             best = (rank, RightOfWayResult(eid, False, reason, jid, absorbed))
     assert best is not None

@@ -698,10 +698,24 @@ def _assign_right_of_way(m: LaneletMap, edges: dict[str, dict], connections: lis
             low.update(rec["yield_edges"])
             high.update(rec["priority_edges"])
         out.append(rec)
-    for eid in high:
-        edges[eid]["priority"] = 3
-    for eid in low - high:
-        edges[eid]["priority"] = 1
+    # priorities as levels of the "yields to" order, so chains (a yields to b, b yields to c) hold too
+    yields_to: dict[str, set[str]] = defaultdict(set)
+    for rec in out:
+        for y in rec["yield_edges"]:
+            yields_to[y].update(p for p in rec["priority_edges"] if p != y)
+    rank: dict[str, int] = {}
+
+    def depth(e: str, stack: frozenset[str] = frozenset()) -> int:
+        """Longest chain of edges yielding to ``e`` (cycles are cut)."""
+        if e in rank:
+            return rank[e]
+        below = [y for y, ps in yields_to.items() if e in ps and y not in stack]
+        rank[e] = 1 + max((depth(y, stack | {e}) for y in below), default=-1)
+        return rank[e]
+
+    for eid in low | high:
+        r = depth(eid)
+        edges[eid]["priority"] = 1 if (r == 0 and eid in low) else 2 + r
     return out
 
 

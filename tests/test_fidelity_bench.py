@@ -386,10 +386,12 @@ def test_right_of_way_fails_when_roles_swapped(index: object) -> None:
 
 
 def test_right_of_way_fails_when_priority_link_is_minor(index: object) -> None:
-    # side_in's link is minor (m): as a right_of_way lanelet it fails the "all major" rule
-    res = fb.check_right_of_way(index, fb.RightOfWayElement("e3", ("201",), ("201", "101")))
+    # side_in's link is minor (m): as the right_of_way lanelet over main (swapped roles) it fails, and
+    # the junction's request table confirms that main does not yield to side_in
+    res = fb.check_right_of_way(index, fb.RightOfWayElement("e3", ("101",), ("201",)))
     assert not res.passed and res.junction == "J"
-    assert res.reason == "priority connection not major (side_in_0->main_out_0=m)"
+    assert res.reason.startswith("yield connection not minor (in_b_0->main_out_0=M)")
+    assert "does not yield to side_in_0->main_out_0" in res.reason
     # at the T-junction X the main road's left turn (WX->XN) yields to oncoming traffic: EX's links are
     # all major, so EX as the yield lanelet fails first
     res = fb.check_right_of_way(index, fb.RightOfWayElement("e4", ("503",), ("501",)))
