@@ -397,7 +397,8 @@ def test_right_of_way_fails_when_priority_link_is_minor(index: object) -> None:
     res = fb.check_right_of_way(index, fb.RightOfWayElement("e4", ("503",), ("501",)))
     assert not res.passed and res.junction == "X"
     assert res.reason.startswith("yield connection not minor")
-    assert "WX_0->XN_0=m" not in res.reason and "EX_0->XN_0=M" in res.reason
+    letters = res.reason.split(";")[0]
+    assert "WX_0->XN_0=m" not in letters and "EX_0->XN_0=M" in letters
 
 
 def test_right_of_way_no_common_junction_and_unknown_lanelet(index: object) -> None:
