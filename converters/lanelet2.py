@@ -306,9 +306,11 @@ def _orient_bounds(left: Way, right: Way) -> tuple[Way, Way]:
     flip = np.hypot(*(l0 - r1)) + np.hypot(*(l1 - r0))
     if flip < same:
         right = _reversed(right)
-    # Which side is left: sample both bounds at matching fractions and take the mean cross product of
-    # the travel direction with (left - right). A negative value means the bounds describe the lanelet
-    # driven the other way (the left bound lies on the right): reverse both.
+    # Which way it is driven: sample both bounds at matching fractions and take the mean cross product
+    # of the bounds' direction with (left - right). A negative value means the left bound lies on the
+    # right of that direction, i.e. the bounds are drawn against traffic: reverse both (keeping their
+    # roles, so the left bound is then on the left). Recorded traffic agrees with this rule on every
+    # shared INTERACTION map.
     t = np.linspace(0.0, 1.0, 11)
     lx = _resample(left.xy, t)
     rx = _resample(right.xy, t)
@@ -317,7 +319,7 @@ def _orient_bounds(left: Way, right: Way) -> tuple[Way, Way]:
     lateral = lx - rx
     cross = direction[:, 0] * lateral[:, 1] - direction[:, 1] * lateral[:, 0]
     if float(np.sum(cross)) < 0.0:
-        left, right = _reversed(right), _reversed(left)
+        left, right = _reversed(left), _reversed(right)
     return left, right
 
 

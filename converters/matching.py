@@ -33,6 +33,7 @@ class MatchConfig:
     jump_cost: float = 60.0
     skip_cost: float = 3.0
     step_cost: float = 0.3
+    turnaround_cost: float = 25.0  # a U-turn must be clearly better than the alternatives
     cell: float = 4.0
 
     def __post_init__(self) -> None:
@@ -104,12 +105,20 @@ class Matcher:
                         nxt[i].add(self.index[(s.edge, f)])
             else:
                 nxt[i].add(self.index[(s.to, None)])
+        uturn = {(c.from_edge, c.to_edge) for c in net.connections if c.dir == "t"} - {
+            (c.from_edge, c.to_edge) for c in net.connections if c.dir != "t"}
+
+        def step(i: int, j: int) -> float:
+            a, b = states[i], states[j]
+            key = (a.edge, a.to) if a.to is not None else (a.edge, b.to if b.to is not None else b.edge)
+            return cfg.turnaround_cost if key in uturn else cfg.step_cost
+
         for i in range(n):
             for j in nxt[i]:
-                trans[i, j] = min(trans[i, j], cfg.step_cost)
+                trans[i, j] = min(trans[i, j], step(i, j))
                 for k in nxt[j]:
                     if k != i:
-                        trans[i, k] = min(trans[i, k], cfg.skip_cost)
+                        trans[i, k] = min(trans[i, k], cfg.skip_cost + step(i, j) + step(j, k) - 2 * cfg.step_cost)
         self.trans = trans
         # segments of every state, for vectorised distances
         seg_a, seg_b, seg_w, seg_state = [], [], [], []

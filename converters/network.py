@@ -89,7 +89,32 @@ def lanelet_successors(m: LaneletMap, tol: float = 0.3) -> dict[int, list[int]]:
                 if oid != lt.id and np.hypot(*(el - sl)) < tol and np.hypot(*(er - sr)) < tol:
                     s.append(oid)
         succ[lt.id] = sorted(s)
+    for a, b in dead_end_turnarounds(m, succ):
+        succ[a].append(b)
     return succ
+
+
+def dead_end_turnarounds(m: LaneletMap, succ: dict[int, list[int]]) -> list[tuple[int, int]]:
+    """U-turns at dead ends: lanelet A without successor whose end touches the start of B driven the
+    opposite way (they share a boundary node). Recorded traffic turns there (e.g. out of driveways at
+    the edge of the mapped area), and Lanelet2 has no relation for it."""
+    out = []
+    for lt in m.lanelets.values():
+        if succ.get(lt.id):
+            continue
+        d = (lt.left.xy[-1] + lt.right.xy[-1]) / 2 - (lt.left.xy[-2] + lt.right.xy[-2]) / 2 \
+            if len(lt.left.xy) > 1 and len(lt.right.xy) > 1 else None
+        if d is None:
+            continue
+        d = d / max(float(np.hypot(*d)), 1e-9)
+        for o in m.lanelets.values():
+            if o.id == lt.id or not (set(lt.end_nodes) & set(o.start_nodes)):
+                continue
+            od = (o.left.xy[1] + o.right.xy[1]) / 2 - (o.left.xy[0] + o.right.xy[0]) / 2
+            od = od / max(float(np.hypot(*od)), 1e-9)
+            if float(np.dot(d, od)) < -0.7:
+                out.append((lt.id, o.id))
+    return out
 
 
 @dataclass
@@ -146,14 +171,37 @@ def build_units(m: LaneletMap, cfg: NetworkConfig) -> tuple[list[Unit], dict[int
     return units, where
 
 
+def _closest_points(p: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """The closest point of polyline ``xy`` to each point of ``p``."""
+    from converters.geometry import point_segment_distance
+
+    if len(xy) < 2:
+        return np.repeat(xy[:1], len(p), axis=0)
+    a, b = xy[:-1], xy[1:]
+    d, u = point_segment_distance(p, a, b)
+    k = np.argmin(d, axis=1)
+    rows = np.arange(len(p))
+    return a[k] + u[rows, k][:, None] * (b[k] - a[k])
+
+
 def _sample_unit(lanes: Sequence[Lanelet], cfg: NetworkConfig) -> Unit:
     from converters.geometry import polyline_length
 
     length = max(max(polyline_length(lt.left.xy), polyline_length(lt.right.xy)) for lt in lanes)
     n = max(3, int(math.ceil(length / cfg.sample_spacing)) + 1)
     t = np.linspace(0.0, 1.0, n)
-    lefts = np.stack([resample_normalised(lt.left.xy, t) for lt in lanes])
-    rights = np.stack([resample_normalised(lt.right.xy, t) for lt in lanes])
+    lefts, rights = [], []
+    for lt in lanes:
+        # pair the bounds at equal length fractions, then project that midpoint onto both bounds, so
+        # that width is measured across the lane even where the bounds differ in length (curves)
+        mid = (resample_normalised(lt.left.xy, t) + resample_normalised(lt.right.xy, t)) / 2.0
+        left = _closest_points(mid, lt.left.xy)
+        right = _closest_points(mid, lt.right.xy)
+        left[[0, -1]] = lt.left.xy[[0, -1]]  # the ends stay on the shared cross-sections
+        right[[0, -1]] = lt.right.xy[[0, -1]]
+        lefts.append(left)
+        rights.append(right)
+    lefts, rights = np.stack(lefts), np.stack(rights)
     centres = (lefts + rights) / 2.0
     widths = np.hypot(*(lefts - rights).transpose(2, 0, 1))
     s = cumulative_length(centres.mean(axis=0))
@@ -774,8 +822,10 @@ def write_plain_xml(build: NetworkBuild, prefix: Path) -> dict[str, Path]:
             la = {"index": str(k), "width": f"{ln['width']:.2f}", "speed": f"{ln['speed']:.2f}"}
             if len(e["lanes"]) > 1:
                 la["shape"] = _fmt_shape(ln["shape"])
-                la["changeLeft"] = "all" if ln["change_left"] else "ignoring"
-                la["changeRight"] = "all" if ln["change_right"] else "ignoring"
+                # permitted classes; an empty set does not survive netconvert, so a solid line lets
+                # only emergency vehicles across
+                la["changeLeft"] = "all" if ln["change_left"] else "emergency"
+                la["changeRight"] = "all" if ln["change_right"] else "emergency"
             lane = etree.SubElement(el, "lane", la)
             etree.SubElement(lane, "param", {"key": "lanelet", "value": str(ln["lanelet"])})
         etree.SubElement(el, "param", {"key": "lanelets", "value": " ".join(str(ln["lanelet"]) for ln in e["lanes"])})
@@ -819,6 +869,20 @@ def run_netconvert(paths: dict[str, Path], net_path: Path) -> list[str]:
     return [re.sub(r"\s+", " ", ln.strip()) for ln in text.splitlines() if ln.startswith("Warning")]
 
 
+def _annotate_connections(build: NetworkBuild, net_path: Path) -> None:
+    """Add ``<param key="via">`` (lanelets a connection passes inside its junction) to the net.xml;
+    netconvert drops connection params from plain XML."""
+    via = {(c["from"], c["to"], str(c["fromLane"]), str(c["toLane"])): c["via"] for c in build.connections if c["via"]}
+    if not via:
+        return
+    tree = etree.parse(str(net_path))
+    for el in tree.getroot().iterfind("connection"):
+        key = (el.get("from"), el.get("to"), el.get("fromLane"), el.get("toLane"))
+        if key in via:
+            etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in via[key])})
+    tree.write(str(net_path), xml_declaration=True, encoding="UTF-8")
+
+
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False) -> tuple[NetworkBuild, list[str]]:
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings."""
     build = build_network_plan(m, cfg)
@@ -826,6 +890,7 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     paths = write_plain_xml(build, prefix)
     try:
         warnings = run_netconvert(paths, net_path)
+        _annotate_connections(build, net_path)
     finally:
         if not keep_plain:
             for p in paths.values():

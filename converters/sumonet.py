@@ -36,6 +36,7 @@ class NetConnection:
     to_lane: int
     via: tuple[str, ...]  # internal lane ids in driving order
     state: str
+    dir: str = "s"  # SUMO's direction letter: s, l, r, L, R, t (turnaround)
 
 
 @dataclass(frozen=True)
@@ -101,5 +102,6 @@ def read_sumo_net(path: str | os.PathLike[str]) -> SumoNet:
         while v and v in internal and len(via) < 20:
             via.append(v)
             v = internal_next.get(v)
-        conns.append(NetConnection(fr, to, int(c.get("fromLane")), int(c.get("toLane")), tuple(via), c.get("state", "")))
+        conns.append(NetConnection(fr, to, int(c.get("fromLane")), int(c.get("toLane")), tuple(via), c.get("state", ""),
+                                     c.get("dir", "s")))
     return SumoNet(edges, internal, tuple(conns), edge_from, edge_to)
