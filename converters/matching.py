@@ -246,27 +246,40 @@ class Matcher:
         cur: list[str] = []
         cur_states: list[int] = []
         gaps = 0
+        pending: str | None = None  # target of the junction passage the vehicle is in
+
+        def add(e: str) -> None:
+            nonlocal cur, cur_states, gaps
+            if cur and cur[-1] == e:
+                return
+            if not cur or e in self.edge_succ.get(cur[-1], ()):
+                cur.append(e)
+                return
+            if e in cur[-4:]:  # back-and-forth from tracking noise: drop the detour
+                del cur[len(cur) - cur[::-1].index(e) :]
+                return
+            path = self._shortest(cur[-1], e)
+            if path is not None:
+                cur.extend(path[1:])
+                gaps += 1
+            else:
+                segments.append((cur, cur_states, gaps))
+                cur, cur_states, gaps = [e], [], 0
+
         for s in point_states:
             if s < 0:
                 continue
             state = self.states[s]
-            seq = [state.edge, state.to] if state.to else [state.edge]
-            for e in seq:
-                if cur and cur[-1] == e:
-                    continue
-                if not cur or e in self.edge_succ.get(cur[-1], ()):
-                    cur.append(e)
-                    continue
-                path = self._shortest(cur[-1], e)
-                if path is not None:
-                    cur.extend(path[1:])
-                    gaps += 1
-                elif e in cur:  # back-and-forth from tracking noise: drop the detour
-                    del cur[cur.index(e) + 1 :]
-                else:
-                    segments.append((cur, cur_states, gaps))
-                    cur, cur_states, gaps = [e], [], 0
+            if pending is not None and not (state.to is not None and state.edge == cur[-1]) and state.edge != pending:
+                add(pending)  # left the passage: commit where it led
+            if pending is not None and state.edge == pending:
+                pending = None
+            add(state.edge)
+            # overlapping passages from one edge are told apart only by where the vehicle goes next
+            pending = state.to
             cur_states.append(s)
+        if pending is not None:
+            add(pending)
         segments.append((cur, cur_states, gaps))
         route, kept_states, gaps = max(segments, key=lambda g: len(g[1]))
         reason = ""
