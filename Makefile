@@ -22,3 +22,11 @@ test: $(STAMP)
 
 clean:
 	rm -rf $(VENV) build *.egg-info
+
+# Regenerate the embedded synthetic scene (scenarios/synthetic) and its committed SUMO scenario (sumo_nets/).
+.PHONY: synthetic sumo-nets
+synthetic: $(STAMP)
+	$(BIN)/python -m converters.synthetic --out scenarios/synthetic
+
+sumo-nets: $(STAMP)
+	$(BIN)/shail-sumo convert-scenario --scene SYN_Roundabout --data-root scenarios/synthetic --out sumo_nets/SYN_Roundabout

@@ -151,7 +151,7 @@
   <vType id="t149" length="4.72" width="1.89" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
   <vType id="t150" length="5.03" width="1.84" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
   <vType id="t151" length="4.83" width="1.89" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
-  <vehicle id="1" type="t1" depart="2.1" departLane="0" departPos="4.04" departSpeed="12.49" arrivalPos="84.02" insertionChecks="none" speedFactor="1.173">
+  <vehicle id="1" type="t1" depart="2.1" departLane="0" departPos="4.04" departSpeed="12.49" arrivalPos="84.03" insertionChecks="none" speedFactor="1.173">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="2" type="t2" depart="3.3" departLane="0" departPos="4.47" departSpeed="12.24" arrivalPos="84.05" insertionChecks="none" speedFactor="1.150">
@@ -160,7 +160,7 @@
   <vehicle id="3" type="t3" depart="3.8" departLane="0" departPos="4.79" departSpeed="11.59" arrivalPos="83.53" insertionChecks="none" speedFactor="1.089">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="4" type="t4" depart="4.1" departLane="0" departPos="4.66" departSpeed="12.23" arrivalPos="83.38" insertionChecks="none" speedFactor="1.149">
+  <vehicle id="4" type="t4" depart="4.1" departLane="0" departPos="4.66" departSpeed="12.23" arrivalPos="83.39" insertionChecks="none" speedFactor="1.149">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="5" type="t5" depart="11.5" departLane="0" departPos="4.75" departSpeed="10.77" arrivalPos="83.58" insertionChecks="none" speedFactor="1.011">
@@ -202,7 +202,7 @@
   <vehicle id="17" type="t17" depart="31.7" departLane="0" departPos="4.25" departSpeed="9.50" arrivalPos="83.95" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="18" type="t18" depart="32.0" departLane="0" departPos="4.16" departSpeed="12.49" arrivalPos="83.34" insertionChecks="none" speedFactor="1.173">
+  <vehicle id="18" type="t18" depart="32.0" departLane="0" departPos="4.16" departSpeed="12.49" arrivalPos="83.35" insertionChecks="none" speedFactor="1.173">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="19" type="t19" depart="35.9" departLane="0" departPos="4.44" departSpeed="12.24" arrivalPos="83.56" insertionChecks="none" speedFactor="1.150">
@@ -232,7 +232,7 @@
   <vehicle id="27" type="t27" depart="55.2" departLane="0" departPos="4.17" departSpeed="9.93" arrivalPos="83.62" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="28" type="t28" depart="57.6" departLane="0" departPos="4.66" departSpeed="11.76" arrivalPos="84.16" insertionChecks="none" speedFactor="1.105">
+  <vehicle id="28" type="t28" depart="57.6" departLane="0" departPos="4.66" departSpeed="11.76" arrivalPos="84.17" insertionChecks="none" speedFactor="1.105">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="29" type="t29" depart="59.0" departLane="0" departPos="4.37" departSpeed="10.82" arrivalPos="84.09" insertionChecks="none" speedFactor="1.016">
@@ -241,13 +241,13 @@
   <vehicle id="30" type="t30" depart="60.8" departLane="0" departPos="4.58" departSpeed="11.09" arrivalPos="83.34" insertionChecks="none" speedFactor="1.091">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="31" type="t31" depart="68.2" departLane="0" departPos="4.72" departSpeed="12.85" arrivalPos="83.55" insertionChecks="none" speedFactor="1.206">
+  <vehicle id="31" type="t31" depart="68.2" departLane="0" departPos="4.72" departSpeed="12.85" arrivalPos="83.56" insertionChecks="none" speedFactor="1.206">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="32" type="t32" depart="71.1" departLane="0" departPos="3.92" departSpeed="11.30" arrivalPos="84.12" insertionChecks="none" speedFactor="1.062">
+  <vehicle id="32" type="t32" depart="71.1" departLane="0" departPos="3.92" departSpeed="11.30" arrivalPos="84.13" insertionChecks="none" speedFactor="1.062">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="33" type="t33" depart="72.8" departLane="0" departPos="4.15" departSpeed="12.22" arrivalPos="83.27" insertionChecks="none" speedFactor="1.148">
+  <vehicle id="33" type="t33" depart="72.8" departLane="0" departPos="4.15" departSpeed="12.22" arrivalPos="83.28" insertionChecks="none" speedFactor="1.148">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="34" type="t34" depart="73.4" departLane="0" departPos="4.09" departSpeed="10.93" arrivalPos="84.34" insertionChecks="none" speedFactor="1.027">
@@ -259,7 +259,7 @@
   <vehicle id="36" type="t36" depart="76.5" departLane="0" departPos="4.34" departSpeed="10.90" arrivalPos="83.85" insertionChecks="none" speedFactor="1.024">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="37" type="t37" depart="77.2" departLane="0" departPos="4.83" departSpeed="10.32" arrivalPos="83.51" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="37" type="t37" depart="77.2" departLane="0" departPos="4.83" departSpeed="10.32" arrivalPos="83.52" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="38" type="t38" depart="77.6" departLane="0" departPos="4.26" departSpeed="11.14" arrivalPos="83.33" insertionChecks="none" speedFactor="1.083">
@@ -289,13 +289,13 @@
   <vehicle id="46" type="t46" depart="91.6" departLane="0" departPos="4.44" departSpeed="10.39" arrivalPos="84.24" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="47" type="t47" depart="91.7" departLane="0" departPos="5.04" departSpeed="11.43" arrivalPos="83.44" insertionChecks="none" speedFactor="1.073">
+  <vehicle id="47" type="t47" depart="91.7" departLane="0" departPos="5.04" departSpeed="11.43" arrivalPos="83.45" insertionChecks="none" speedFactor="1.073">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="48" type="t48" depart="92.9" departLane="0" departPos="3.68" departSpeed="12.60" arrivalPos="83.69" insertionChecks="none" speedFactor="1.183">
+  <vehicle id="48" type="t48" depart="92.9" departLane="0" departPos="3.68" departSpeed="12.60" arrivalPos="83.70" insertionChecks="none" speedFactor="1.183">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="49" type="t49" depart="94.0" departLane="0" departPos="4.96" departSpeed="11.58" arrivalPos="82.90" insertionChecks="none" speedFactor="1.088">
+  <vehicle id="49" type="t49" depart="94.0" departLane="0" departPos="4.96" departSpeed="11.58" arrivalPos="82.91" insertionChecks="none" speedFactor="1.088">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="50" type="t50" depart="98.2" departLane="0" departPos="4.57" departSpeed="12.20" arrivalPos="83.61" insertionChecks="none" speedFactor="1.146">
@@ -304,7 +304,7 @@
   <vehicle id="51" type="t51" depart="99.9" departLane="0" departPos="4.19" departSpeed="11.29" arrivalPos="83.65" insertionChecks="none" speedFactor="1.210">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="52" type="t52" depart="101.5" departLane="0" departPos="4.21" departSpeed="11.64" arrivalPos="84.20" insertionChecks="none" speedFactor="1.093">
+  <vehicle id="52" type="t52" depart="101.5" departLane="0" departPos="4.21" departSpeed="11.64" arrivalPos="84.21" insertionChecks="none" speedFactor="1.093">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="53" type="t53" depart="101.7" departLane="0" departPos="4.56" departSpeed="10.84" arrivalPos="83.95" insertionChecks="none" speedFactor="1.019">
@@ -313,7 +313,7 @@
   <vehicle id="54" type="t54" depart="105.7" departLane="0" departPos="4.34" departSpeed="11.19" arrivalPos="83.80" insertionChecks="none" speedFactor="1.051">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="55" type="t55" depart="106.7" departLane="0" departPos="4.57" departSpeed="10.54" arrivalPos="83.35" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="55" type="t55" depart="106.7" departLane="0" departPos="4.57" departSpeed="10.54" arrivalPos="83.36" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="56" type="t56" depart="110.8" departLane="0" departPos="4.41" departSpeed="9.46" arrivalPos="83.63" insertionChecks="none" speedFactor="1.000">
@@ -337,7 +337,7 @@
   <vehicle id="62" type="t62" depart="126.5" departLane="0" departPos="3.60" departSpeed="12.79" arrivalPos="84.28" insertionChecks="none" speedFactor="1.201">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="63" type="t63" depart="127.9" departLane="0" departPos="4.94" departSpeed="11.01" arrivalPos="83.73" insertionChecks="none" speedFactor="1.159">
+  <vehicle id="63" type="t63" depart="127.9" departLane="0" departPos="4.94" departSpeed="11.01" arrivalPos="83.74" insertionChecks="none" speedFactor="1.159">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="64" type="t64" depart="130.8" departLane="0" departPos="4.13" departSpeed="10.63" arrivalPos="83.96" insertionChecks="none" speedFactor="1.000">
@@ -355,7 +355,7 @@
   <vehicle id="68" type="t68" depart="136.2" departLane="0" departPos="4.11" departSpeed="10.86" arrivalPos="83.91" insertionChecks="none" speedFactor="1.020">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="69" type="t69" depart="137.0" departLane="0" departPos="4.21" departSpeed="11.44" arrivalPos="83.89" insertionChecks="none" speedFactor="1.074">
+  <vehicle id="69" type="t69" depart="137.0" departLane="0" departPos="4.21" departSpeed="11.44" arrivalPos="83.90" insertionChecks="none" speedFactor="1.074">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="70" type="t70" depart="138.7" departLane="0" departPos="4.84" departSpeed="11.18" arrivalPos="83.25" insertionChecks="none" speedFactor="1.050">
@@ -367,13 +367,13 @@
   <vehicle id="72" type="t72" depart="145.2" departLane="0" departPos="4.62" departSpeed="9.41" arrivalPos="83.83" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="73" type="t73" depart="147.2" departLane="0" departPos="4.85" departSpeed="8.38" arrivalPos="83.53" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="73" type="t73" depart="147.2" departLane="0" departPos="4.85" departSpeed="8.38" arrivalPos="83.54" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="74" type="t74" depart="147.5" departLane="0" departPos="3.84" departSpeed="12.01" arrivalPos="84.01" insertionChecks="none" speedFactor="1.128">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="75" type="t75" depart="151.5" departLane="0" departPos="5.12" departSpeed="11.49" arrivalPos="83.80" insertionChecks="none" speedFactor="1.079">
+  <vehicle id="75" type="t75" depart="151.5" departLane="0" departPos="5.12" departSpeed="11.49" arrivalPos="83.81" insertionChecks="none" speedFactor="1.079">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="76" type="t76" depart="151.8" departLane="0" departPos="4.68" departSpeed="11.40" arrivalPos="83.16" insertionChecks="none" speedFactor="1.071">
@@ -385,25 +385,25 @@
   <vehicle id="78" type="t78" depart="157.5" departLane="0" departPos="4.41" departSpeed="11.17" arrivalPos="83.82" insertionChecks="none" speedFactor="1.049">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="79" type="t79" depart="157.9" departLane="0" departPos="4.70" departSpeed="10.61" arrivalPos="83.69" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="79" type="t79" depart="157.9" departLane="0" departPos="4.70" departSpeed="10.61" arrivalPos="83.70" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="80" type="t80" depart="158.1" departLane="0" departPos="4.50" departSpeed="11.68" arrivalPos="83.82" insertionChecks="none" speedFactor="1.097">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="81" type="t81" depart="159.1" departLane="0" departPos="4.48" departSpeed="11.35" arrivalPos="84.08" insertionChecks="none" speedFactor="1.066">
+  <vehicle id="81" type="t81" depart="159.1" departLane="0" departPos="4.48" departSpeed="11.35" arrivalPos="84.09" insertionChecks="none" speedFactor="1.066">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="82" type="t82" depart="160.6" departLane="0" departPos="3.84" departSpeed="10.86" arrivalPos="83.89" insertionChecks="none" speedFactor="1.020">
+  <vehicle id="82" type="t82" depart="160.6" departLane="0" departPos="3.84" departSpeed="10.86" arrivalPos="83.90" insertionChecks="none" speedFactor="1.020">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="83" type="t83" depart="162.5" departLane="0" departPos="4.26" departSpeed="11.54" arrivalPos="83.41" insertionChecks="none" speedFactor="1.084">
+  <vehicle id="83" type="t83" depart="162.5" departLane="0" departPos="4.26" departSpeed="11.54" arrivalPos="83.42" insertionChecks="none" speedFactor="1.084">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="84" type="t84" depart="162.7" departLane="0" departPos="4.84" departSpeed="11.58" arrivalPos="83.89" insertionChecks="none" speedFactor="1.088">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="85" type="t85" depart="168.7" departLane="0" departPos="4.17" departSpeed="10.42" arrivalPos="84.39" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="85" type="t85" depart="168.7" departLane="0" departPos="4.17" departSpeed="10.42" arrivalPos="84.40" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="86" type="t86" depart="171.1" departLane="0" departPos="4.27" departSpeed="11.10" arrivalPos="83.39" insertionChecks="none" speedFactor="1.043">
@@ -412,7 +412,7 @@
   <vehicle id="87" type="t87" depart="174.7" departLane="0" departPos="4.26" departSpeed="11.40" arrivalPos="83.62" insertionChecks="none" speedFactor="1.071">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="88" type="t88" depart="175.5" departLane="0" departPos="4.44" departSpeed="10.53" arrivalPos="83.35" insertionChecks="none" speedFactor="1.042">
+  <vehicle id="88" type="t88" depart="175.5" departLane="0" departPos="4.44" departSpeed="10.53" arrivalPos="83.36" insertionChecks="none" speedFactor="1.042">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="89" type="t89" depart="176.3" departLane="0" departPos="4.26" departSpeed="10.64" arrivalPos="84.25" insertionChecks="none" speedFactor="1.000">
@@ -430,10 +430,10 @@
   <vehicle id="93" type="t93" depart="183.8" departLane="0" departPos="4.28" departSpeed="12.36" arrivalPos="84.00" insertionChecks="none" speedFactor="1.161">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="94" type="t94" depart="184.8" departLane="0" departPos="5.12" departSpeed="10.46" arrivalPos="83.79" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="94" type="t94" depart="184.8" departLane="0" departPos="5.12" departSpeed="10.46" arrivalPos="83.80" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="95" type="t95" depart="185.3" departLane="0" departPos="4.35" departSpeed="7.23" arrivalPos="84.12" insertionChecks="none" speedFactor="1.013">
+  <vehicle id="95" type="t95" depart="185.3" departLane="0" departPos="4.35" departSpeed="7.23" arrivalPos="84.13" insertionChecks="none" speedFactor="1.013">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="96" type="t96" depart="188.7" departLane="0" departPos="4.16" departSpeed="8.30" arrivalPos="83.51" insertionChecks="none" speedFactor="1.121">
@@ -442,7 +442,7 @@
   <vehicle id="97" type="t97" depart="189.4" departLane="0" departPos="5.07" departSpeed="10.48" arrivalPos="83.05" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="98" type="t98" depart="191.1" departLane="0" departPos="3.97" departSpeed="6.65" arrivalPos="84.37" insertionChecks="none" speedFactor="1.010">
+  <vehicle id="98" type="t98" depart="191.1" departLane="0" departPos="3.97" departSpeed="6.65" arrivalPos="84.38" insertionChecks="none" speedFactor="1.010">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
   <vehicle id="99" type="t99" depart="192.3" departLane="0" departPos="4.21" departSpeed="10.08" arrivalPos="83.59" insertionChecks="none" speedFactor="1.000">
@@ -451,7 +451,7 @@
   <vehicle id="100" type="t100" depart="193.0" departLane="0" departPos="4.31" departSpeed="10.48" arrivalPos="84.25" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="101" type="t101" depart="194.0" departLane="0" departPos="4.74" departSpeed="7.77" arrivalPos="84.10" insertionChecks="none" speedFactor="1.003">
+  <vehicle id="101" type="t101" depart="194.0" departLane="0" departPos="4.74" departSpeed="7.77" arrivalPos="84.11" insertionChecks="none" speedFactor="1.003">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="102" type="t102" depart="195.5" departLane="0" departPos="3.94" departSpeed="10.80" arrivalPos="83.99" insertionChecks="none" speedFactor="1.014">
@@ -466,7 +466,7 @@
   <vehicle id="105" type="t105" depart="204.7" departLane="0" departPos="4.09" departSpeed="11.30" arrivalPos="83.64" insertionChecks="none" speedFactor="1.062">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="106" type="t106" depart="205.7" departLane="0" departPos="4.66" departSpeed="10.06" arrivalPos="83.90" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="106" type="t106" depart="205.7" departLane="0" departPos="4.66" departSpeed="10.06" arrivalPos="83.91" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="107" type="t107" depart="208.2" departLane="0" departPos="3.98" departSpeed="10.87" arrivalPos="84.37" insertionChecks="none" speedFactor="1.021">
@@ -478,13 +478,13 @@
   <vehicle id="109" type="t109" depart="219.6" departLane="0" departPos="4.13" departSpeed="11.68" arrivalPos="83.30" insertionChecks="none" speedFactor="1.097">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="110" type="t110" depart="222.2" departLane="0" departPos="5.01" departSpeed="10.93" arrivalPos="83.89" insertionChecks="none" speedFactor="1.027">
+  <vehicle id="110" type="t110" depart="222.2" departLane="0" departPos="5.01" departSpeed="10.93" arrivalPos="83.90" insertionChecks="none" speedFactor="1.027">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="111" type="t111" depart="223.7" departLane="0" departPos="4.45" departSpeed="10.65" arrivalPos="84.06" insertionChecks="none" speedFactor="1.001">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="112" type="t112" depart="224.2" departLane="0" departPos="4.59" departSpeed="9.17" arrivalPos="84.10" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="112" type="t112" depart="224.2" departLane="0" departPos="4.59" departSpeed="9.17" arrivalPos="84.11" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="113" type="t113" depart="226.7" departLane="0" departPos="5.22" departSpeed="8.94" arrivalPos="83.16" insertionChecks="none" speedFactor="1.000">
@@ -493,7 +493,7 @@
   <vehicle id="114" type="t114" depart="230.8" departLane="0" departPos="4.40" departSpeed="11.48" arrivalPos="83.90" insertionChecks="none" speedFactor="1.078">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="115" type="t115" depart="231.3" departLane="0" departPos="3.99" departSpeed="9.63" arrivalPos="83.61" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="115" type="t115" depart="231.3" departLane="0" departPos="3.99" departSpeed="9.63" arrivalPos="83.62" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="116" type="t116" depart="235.3" departLane="0" departPos="4.74" departSpeed="11.64" arrivalPos="83.17" insertionChecks="none" speedFactor="1.093">
@@ -514,7 +514,7 @@
   <vehicle id="121" type="t121" depart="247.1" departLane="0" departPos="4.83" departSpeed="11.47" arrivalPos="83.36" insertionChecks="none" speedFactor="1.077">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="122" type="t122" depart="250.1" departLane="0" departPos="4.77" departSpeed="12.24" arrivalPos="83.30" insertionChecks="none" speedFactor="1.150">
+  <vehicle id="122" type="t122" depart="250.1" departLane="0" departPos="4.77" departSpeed="12.24" arrivalPos="83.31" insertionChecks="none" speedFactor="1.150">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
   <vehicle id="123" type="t123" depart="251.2" departLane="0" departPos="4.32" departSpeed="11.07" arrivalPos="84.14" insertionChecks="none" speedFactor="1.039">
@@ -544,16 +544,16 @@
   <vehicle id="131" type="t131" depart="259.5" departLane="0" departPos="4.54" departSpeed="6.23" arrivalPos="83.23" insertionChecks="none" speedFactor="1.053">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="132" type="t132" depart="261.1" departLane="0" departPos="4.46" departSpeed="9.94" arrivalPos="83.70" insertionChecks="none" speedFactor="1.032">
+  <vehicle id="132" type="t132" depart="261.1" departLane="0" departPos="4.46" departSpeed="9.94" arrivalPos="83.71" insertionChecks="none" speedFactor="1.032">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
   <vehicle id="133" type="t133" depart="265.0" departLane="0" departPos="5.08" departSpeed="12.14" arrivalPos="83.66" insertionChecks="none" speedFactor="1.185">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="134" type="t134" depart="268.3" departLane="0" departPos="4.52" departSpeed="11.24" arrivalPos="83.35" insertionChecks="none" speedFactor="1.055">
+  <vehicle id="134" type="t134" depart="268.3" departLane="0" departPos="4.52" departSpeed="11.24" arrivalPos="83.36" insertionChecks="none" speedFactor="1.055">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="135" type="t135" depart="271.6" departLane="0" departPos="4.03" departSpeed="10.90" arrivalPos="49.06" insertionChecks="none" speedFactor="1.024">
+  <vehicle id="135" type="t135" depart="271.6" departLane="0" departPos="4.03" departSpeed="10.90" arrivalPos="49.07" insertionChecks="none" speedFactor="1.024">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
   <vehicle id="136" type="t136" depart="275.1" departLane="0" departPos="4.27" departSpeed="12.66" arrivalPos="77.34" insertionChecks="none" speedFactor="1.189">
@@ -562,10 +562,10 @@
   <vehicle id="137" type="t137" depart="277.8" departLane="0" departPos="4.49" departSpeed="10.38" arrivalPos="3.46" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031"/>
   </vehicle>
-  <vehicle id="138" type="t138" depart="278.0" departLane="0" departPos="4.63" departSpeed="12.02" arrivalPos="83.77" insertionChecks="none" speedFactor="1.129">
+  <vehicle id="138" type="t138" depart="278.0" departLane="0" departPos="4.63" departSpeed="12.02" arrivalPos="83.78" insertionChecks="none" speedFactor="1.129">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="139" type="t139" depart="281.2" departLane="0" departPos="4.61" departSpeed="10.53" arrivalPos="2.77" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="139" type="t139" depart="281.2" departLane="0" departPos="4.61" departSpeed="10.53" arrivalPos="2.51" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028"/>
   </vehicle>
   <vehicle id="140" type="t140" depart="281.9" departLane="0" departPos="3.90" departSpeed="9.66" arrivalPos="50.47" insertionChecks="none" speedFactor="1.000">
@@ -598,7 +598,7 @@
   <vehicle id="149" type="t149" depart="295.4" departLane="0" departPos="4.52" departSpeed="9.46" arrivalPos="45.41" insertionChecks="none" speedFactor="1.000">
     <route edges="30024"/>
   </vehicle>
-  <vehicle id="150" type="t150" depart="297.5" departLane="0" departPos="4.83" departSpeed="9.19" arrivalPos="25.33" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="150" type="t150" depart="297.5" departLane="0" departPos="4.83" departSpeed="9.19" arrivalPos="25.32" insertionChecks="none" speedFactor="1.000">
     <route edges="30024"/>
   </vehicle>
   <vehicle id="151" type="t151" depart="297.7" departLane="0" departPos="4.63" departSpeed="10.51" arrivalPos="26.31" insertionChecks="none" speedFactor="1.000">
