@@ -148,11 +148,46 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("export-fcd", help="run one episode and write SUMO floating-car data (FCD) of every vehicle")
+    p.add_argument("--scenario", type=Path, required=True, help="converted scenario directory")
+    p.add_argument("--recording", type=int, default=0)
+    p.add_argument("--ego", type=int, required=True, help="track id of the ego")
+    p.add_argument("--policy", default="expert", help="expert | idle | path to a trained policy checkpoint")
+    p.add_argument("--out", type=Path, required=True, help="trace file (.xml or .xml.gz)")
+    p.add_argument("--geo", action="store_true", help="lon/lat instead of x/y")
+    p.add_argument("--no-reactive", action="store_true", help="pure replay: no vehicle is handed over to SUMO")
+    p.set_defaults(func=cmd_export_fcd)
+
+
+def cmd_export_fcd(args: argparse.Namespace) -> int:
+    from shail_sumo.errors import InputError
+    from shail_sumo.sim.fcd import expert_policy, export_fcd, idle_policy
+
+    if args.policy == "expert":
+        policy = expert_policy
+    elif args.policy == "idle":
+        policy = idle_policy
+    else:
+        ckpt = Path(args.policy)
+        if not ckpt.exists():
+            raise InputError(f"--policy {args.policy}: not 'expert', 'idle' or an existing checkpoint file")
+        from shail_sumo.policies.loading import checkpoint_policy
+
+        policy = checkpoint_policy(ckpt)
+    summary = export_fcd(args.scenario, args.recording, args.ego, policy, args.out, geo=args.geo,
+                         reactive=not args.no_reactive)
+    print(f"wrote {args.out}: {summary['steps']} steps, t = {summary['t_start']:.1f}..{summary['t_end']:.1f} s, "
+          f"collided={summary['collided']}, reached end={summary['reached_end']}, handovers={summary['handovers']}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="shail-sumo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     _add_convert(sub)
     _add_demo(sub)
+    _add_export_fcd(sub)
     return parser
 
 

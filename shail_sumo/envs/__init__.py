@@ -1,0 +1,3 @@
+"""Gymnasium adapters. ``import shail_sumo`` registers ``ShailSumo-v0``."""
+
+from __future__ import annotations

@@ -1,0 +1,50 @@
+"""Frozen per-step records of the scene: what observation, safety and metric functions read.
+
+Everything here is plain numpy; nothing imports libsumo. Positions are vehicle *centres* in the
+dataset's metric frame, headings in radians counter-clockwise from +x, speeds in m/s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class Snapshot:
+    """The ego and every other vehicle present at one time step.
+
+    ``ids``/``xy``/``heading``/``speed``/``length``/``width``/``reactive`` describe the *other*
+    vehicles (n of them, any order); the ego is described separately and never among them.
+    """
+
+    t: float
+    ego_id: int
+    ego_xy: np.ndarray  # (2,)
+    ego_heading: float
+    ego_speed: float
+    ego_yaw_rate: float  # rad/s, d(heading)/dt
+    ego_accel: float  # m/s^2 along the path
+    ego_length: float
+    ego_width: float
+    ids: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # (n,)
+    xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (n, 2)
+    heading: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (n,)
+    speed: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (n,)
+    length: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (n,)
+    width: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (n,)
+    reactive: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # (n,) handed over to SUMO
+
+    @property
+    def n(self) -> int:
+        return len(self.ids)
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """(n, 2) velocity vectors of the other vehicles (speed along heading)."""
+        return self.speed[:, None] * np.column_stack([np.cos(self.heading), np.sin(self.heading)])
+
+    @property
+    def ego_velocity(self) -> np.ndarray:
+        return self.ego_speed * np.array([np.cos(self.ego_heading), np.sin(self.ego_heading)])

@@ -1,0 +1,149 @@
+"""A converted scenario's recordings as replay tables (pure numpy; no libsumo).
+
+Reads the converter's output contract (``manifest.json``, ``recordings/NNN.rou.xml``,
+``recordings/NNN.tracks.npz``) into per-frame arrays so that a simulation step reads the scene at a
+frame by slicing, and into one :class:`RecordedPath` per vehicle.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+from lxml import etree
+
+from shail_sumo.errors import InputError
+from shail_sumo.sim.path import RecordedPath, expert_accelerations
+
+
+@dataclass(frozen=True)
+class VehicleInfo:
+    """One vehicle of a recording: its SUMO vType attributes and route."""
+
+    track_id: int
+    vtype: dict[str, str]
+    route: tuple[str, ...]
+    depart_lane: int
+    depart_pos: float
+
+
+@dataclass(frozen=True, eq=False)
+class RecordingData:
+    """All tracks of one recording, frame-indexed.
+
+    Rows are sorted by (frame, track): ``frame_start[f - frame0]`` .. ``frame_start[f - frame0 + 1]``
+    are the rows present at frame ``f``. ``frame`` = ``round(t / 0.1)``.
+    """
+
+    scenario: Path
+    recording: int
+    net_file: Path
+    track_ids: np.ndarray  # (m,) every vehicle track of the recording
+    length: np.ndarray  # (m,)
+    width: np.ndarray  # (m,)
+    first_frame: np.ndarray  # (m,)
+    last_frame: np.ndarray  # (m,)
+    vehicles: dict[int, VehicleInfo] = field(repr=False)  # only tracks with a route
+    # row tables (sorted by frame then track)
+    row_track: np.ndarray = field(repr=False)  # index into track_ids
+    row_x: np.ndarray = field(repr=False)
+    row_y: np.ndarray = field(repr=False)
+    row_heading: np.ndarray = field(repr=False)
+    row_speed: np.ndarray = field(repr=False)
+    frame0: int = 0
+    frame_start: np.ndarray = field(default=None, repr=False)  # (frames + 1,)
+    # per track raw samples (for paths)
+    _samples: dict[int, tuple[np.ndarray, ...]] = field(default_factory=dict, repr=False)
+
+    @property
+    def frame_end(self) -> int:
+        """One past the last frame with data."""
+        return self.frame0 + len(self.frame_start) - 1
+
+    def rows_at(self, frame: int) -> slice:
+        k = frame - self.frame0
+        if k < 0 or k >= len(self.frame_start) - 1:
+            return slice(0, 0)
+        return slice(int(self.frame_start[k]), int(self.frame_start[k + 1]))
+
+    def index_of(self, track_id: int) -> int:
+        k = np.flatnonzero(self.track_ids == track_id)
+        if len(k) == 0:
+            raise InputError(
+                f"track {track_id} is not in recording {self.recording:03d} of {self.scenario}; "
+                f"pick one of {self.track_ids.min()}..{self.track_ids.max()}"
+            )
+        return int(k[0])
+
+    @cached_property
+    def paths(self) -> dict[int, RecordedPath]:
+        return {tid: RecordedPath.from_samples(tid, *self._samples[tid]) for tid in self._samples}
+
+    def path(self, track_id: int) -> RecordedPath:
+        return self.paths[track_id]
+
+    @cached_property
+    def expert(self) -> dict[int, tuple[np.ndarray, float]]:
+        """Per track: expert accelerations (one per frame transition) and initial speed."""
+        return {tid: expert_accelerations(p) for tid, p in self.paths.items()}
+
+    def egos(self, min_frames: int = 10) -> np.ndarray:
+        """Track ids that can be the ego: routed, and present for at least ``min_frames`` frames."""
+        ok = [tid for tid, f0, f1 in zip(self.track_ids, self.first_frame, self.last_frame)
+              if int(tid) in self.vehicles and f1 - f0 + 1 >= min_frames]
+        return np.array(ok, dtype=np.int64)
+
+
+def scenario_manifest(scenario: str | os.PathLike[str]) -> dict:
+    """The scenario's ``manifest.json``; :class:`InputError` if it is not a converted scenario."""
+    d = Path(scenario)
+    mf = d / "manifest.json"
+    if not mf.is_file():
+        raise InputError(f"{d}: not a converted scenario (no manifest.json); run 'shail-sumo convert-scenario' first")
+    return json.loads(mf.read_text())
+
+
+def load_recording(scenario: str | os.PathLike[str], recording: int) -> RecordingData:
+    """Load recording ``recording`` of a converted scenario directory."""
+    d = Path(scenario)
+    manifest = scenario_manifest(d)
+    tag = f"{recording:03d}"
+    if tag not in manifest.get("recordings", {}):
+        have = ", ".join(manifest.get("recordings", {})) or "none"
+        raise InputError(f"{d}: recording {tag} is not in this scenario (it has: {have}); convert it first")
+    net_file = d / manifest["network"]["file"]
+    tracks = np.load(d / manifest["recordings"][tag]["tracks"])
+    routes_xml = etree.parse(str(d / manifest["recordings"][tag]["routes"])).getroot()
+    vtypes = {vt.get("id"): dict(vt.attrib) for vt in routes_xml.iterfind("vType")}
+    vehicles: dict[int, VehicleInfo] = {}
+    for v in routes_xml.iterfind("vehicle"):
+        tid = int(v.get("id"))
+        vt = dict(vtypes[v.get("type")])
+        vehicles[tid] = VehicleInfo(tid, vt, tuple(v.find("route").get("edges").split()),
+                                    int(v.get("departLane", "0")), float(v.get("departPos", "0")))
+    ids = tracks["track_id"].astype(np.int64)
+    off = tracks["offsets"]
+    frames = np.round(tracks["t"] / 0.1).astype(np.int64)
+    counts = np.diff(off)
+    row_track_all = np.repeat(np.arange(len(ids)), counts)
+    order = np.lexsort((row_track_all, frames))
+    f_sorted = frames[order]
+    frame0 = int(f_sorted[0]) if len(f_sorted) else 0
+    nframes = int(f_sorted[-1]) - frame0 + 1 if len(f_sorted) else 0
+    frame_start = np.searchsorted(f_sorted, np.arange(frame0, frame0 + nframes + 1))
+    samples = {}
+    for k, tid in enumerate(ids):
+        a, b = off[k], off[k + 1]
+        samples[int(tid)] = (tracks["x"][a:b], tracks["y"][a:b], tracks["heading"][a:b], tracks["speed"][a:b])
+    return RecordingData(
+        scenario=d, recording=recording, net_file=net_file, track_ids=ids,
+        length=tracks["length"].astype(float), width=tracks["width"].astype(float),
+        first_frame=frames[off[:-1]], last_frame=frames[off[1:] - 1], vehicles=vehicles,
+        row_track=row_track_all[order], row_x=tracks["x"][order], row_y=tracks["y"][order],
+        row_heading=tracks["heading"][order], row_speed=tracks["speed"][order],
+        frame0=frame0, frame_start=frame_start, _samples=samples,
+    )
