@@ -11,7 +11,8 @@ Positions are taken relative to the ego *centre* and rotated into the ego frame 
 y left). The bearing ``atan2(y, x)`` lies in [-pi, pi]. Sector boundaries are exactly the
 reference's ``SECTOR_EDGES = linspace(-pi, pi, 6)`` and a bearing is assigned as
 ``np.digitize(bearing, SECTOR_EDGES) - 1`` (left-closed bins), with a bearing of exactly +pi
-folded into the last sector:
+folded into the last sector (so a vehicle dead astern lands in sector 4 or 0 depending on
+the sign of its zero lateral offset, exactly as with the reference's ``atan2``):
 
 ======  ====================  ============
 sector  bearing               centre angle
@@ -31,6 +32,9 @@ the ego frame: ``dv_fwd`` > 0 means the other vehicle moves forward faster than 
 ``dv_lat`` > 0 means it moves to the ego's left.
 
 Inputs are assumed finite and speeds non-negative (the project's dynamics enforce v >= 0).
+
+Cost: about 20 us per call of either layout with 15 other vehicles (numpy 2.4, one CPU core
+of the development machine); no Python loop runs over vehicles.
 
 Layout ``"shail"`` (27 float32, the default; reference bugs B3 and B4 fixed)
 ---------------------------------------------------------------------------
@@ -116,8 +120,10 @@ __all__ = [
     "REF_D_RANGE",
     "REF_DV_RANGE",
     "REF_EPS",
+    "REF_MIN_CURVATURE_SPEED",
     "REF_PSIDOT_RANGE",
     "REF_V_RANGE",
+    "REFERENCE12_SIZE",
     "SECTOR_CENTRES",
     "SECTOR_EDGES",
     "SHAIL_HIGH",
@@ -164,9 +170,22 @@ REF_MIN_CURVATURE_SPEED: float = 0.1
 
 _SECTOR_IDS = np.arange(N_SECTORS)
 _SECTOR_IDS_COL = _SECTOR_IDS[:, None]
-_LAST_SECTOR = N_SECTORS - 1
-_COS_CENTRES = np.cos(SECTOR_CENTRES)
-_SIN_CENTRES = np.sin(SECTOR_CENTRES)
+_INNER_EDGES = SECTOR_EDGES[1:-1].copy()  # searchsorted(side="right") on these == digitize - 1, pi folded
+_NO_VEHICLE = np.full(N_SECTORS, -1, np.int64)
+# _sectors' block: one row per quantity (order below), one column per sector. The order lets
+# each layout take a strided view: "shail" rows 1: (d, cos, sin, dv_fwd, dv_lat), reference12
+# rows 1::3 (d, dv_fwd).
+_B_BEARING, _B_DIST, _B_COS, _B_SIN, _B_DVF, _B_DVL = range(6)
+_EMPTY_BLOCK = np.stack(
+    [
+        SECTOR_CENTRES,
+        np.full(N_SECTORS, LIDAR_RANGE),
+        np.cos(SECTOR_CENTRES),
+        np.sin(SECTOR_CENTRES),
+        np.zeros(N_SECTORS),
+        np.zeros(N_SECTORS),
+    ]
+)
 _INV_SPEED = 1.0 / SPEED_MAX
 _INV_YAW = 1.0 / YAW_RATE_MAX
 _INV_D = 1.0 / LIDAR_RANGE
@@ -176,118 +195,134 @@ _REF_PSI_SCALE = 1.0 / (REF_PSIDOT_RANGE[1] - REF_PSIDOT_RANGE[0] + REF_EPS)
 _REF_D_SCALE = 1.0 / (REF_D_RANGE[1] - REF_D_RANGE[0] + REF_EPS)
 _REF_DV_SCALE = 1.0 / (REF_DV_RANGE[1] - REF_DV_RANGE[0] + REF_EPS)
 _REF_YAW_TO_PSIDOT = REF_PSIDOT_RANGE[1] / YAW_RATE_MAX
+# per-row scale and clip bounds of the "shail" sector block (d, cos, sin, dv_fwd, dv_lat)
+_SHAIL_SCALE = np.array([[_INV_D], [1.0], [1.0], [_INV_DV], [_INV_DV]])
+_SHAIL_ROW_LOW = np.array([[0.0], [-1.0], [-1.0], [-1.0], [-1.0]])
+_SHAIL_ROW_HIGH = np.ones((5, 1))
+# reference12 sector block (d, dv_fwd): (x - lo) * scale
+_REF_ROW_LOW = np.array([[REF_D_RANGE[0]], [REF_DV_RANGE[0]]])
+_REF_ROW_SCALE = np.array([[_REF_D_SCALE], [_REF_DV_SCALE]])
 
-for _a in (SECTOR_EDGES, SECTOR_CENTRES, _COS_CENTRES, _SIN_CENTRES, _SECTOR_IDS):
+for _a in (
+    SECTOR_EDGES,
+    SECTOR_CENTRES,
+    _SECTOR_IDS,
+    _INNER_EDGES,
+    _NO_VEHICLE,
+    _EMPTY_BLOCK,
+    _SHAIL_SCALE,
+    _SHAIL_ROW_LOW,
+    _SHAIL_ROW_HIGH,
+    _REF_ROW_LOW,
+    _REF_ROW_SCALE,
+):
     _a.setflags(write=False)
+del _a
 
 
 # --- sectors --------------------------------------------------------------------------------
-def sector_index(bearing: np.ndarray | float) -> np.ndarray:
+def sector_index(bearing: np.ndarray | float) -> np.ndarray | np.integer:
     """Sector (0..4) of ego-frame bearings in [-pi, pi], as the reference assigns them.
 
-    Equivalent to ``np.digitize(bearing, SECTOR_EDGES) - 1`` (left-closed bins, so exactly
-    -36 degrees, ``SECTOR_EDGES[2]``, is sector 2), with +pi folded into sector 4.
+    Equal to ``np.digitize(bearing, SECTOR_EDGES) - 1`` (left-closed bins, so exactly
+    -36 degrees, ``SECTOR_EDGES[2]``, is sector 2) with +pi folded into sector 4. An array
+    in gives an integer array of the same shape, a scalar gives a numpy integer.
     """
-    idx = np.searchsorted(SECTOR_EDGES, bearing, side="right") - 1
-    return np.clip(idx, 0, _LAST_SECTOR)
+    return np.searchsorted(_INNER_EDGES, bearing, side="right")
 
 
-def _empty_table() -> dict[str, np.ndarray]:
-    return {
-        "index": np.full(N_SECTORS, -1, np.int64),
-        "distance": np.full(N_SECTORS, LIDAR_RANGE),
-        "bearing": SECTOR_CENTRES.copy(),
-        "dv_fwd": np.zeros(N_SECTORS),
-        "dv_lat": np.zeros(N_SECTORS),
-    }
+def _sectors(snapshot: Snapshot) -> tuple[np.ndarray, np.ndarray]:
+    """``(index, block)``: chosen vehicle per sector (-1 = empty) and a (6, 5) float64 block.
+
+    Block rows are bearing, distance, cos(bearing), sin(bearing), dv_fwd, dv_lat (physical
+    units, empty-sector defaults filled in), columns are sectors. Fresh arrays on every call.
+    """
+    if snapshot.xy.shape[0] == 0:
+        return _NO_VEHICLE.copy(), _EMPTY_BLOCK.copy()
+    h = snapshot.ego_heading
+    c = math.cos(h)
+    s = math.sin(h)
+    # (x, y) @ [[c, -s], [s, c]] = (x c + y s, -x s + y c) = (forward, left) in the ego frame
+    ego_frame = (snapshot.xy - snapshot.ego_xy) @ np.array(((c, -s), (s, c)))
+    fwd = ego_frame[:, 0]
+    left = ego_frame[:, 1]
+    bearing = np.arctan2(left, fwd)
+    dist = np.hypot(fwd, left)
+    sector = np.searchsorted(_INNER_EDGES, bearing, side="right")
+    masked = np.where(sector == _SECTOR_IDS_COL, dist, np.inf)  # (5, n)
+    idx = masked.argmin(axis=1)  # an empty sector's row is all inf: idx 0, masked inf
+    chosen = np.empty((6, N_SECTORS))
+    chosen[_B_DIST] = masked[_SECTOR_IDS, idx]
+    valid = chosen[_B_DIST] <= LIDAR_RANGE
+    b = chosen[_B_BEARING]
+    np.take(bearing, idx, out=b)
+    np.cos(b, out=chosen[_B_COS])
+    np.sin(b, out=chosen[_B_SIN])
+    # the other vehicle's velocity in the ego frame is speed * (cos, sin)(heading - ego
+    # heading); the ego's own is (ego_speed, 0)
+    dh = snapshot.heading[idx] - h
+    sp = snapshot.speed[idx]
+    np.multiply(sp, np.cos(dh), out=chosen[_B_DVF])
+    chosen[_B_DVF] -= snapshot.ego_speed
+    np.multiply(sp, np.sin(dh), out=chosen[_B_DVL])
+    return np.where(valid, idx, _NO_VEHICLE), np.where(valid, chosen, _EMPTY_BLOCK)
 
 
 def sector_table(snapshot: Snapshot) -> dict[str, np.ndarray]:
     """Closest vehicle per sector, in physical units; the core of every layout.
 
-    Returns a dict of five float64/int64 arrays of shape ``(5,)``, indexed by sector:
+    Returns a dict of five arrays of shape ``(5,)``, indexed by sector:
 
-    - ``index``: position of the chosen vehicle in the snapshot's arrays, or -1 when the sector
-      reads as empty (no vehicle, or the closest one beyond ``LIDAR_RANGE``);
+    - ``index`` (int64): position of the chosen vehicle in the snapshot's arrays, or -1 when
+      the sector reads as empty (no vehicle, or the closest one beyond ``LIDAR_RANGE``);
     - ``distance``: centre-to-centre distance in m (``LIDAR_RANGE`` when empty);
-    - ``bearing``: real bearing in rad in the ego frame, x forward, y left (centre angle when
-      empty);
+    - ``bearing``: real bearing in rad in the ego frame, x forward, y left, in [-pi, pi]
+      (the sector's centre angle when empty);
     - ``dv_fwd``, ``dv_lat``: (other - ego) velocity in m/s in the ego frame (0 when empty).
 
-    Vectorised over vehicles: a (5, n) masked distance matrix and one ``argmin``.
+    Vectorised over vehicles: one (5, n) masked distance matrix and one ``argmin``.
     """
-    n = snapshot.xy.shape[0]
-    if n == 0:
-        return _empty_table()
-    h = snapshot.ego_heading
-    c = math.cos(h)
-    s = math.sin(h)
-    rel = snapshot.xy - snapshot.ego_xy  # (n, 2), world frame
-    # rel @ [[c, -s], [s, c]] = [x c + y s, -x s + y c] = (forward, left)
-    ego_frame = rel @ np.array(((c, -s), (s, c)))
-    fwd = ego_frame[:, 0]
-    left = ego_frame[:, 1]
-    bearing = np.arctan2(left, fwd)
-    dist = np.hypot(fwd, left)
-    sector = np.searchsorted(SECTOR_EDGES, bearing, side="right")
-    sector -= 1
-    np.minimum(sector, _LAST_SECTOR, out=sector)
-    masked = np.where(sector == _SECTOR_IDS_COL, dist, np.inf)  # (5, n)
-    idx = masked.argmin(axis=1)
-    dmin = masked[_SECTOR_IDS, idx]
-    valid = dmin <= LIDAR_RANGE
-    # relative velocity of the chosen vehicles only: other velocity in the ego frame is
-    # speed * (cos, sin)(heading - ego_heading); the ego's own is (ego_speed, 0).
-    dh = snapshot.heading[idx] - h
-    sp = snapshot.speed[idx] * valid
-    dv_fwd = sp * np.cos(dh)
-    dv_fwd -= snapshot.ego_speed * valid
-    dv_lat = sp * np.sin(dh)
+    index, block = _sectors(snapshot)
     return {
-        "index": np.where(valid, idx, -1),
-        "distance": np.where(valid, dmin, LIDAR_RANGE),
-        "bearing": np.where(valid, bearing[idx], SECTOR_CENTRES),
-        "dv_fwd": dv_fwd,
-        "dv_lat": dv_lat,
+        "index": index,
+        "distance": block[_B_DIST],
+        "bearing": block[_B_BEARING],
+        "dv_fwd": block[_B_DVF],
+        "dv_lat": block[_B_DVL],
     }
 
 
 # --- layouts --------------------------------------------------------------------------------
 SHAIL_SIZE: int = 2 + 5 * N_SECTORS
+"""Length of the ``"shail"`` observation (27)."""
 SHAIL_LOW: np.ndarray = np.array([0.0, -1.0] + [0.0, -1.0, -1.0, -1.0, -1.0] * N_SECTORS, np.float32)
+"""Lower bounds of the ``"shail"`` observation."""
 SHAIL_HIGH: np.ndarray = np.ones(SHAIL_SIZE, np.float32)
+"""Upper bounds of the ``"shail"`` observation."""
 SHAIL_LOW.setflags(write=False)
 SHAIL_HIGH.setflags(write=False)
+REFERENCE12_SIZE: int = 2 + 2 * N_SECTORS
+"""Length of the ``"reference12"`` observation (12)."""
 
 
-def _clip01(x: float) -> float:
-    return 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
-
-
-def _clip11(x: float) -> float:
-    return -1.0 if x < -1.0 else (1.0 if x > 1.0 else x)
+def _clip(x: float, lo: float, hi: float) -> float:
+    return lo if x < lo else (hi if x > hi else x)
 
 
 def shail_observation(snapshot: Snapshot) -> np.ndarray:
     """The 27-number ``"shail"`` observation (float32), bugs B3/B4 fixed, clipped.
 
     ``[v_n, yaw_rate_n]`` + per sector ``[d_n, cos(bearing), sin(bearing), dv_fwd_n,
-    dv_lat_n]``; see the module docstring for ranges.
+    dv_lat_n]``; see the module docstring for the ranges.
     """
-    table = sector_table(snapshot)
+    _, block = _sectors(snapshot)
     out = np.empty(SHAIL_SIZE, np.float32)
-    out[0] = _clip01(snapshot.ego_speed * _INV_SPEED)
-    out[1] = _clip11(snapshot.ego_yaw_rate * _INV_YAW)
-    rows = out[2:].reshape(N_SECTORS, 5)
-    bearing = table["bearing"]
-    rows[:, 0] = table["distance"] * _INV_D  # in [0, 1] by construction
-    rows[:, 1] = np.cos(bearing)
-    rows[:, 2] = np.sin(bearing)
-    rows[:, 3] = table["dv_fwd"]
-    rows[:, 4] = table["dv_lat"]
-    dv = rows[:, 3:]
-    dv *= _INV_DV
-    np.clip(dv, -1.0, 1.0, out=dv)
+    out[0] = _clip(snapshot.ego_speed * _INV_SPEED, 0.0, 1.0)
+    out[1] = _clip(snapshot.ego_yaw_rate * _INV_YAW, -1.0, 1.0)
+    feats = block[_B_DIST:] * _SHAIL_SCALE  # rows d, cos, sin, dv_fwd, dv_lat
+    np.minimum(feats, _SHAIL_ROW_HIGH, out=feats)
+    np.maximum(feats, _SHAIL_ROW_LOW, out=feats)
+    out[2:].reshape(N_SECTORS, 5)[...] = feats.T
     return out
 
 
@@ -297,22 +332,22 @@ def reference12_observation(
     """The reference policy/value input: ``[v_n, psidot_n]`` + per sector ``[d_n, dvfwd_n]``.
 
     Normalised as ``(x - lo) / (hi - lo + 1e-10)`` with the reference ranges. ``psidot`` is
-    the true yaw rate mapped onto [-0.1, 0.1] by default; ``reference_curvature=True``
-    reproduces bug B4 (``-yaw_rate / v`` for v > 0.1 m/s, else 0). Unclipped unless
-    ``clip=True`` (then clipped to [0, 1]), as the reference does not clip.
+    the true yaw rate mapped onto [-0.1, 0.1] (``yaw_rate * 0.1 / YAW_RATE_MAX``) by default;
+    ``reference_curvature=True`` reproduces bug B4 (``-yaw_rate / v`` for v > 0.1 m/s, else
+    0). Not clipped unless ``clip=True`` (then clipped to [0, 1]); the reference does not clip.
     """
-    table = sector_table(snapshot)
+    _, block = _sectors(snapshot)
     v = snapshot.ego_speed
     if reference_curvature:
         psidot = -snapshot.ego_yaw_rate / v if v > REF_MIN_CURVATURE_SPEED else 0.0
     else:
         psidot = snapshot.ego_yaw_rate * _REF_YAW_TO_PSIDOT
-    out = np.empty(2 + 2 * N_SECTORS, np.float32)
+    out = np.empty(REFERENCE12_SIZE, np.float32)
     out[0] = (v - REF_V_RANGE[0]) * _REF_V_SCALE
     out[1] = (psidot - REF_PSIDOT_RANGE[0]) * _REF_PSI_SCALE
-    rows = out[2:].reshape(N_SECTORS, 2)
-    rows[:, 0] = (table["distance"] - REF_D_RANGE[0]) * _REF_D_SCALE
-    rows[:, 1] = (table["dv_fwd"] - REF_DV_RANGE[0]) * _REF_DV_SCALE
+    feats = block[_B_DIST :: _B_DVF - _B_DIST] - _REF_ROW_LOW  # rows d, dv_fwd
+    feats *= _REF_ROW_SCALE
+    out[2:].reshape(N_SECTORS, 2)[...] = feats.T
     if clip:
         np.clip(out, 0.0, 1.0, out=out)
     return out
@@ -369,9 +404,7 @@ def register_observation(spec: ObservationSpec) -> ObservationSpec:
     if not isinstance(spec, ObservationSpec):
         raise ConfigError(f"register_observation expects an ObservationSpec, got {type(spec).__name__}")
     if spec.name in OBSERVATIONS:
-        raise ConfigError(
-            f"observation {spec.name!r} is already registered; pick another name"
-        )
+        raise ConfigError(f"observation {spec.name!r} is already registered; pick another name")
     OBSERVATIONS[spec.name] = spec
     return spec
 
@@ -387,7 +420,7 @@ def get_observation(name: str) -> ObservationSpec:
 
 def _reference12_bounds(clip: bool) -> tuple[np.ndarray, np.ndarray]:
     if clip:
-        return np.zeros(12, np.float32), np.ones(12, np.float32)
+        return np.zeros(REFERENCE12_SIZE, np.float32), np.ones(REFERENCE12_SIZE, np.float32)
     inf = np.inf
     low = np.array([0.0, -inf] + [0.0, -inf] * N_SECTORS, np.float32)
     high = np.array([inf, inf] + [1.0, inf] * N_SECTORS, np.float32)
@@ -429,7 +462,7 @@ def _register_builtins() -> None:
         register_observation(
             ObservationSpec(
                 name=name,
-                size=2 + 2 * N_SECTORS,
+                size=REFERENCE12_SIZE,
                 low=low,
                 high=high,
                 fn=_reference12_fn(curvature, clip),

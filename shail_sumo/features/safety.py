@@ -82,38 +82,52 @@ def box_corners(xy: ArrayLike, heading: ArrayLike, length: ArrayLike, width: Arr
     )
 
 
-def _min_penetration(
-    dx: np.ndarray,
-    dy: np.ndarray,
-    ha: np.ndarray | float,
-    hla: np.ndarray | float,
-    hwa: np.ndarray | float,
-    hb: np.ndarray | float,
-    hlb: np.ndarray | float,
-    hwb: np.ndarray | float,
-) -> np.ndarray:
-    """Smallest overlap (m) of rectangles A and B over the four SAT axes (broadcasting).
-
-    ``(dx, dy)`` is B's centre minus A's; ``h*`` headings, ``hl*``/``hw*`` half-length and
-    half-width. Positive iff the interiors intersect; ``<= 0`` means separated or touching (then
-    its negative is the gap along the best separating axis).
-    """
-    ca, sa = np.cos(ha), np.sin(ha)
-    cb, sb = np.cos(hb), np.sin(hb)
-    cos_rel = np.abs(ca * cb + sa * sb)  # |cos(hb - ha)|
-    sin_rel = np.abs(sb * ca - cb * sa)  # |sin(hb - ha)|
-    # Axis u_A (A's heading) and v_A (A's left normal): B's projected half-extent + A's.
-    p1 = hla + hlb * cos_rel + hwb * sin_rel - np.abs(dx * ca + dy * sa)
-    p2 = hwa + hlb * sin_rel + hwb * cos_rel - np.abs(dy * ca - dx * sa)
-    # Axis u_B and v_B.
-    p3 = hlb + hla * cos_rel + hwa * sin_rel - np.abs(dx * cb + dy * sb)
-    p4 = hwb + hla * sin_rel + hwa * cos_rel - np.abs(dy * cb - dx * sb)
-    return np.minimum(np.minimum(p1, p2), np.minimum(p3, p4))
+def _unit(heading: np.ndarray | float) -> np.ndarray:
+    """Heading(s) as unit complex numbers ``cos h + i sin h``."""
+    return np.exp(1j * np.asarray(heading, dtype=float))
 
 
-def _as_complex(xy: np.ndarray) -> np.ndarray:
-    """``(n, 2)`` float positions as an ``(n,)`` complex view (x + iy), copying only if needed."""
+def _half_sizes(length: ArrayLike, width: ArrayLike, n: int) -> np.ndarray:
+    """``(n, 2)`` half-length, half-width (scalars broadcast)."""
+    half = np.empty((n, 2))
+    half[:, 0] = length
+    half[:, 1] = width
+    half *= 0.5
+    return half
+
+
+def _as_complex(xy: ArrayLike) -> np.ndarray:
+    """``(n, 2)`` positions as an ``(n,)`` complex view (x + iy), copying only if needed."""
     return np.ascontiguousarray(xy, dtype=np.float64).reshape(-1, 2).view(np.complex128).reshape(-1)
+
+
+def _min_penetration(
+    d: np.ndarray,
+    ea: np.ndarray | complex,
+    eb: np.ndarray | complex,
+    half_a: np.ndarray,
+    half_b: np.ndarray,
+) -> np.ndarray:
+    """Smallest overlap (m) of rectangles A and B over the four SAT axes, ``(m,)``.
+
+    ``d`` is B's centre minus A's as complex ``(m,)``; ``ea``/``eb`` the unit headings
+    (:func:`_unit`, ``(m,)`` or scalar); ``half_a``/``half_b`` the half sizes ``(m, 2)`` or ``(2,)``.
+    Positive iff the interiors intersect; ``<= 0`` means separated or touching (then its negative
+    is the gap along the best separating axis). The four axes are A's heading and left normal, then
+    B's; on each, the overlap is the two projected half-extents minus the projected centre distance.
+    """
+    m = d.shape[0]
+    ea_conj = np.conj(ea)
+    rot = np.empty((3, m), dtype=np.complex128)
+    rot[0] = eb * ea_conj  # B's heading in A's frame: (cos, sin) of the relative angle
+    rot[1] = d * ea_conj  # centre offset in A's frame
+    rot[2] = d * np.conj(eb)  # centre offset in B's frame
+    a = np.abs(rot.view(np.float64).reshape(3, m, 2))
+    cs = a[0]  # |cos|, |sin| of the relative angle
+    sc = cs[:, ::-1]
+    pen_a = half_a + half_b[..., 0:1] * cs + half_b[..., 1:2] * sc - a[1]
+    pen_b = half_b + half_a[..., 0:1] * cs + half_a[..., 1:2] * sc - a[2]
+    return np.minimum(pen_a, pen_b).min(axis=1)
 
 
 def overlaps_one_to_many(
@@ -134,51 +148,52 @@ def overlaps_one_to_many(
     circle meets the ego's. Overlap means penetration ``> tol`` (m) on every axis, so touching
     rectangles do not overlap (module docstring).
     """
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    n = len(xy)
+    z = _as_complex(xy)
+    n = z.shape[0]
     out = np.zeros(n, dtype=bool)
     if n == 0:
         return out
-    heading = np.broadcast_to(np.asarray(heading, dtype=float), (n,))
-    half_l = np.broadcast_to(0.5 * np.asarray(length, dtype=float), (n,))
-    half_w = np.broadcast_to(0.5 * np.asarray(width, dtype=float), (n,))
-    ex, ey = (float(c) for c in np.asarray(ego_xy, dtype=float).reshape(2))
-    e_hl, e_hw = 0.5 * float(ego_length), 0.5 * float(ego_width)
-    dx = xy[:, 0] - ex
-    dy = xy[:, 1] - ey
-    reach = np.hypot(half_l, half_w) + math.hypot(e_hl, e_hw)
-    near = np.flatnonzero(dx * dx + dy * dy <= reach * reach)
+    half = _half_sizes(length, width, n)
+    ego_half = 0.5 * np.array([float(ego_length), float(ego_width)])
+    ze = complex(*np.asarray(ego_xy, dtype=float).reshape(2))
+    d = z - ze
+    near = np.flatnonzero(np.abs(d) <= np.hypot(half[:, 0], half[:, 1]) + math.hypot(*ego_half))
     if near.size:
-        pen = _min_penetration(
-            dx[near], dy[near], float(ego_heading), e_hl, e_hw, heading[near], half_l[near], half_w[near]
-        )
+        eb = _unit(np.broadcast_to(np.asarray(heading, dtype=float), (n,))[near])
+        pen = _min_penetration(d[near], _unit(float(ego_heading)), eb, ego_half, half[near])
         out[near] = pen > tol
     return out
 
 
+_UPPER: dict[int, np.ndarray] = {}
+
+
+def _upper(n: int) -> np.ndarray:
+    """Cached strict upper-triangle mask ``(n, n)`` (read-only)."""
+    mask = _UPPER.get(n)
+    if mask is None:
+        mask = np.triu(np.ones((n, n), dtype=bool), 1)
+        mask.flags.writeable = False
+        if n <= 256:
+            _UPPER[n] = mask
+    return mask
+
+
+def _circle_candidates(z: np.ndarray, radius: np.ndarray) -> np.ndarray:
+    """Strict upper triangle ``(n, n)`` of the pairs whose circumscribed circles meet."""
+    cand = np.abs(z[:, None] - z[None, :]) <= radius[:, None] + radius[None, :]
+    cand &= _upper(z.shape[0])
+    return cand
+
+
 def _pairs_from_candidates(
-    cand: np.ndarray,
-    xy: np.ndarray,
-    heading: np.ndarray,
-    half_l: np.ndarray,
-    half_w: np.ndarray,
-    tol: float,
+    cand: np.ndarray, z: np.ndarray, e: np.ndarray, half: np.ndarray, tol: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Exact SAT on the upper-triangle candidate pairs of a boolean ``(n, n)`` prefilter mask."""
-    i, j = np.nonzero(np.triu(cand, 1))
+    """Exact SAT on the candidates (an upper-triangle ``(n, n)`` bool mask): overlapping ``(i, j)``."""
+    i, j = np.nonzero(cand)
     if i.size == 0:
         return _EMPTY_INDEX, _EMPTY_INDEX
-    pen = _min_penetration(
-        xy[j, 0] - xy[i, 0],
-        xy[j, 1] - xy[i, 1],
-        heading[i],
-        half_l[i],
-        half_w[i],
-        heading[j],
-        half_l[j],
-        half_w[j],
-    )
-    keep = pen > tol
+    keep = _min_penetration(z[j] - z[i], e[i], e[j], half[i], half[j]) > tol
     return i[keep], j[keep]
 
 
@@ -197,37 +212,41 @@ def overlaps_pairs(
     scenes of up to a few dozen vehicles (memory and time are O(n²)). Same overlap rule as
     :func:`overlaps_one_to_many`.
     """
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    n = len(xy)
+    z = _as_complex(xy)
+    n = z.shape[0]
     if n < 2:
         return _EMPTY_INDEX, _EMPTY_INDEX
-    heading = np.broadcast_to(np.asarray(heading, dtype=float), (n,))
-    half_l = np.broadcast_to(0.5 * np.asarray(length, dtype=float), (n,))
-    half_w = np.broadcast_to(0.5 * np.asarray(width, dtype=float), (n,))
-    radius = np.hypot(half_l, half_w)
-    z = _as_complex(xy)
-    cand = np.abs(z[:, None] - z[None, :]) <= radius[:, None] + radius[None, :]
-    return _pairs_from_candidates(cand, xy, heading, half_l, half_w, tol)
+    half = _half_sizes(length, width, n)
+    radius = np.hypot(half[:, 0], half[:, 1])
+    cand = _circle_candidates(z, radius)
+    if not cand.any():
+        return _EMPTY_INDEX, _EMPTY_INDEX
+    e = _unit(np.broadcast_to(np.asarray(heading, dtype=float), (n,)))
+    return _pairs_from_candidates(cand, z, e, half, tol)
 
 
 def _signed_depth(
-    px: np.ndarray,
-    py: np.ndarray,
-    cx: np.ndarray | float,
-    cy: np.ndarray | float,
-    heading: np.ndarray | float,
-    half_l: np.ndarray | float,
-    half_w: np.ndarray | float,
+    p: np.ndarray | complex, c: np.ndarray | complex, e: np.ndarray | complex, half: np.ndarray
 ) -> np.ndarray:
-    """Signed Euclidean distance (m) of points to rectangles' boundaries: > 0 inside, < 0 outside."""
-    dx = px - cx
-    dy = py - cy
-    c, s = np.cos(heading), np.sin(heading)
-    over_u = np.abs(dx * c + dy * s) - half_l  # > 0: beyond the front/rear edge
-    over_v = np.abs(dy * c - dx * s) - half_w  # > 0: beyond a side
-    inside = np.maximum(-np.maximum(over_u, over_v), 0.0)
-    outside = np.hypot(np.maximum(over_u, 0.0), np.maximum(over_v, 0.0))
-    return inside - outside
+    """Signed Euclidean distance (m) of points ``p`` to rectangles' boundaries: > 0 inside, < 0 outside.
+
+    ``p``/``c`` complex points and centres, ``e`` unit headings, ``half`` ``(m, 2)`` or ``(2,)``.
+    """
+    local = np.atleast_1d((p - c) * np.conj(e))
+    over = np.abs(local.view(np.float64).reshape(-1, 2)) - half  # > 0: beyond front/rear, side
+    inside = np.maximum(-over.max(axis=1), 0.0)
+    beyond = np.maximum(over, 0.0)
+    return inside - np.hypot(beyond[:, 0], beyond[:, 1])
+
+
+def _front_depths(
+    ze: complex, ee: complex, ego_half: np.ndarray, z: np.ndarray, e: np.ndarray, half: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Kernel of :func:`front_depths` on complex centres and unit headings."""
+    ze, ee = complex(ze), complex(ee)  # Python scalars: numpy scalar arithmetic is slow
+    ego_front = ze + float(ego_half[0]) * ee
+    other_front = z + half[:, 0] * e
+    return _signed_depth(ego_front, z, e, half), _signed_depth(other_front, ze, ee, ego_half)
 
 
 def front_depths(
@@ -246,23 +265,18 @@ def front_depths(
     heading). Depth is the signed Euclidean distance of that point to the other rectangle's
     boundary, positive inside, negative outside (so "less negative" is "closer"). Both ``(n,)``.
     """
-    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-    n = len(xy)
-    heading = np.broadcast_to(np.asarray(heading, dtype=float), (n,))
-    half_l = np.broadcast_to(0.5 * np.asarray(length, dtype=float), (n,))
-    half_w = np.broadcast_to(0.5 * np.asarray(width, dtype=float), (n,))
-    ex, ey = (float(c) for c in np.asarray(ego_xy, dtype=float).reshape(2))
-    e_h = float(ego_heading)
-    e_hl, e_hw = 0.5 * float(ego_length), 0.5 * float(ego_width)
-    ego_front_x = ex + e_hl * math.cos(e_h)
-    ego_front_y = ey + e_hl * math.sin(e_h)
-    other_front_x = xy[:, 0] + half_l * np.cos(heading)
-    other_front_y = xy[:, 1] + half_l * np.sin(heading)
-    ego_in_other = _signed_depth(
-        np.full(n, ego_front_x), np.full(n, ego_front_y), xy[:, 0], xy[:, 1], heading, half_l, half_w
-    )
-    other_in_ego = _signed_depth(other_front_x, other_front_y, ex, ey, e_h, e_hl, e_hw)
-    return ego_in_other, other_in_ego
+    z = _as_complex(xy)
+    n = z.shape[0]
+    e = _unit(np.broadcast_to(np.asarray(heading, dtype=float), (n,)))
+    ze = complex(*np.asarray(ego_xy, dtype=float).reshape(2))
+    ego_half = 0.5 * np.array([float(ego_length), float(ego_width)])
+    ee = complex(math.cos(ego_heading), math.sin(ego_heading))
+    return _front_depths(ze, ee, ego_half, z, e, _half_sizes(length, width, n))
+
+
+def _fault_from_depths(d_ego: np.ndarray, d_other: np.ndarray, tie_tol: float) -> np.ndarray:
+    """The rule of :func:`classify_fault` on front depths."""
+    return ~(d_other > d_ego + tie_tol)
 
 
 def classify_fault(
@@ -290,14 +304,14 @@ def classify_fault(
     * side impact (T-bone) or cutting in: the vehicle whose front is in (or nearest to) the
       other's side is at fault; a vehicle turning into another's lane points its front at it;
     * tie (``|d_ego - d_other| <= tie_tol``, 1 mm by default), e.g. a symmetric head-on crash,
-      perfectly parallel side-swipe or identical poses: the **ego is at fault** (conservative:
+      a perfectly parallel side-swipe or identical poses: the **ego is at fault** (conservative:
       the evaluated policy is never excused by geometry that cannot tell).
 
     Meant for pairs that overlap (:func:`overlaps_one_to_many`); for others the answer is
     computed the same way but means nothing.
     """
     d_ego, d_other = front_depths(ego_xy, ego_heading, ego_length, ego_width, xy, heading, length, width)
-    return ~(d_other > d_ego + tie_tol)
+    return _fault_from_depths(d_ego, d_other, tie_tol)
 
 
 @dataclass(frozen=True)
@@ -342,64 +356,54 @@ class CollisionReport:
 _NO_COLLISION = CollisionReport()
 
 
-def collision_report(snapshot: Snapshot, *, tol: float = PENETRATION_TOL) -> CollisionReport:
+def collision_report(
+    snapshot: Snapshot, *, tol: float = PENETRATION_TOL, tie_tol: float = FAULT_TIE_TOL
+) -> CollisionReport:
     """Ego collisions (with fault) and non-ego collision pairs in one snapshot.
 
-    Cheap when nothing is close: one circle test of the ego against all others and one ``(n, n)``
-    circle test among the others; the SAT and the fault rule run only on circle candidates.
+    The ego is appended to the others as vehicle ``n`` and one ``(n+1, n+1)`` circumscribed-circle
+    test finds every candidate pair; when no two circles meet (the usual case) that is all it
+    costs. Otherwise one vectorised SAT runs over the candidate pairs and the fault rule over the
+    ego's overlaps. ``with_ids`` keep the snapshot's order. ``tol``: :data:`PENETRATION_TOL`;
+    ``tie_tol``: :data:`FAULT_TIE_TOL`.
     """
     n = snapshot.n
     if n == 0:
         return _NO_COLLISION
-    xy = snapshot.xy
-    z = _as_complex(xy)
-    half_l = 0.5 * np.asarray(snapshot.length, dtype=float)
-    half_w = 0.5 * np.asarray(snapshot.width, dtype=float)
-    radius = np.hypot(half_l, half_w)
-    e_hl = 0.5 * float(snapshot.ego_length)
-    e_hw = 0.5 * float(snapshot.ego_width)
-    ze = complex(float(snapshot.ego_xy[0]), float(snapshot.ego_xy[1]))
+    m = n + 1
+    z = np.empty(m, dtype=np.complex128)
+    zf = z.view(np.float64).reshape(m, 2)
+    zf[:n] = snapshot.xy
+    zf[n] = snapshot.ego_xy
+    half = np.empty((m, 2))
+    half[:n, 0] = snapshot.length
+    half[:n, 1] = snapshot.width
+    half[n] = (snapshot.ego_length, snapshot.ego_width)
+    half *= 0.5
+    radius = np.hypot(half[:, 0], half[:, 1])
+    cand = _circle_candidates(z, radius)
+    if not cand.any():
+        return _NO_COLLISION
 
-    # Non-ego pairs: the diagonal always passes the circle test, so more than n hits = candidates.
-    other_pairs = 0
-    if n >= 2:
-        cand = np.abs(z[:, None] - z[None, :]) <= radius[:, None] + radius[None, :]
-        if np.count_nonzero(cand) > n:
-            heading = np.asarray(snapshot.heading, dtype=float)
-            pi, _ = _pairs_from_candidates(cand, np.asarray(xy, dtype=float), heading, half_l, half_w, tol)
-            other_pairs = int(pi.size)
-
-    near = np.flatnonzero(np.abs(z - ze) <= radius + math.hypot(e_hl, e_hw))
-    if near.size == 0:
+    heading = np.empty(m)
+    heading[:n] = snapshot.heading
+    heading[n] = snapshot.ego_heading
+    e = np.exp(1j * heading)
+    i, j = _pairs_from_candidates(cand, z, e, half, tol)
+    with_ego = j == n  # i < j and the ego is the last index
+    n_ego = int(np.count_nonzero(with_ego))
+    other_pairs = int(i.size) - n_ego
+    if n_ego == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-
-    xy_n = np.asarray(xy, dtype=float)[near]
-    heading_n = np.asarray(snapshot.heading, dtype=float)[near]
-    ego_h = float(snapshot.ego_heading)
-    ex, ey = ze.real, ze.imag
-    pen = _min_penetration(
-        xy_n[:, 0] - ex, xy_n[:, 1] - ey, ego_h, e_hl, e_hw, heading_n, half_l[near], half_w[near]
-    )
-    hit = pen > tol
-    if not hit.any():
-        return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-    idx = near[hit]
-    fault = classify_fault(
-        (ex, ey),
-        ego_h,
-        snapshot.ego_length,
-        snapshot.ego_width,
-        xy_n[hit],
-        heading_n[hit],
-        2.0 * half_l[idx],
-        2.0 * half_w[idx],
-    )
-    ids = np.asarray(snapshot.ids)[idx]
+    k = i[with_ego]  # ascending, i.e. snapshot order
+    d_ego, d_other = _front_depths(z[n], e[n], half[n], z[k], e[k], half[k])
+    fault = _fault_from_depths(d_ego, d_other, tie_tol)
+    ids = np.asarray(snapshot.ids)[k]
     return CollisionReport(
         ego_collided=True,
-        with_ids=tuple(int(i) for i in ids.tolist()),
+        with_ids=tuple(ids.tolist()),
         ego_at_fault=bool(fault.any()),
-        at_fault_ids=tuple(int(i) for i in ids[fault].tolist()),
-        not_at_fault_ids=tuple(int(i) for i in ids[~fault].tolist()),
+        at_fault_ids=tuple(ids[fault].tolist()),
+        not_at_fault_ids=tuple(ids[~fault].tolist()),
         other_pairs=other_pairs,
     )

@@ -43,12 +43,14 @@ class CoSimConfig:
 
     reactive: bool = True
     horizon_s: float = 2.0  # handover look-ahead
-    check_every: int = 2  # steps between handover checks
+    check_every: int = 3  # steps between handover checks
     lookahead_m: float = 40.0  # path look-ahead of handed-over vehicles
     match_threshold: float = 5.0  # moveToXY map-matching search radius (m)
     leader_decel: float = 2.5  # assumed leader max deceleration for getFollowSpeed
+    stop_decel: float = 8.0  # m/s^2 a handed-over vehicle may brake with to avoid a collision
     fcd_file: Path | None = None  # write SUMO's FCD output here (export mode)
     fcd_geo: bool = False
+    sumo_collisions: bool = False  # SUMO's own collision check (a cross-check; costs time)
 
     def __post_init__(self) -> None:
         if self.horizon_s <= 0 or self.check_every < 1 or self.lookahead_m <= 0 or self.match_threshold <= 0:
@@ -73,6 +75,10 @@ class StepResult:
     reached_end: bool  # the ego passed the end of its recorded path
     handovers: int  # vehicles handed over to SUMO car following this step
     reactive_ids: tuple[int, ...] = field(default=())
+
+
+def vids_of(rec: RecordingData, k: int) -> str:
+    return str(int(rec.track_ids[k]))
 
 
 class CoSimulation:
@@ -108,7 +114,7 @@ class CoSimulation:
                 etree.SubElement(root, "vType", vt)
                 etree.SubElement(root, "route", {"id": f"r{r}_{tid}", "edges": " ".join(info.route)})
         etree.ElementTree(root).write(str(add))
-        extra: list[str] = []
+        extra: list[str] = ["--collision.action", "warn" if self.config.sumo_collisions else "none"]
         if self.config.fcd_file is not None:
             extra += ["--fcd-output", str(self.config.fcd_file), "--fcd-output.acceleration", "true"]
             if self.config.fcd_geo:
@@ -140,7 +146,7 @@ class CoSimulation:
             raise InputError(f"start frame {f0} is outside track {ego_id}'s frames "
                              f"{rec.first_frame[k]}..{rec.last_frame[k]}")
         if self.config.fcd_file is not None and self.session is None:
-            self._start(begin_frame=f0 - 1)  # SUMO time == recorded time in export mode
+            self._start(begin_frame=f0)  # FCD timestep t (the step from t) == recorded time t
         self._start()
         t = self.t
         for vid in list(t.vehicle.getIDList()):
@@ -163,8 +169,20 @@ class CoSimulation:
         self.frame = f0
         self.step_count = 0
         sumo_frame = int(round(t.simulation.getTime() / DT))
-        self.offset = sumo_frame + 1 - f0
+        self.offset = sumo_frame - f0  # SUMO labels the step that places recorded frame f with f + offset
         self._prefix = f"r{recording}_"
+        self._ego_vid = str(self.ego_id)
+        self._ego_len = float(rec.length[k])
+        self._ego_wid = float(rec.width[k])
+        self._ego_end = self.ego_path.length - 1e-6
+        self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
+        self._ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
+        # tracks never replayed this episode: the ego, unmatched tracks (no route), handed-over ones
+        self._skip = {k} | {int(j) for j, tid in enumerate(rec.track_ids) if int(tid) not in rec.vehicles}
+        self._skip_mask = np.zeros(len(rec.track_ids), bool)  # same as _skip, for numpy
+        self._skip_mask[list(self._skip)] = True
+        self._hidden = np.zeros(len(rec.track_ids), bool)  # not drawn from the recording: ego, reactive, gone
+        self._hidden[k] = True
         self._place(f0, first=True)
         t.simulationStep()
         return self._observe(handovers=0)
@@ -208,116 +226,149 @@ class CoSimulation:
         """Put every vehicle where it is at recorded frame ``f`` (the ego and reactive ones by state)."""
         rec = self.rec
         sl = rec.rows_at(f)
-        present = set()
-        length = rec.length
-        row_track, rx, ry, rh = rec.row_track, rec.row_x, rec.row_y, rec.row_heading
+        fx, fy, ang, vids, rk = rec.row_front
+        move = self.t.vehicle.moveToXY
+        thr = self.config.match_threshold
+        skip = self._skip
+        in_sumo = self._in_sumo
+        present = set(rk[sl.start:sl.stop]) - skip
+        for k in present - in_sumo:
+            self._add(k)
+            if self.config.reactive and not first and self._enters_behind_ego(k, f):
+                present.discard(k)  # now placed by its state, below
+        skip = self._skip
         for i in range(sl.start, sl.stop):
-            k = int(row_track[i])
-            if k == self.ego_k or k in self.reactive or k in self._gone:
-                continue
-            if int(rec.track_ids[k]) not in rec.vehicles:
-                continue  # unmatched tracks have no route: not simulated (listed in the manifest)
-            present.add(k)
-            if k not in self._in_sumo:
-                self._add(k)
-            self._move(str(int(rec.track_ids[k])), float(rx[i]), float(ry[i]), float(rh[i]), float(length[k]))
+            if rk[i] not in skip:
+                move(vids[i], "", -1, fx[i], fy[i], ang[i], 2, thr)
         # reactive vehicles and the ego are placed by their state
         for k, r in list(self.reactive.items()):
             if r.s >= r.path.length:
                 del self.reactive[k]
                 self._gone.add(k)
+                self._skip.add(k)
                 continue
             present.add(k)
             x, y, h = r.path.pose(r.s)
-            self._move(str(int(rec.track_ids[k])), x, y, h, float(length[k]))
+            self._move(vids_of(rec, k), x, y, h, float(rec.length[k]))
         present.add(self.ego_k)
-        if self.ego_k not in self._in_sumo:
+        if self.ego_k not in in_sumo:
             self._add(self.ego_k)
         x, y, h = self.ego_path.pose(self.ego_s)
-        self._move(str(self.ego_id), x, y, h, float(length[self.ego_k]))
-        for k in self._in_sumo - present:
-            self.t.vehicle.remove(str(int(rec.track_ids[k])))
-        self._in_sumo &= present
+        self._move(self._ego_vid, x, y, h, self._ego_len)
+        gone = in_sumo - present
+        if gone:
+            for k in gone:
+                self.t.vehicle.remove(vids_of(rec, k))
+            in_sumo &= present
 
     # ------------------------------------------------------------------------------------------
     def _observe(self, handovers: int) -> StepResult:
         rec = self.rec
         sl = rec.rows_at(self.frame)
         tr = rec.row_track[sl]
-        keep = tr != self.ego_k
-        if self.reactive or self._gone:
-            keep &= ~np.isin(tr, list(self.reactive) + list(self._gone))
+        keep = ~self._hidden[tr]
         tk = tr[keep]
-        xy = np.column_stack([rec.row_x[sl][keep], rec.row_y[sl][keep]])
+        xy = rec.row_xy[sl][keep]
         heading = rec.row_heading[sl][keep]
         speed = rec.row_speed[sl][keep]
         react = np.zeros(len(tk), bool)
         if self.reactive:
-            ks = np.array(list(self.reactive), dtype=np.int64)
-            poses = [r.path.pose(r.s) for r in self.reactive.values()]
-            xy = np.vstack([xy, np.array([[p[0], p[1]] for p in poses])])
-            heading = np.concatenate([heading, [p[2] for p in poses]])
+            ks = np.fromiter(self.reactive, dtype=np.int64, count=len(self.reactive))
+            poses = np.array([r.path.pose(r.s) for r in self.reactive.values()])
+            xy = np.vstack([xy, poses[:, :2]])
+            heading = np.concatenate([heading, poses[:, 2]])
             speed = np.concatenate([speed, [r.v for r in self.reactive.values()]])
             tk = np.concatenate([tk, ks])
             react = np.concatenate([react, np.ones(len(ks), bool)])
         x, y, h = self.ego_path.pose(self.ego_s)
         snap = Snapshot(
-            t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array([x, y]), ego_heading=h, ego_speed=self.ego_v,
-            ego_yaw_rate=self.ego_yaw_rate, ego_accel=self.ego_a, ego_length=float(rec.length[self.ego_k]),
-            ego_width=float(rec.width[self.ego_k]), ids=rec.track_ids[tk], xy=xy, heading=heading, speed=speed,
+            t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
+            ego_yaw_rate=self.ego_yaw_rate, ego_accel=self.ego_a, ego_length=self._ego_len,
+            ego_width=self._ego_wid, ids=rec.track_ids[tk], xy=xy, heading=heading, speed=speed,
             length=rec.length[tk], width=rec.width[tk], reactive=react,
         )
         report = collision_report(snap)
-        return StepResult(snap, report, self.ego_s >= self.ego_path.length - 1e-6, handovers,
-                          tuple(int(rec.track_ids[k]) for k in self.reactive))
+        return StepResult(snap, report, self.ego_s >= self._ego_end, handovers,
+                          tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
 
     # ------------------------------------------------------------------------------------------
     def _check_handover(self, f: int) -> int:
-        """Hand over replayed vehicles predicted to hit the ego while the ego is not at fault."""
+        """Hand over replayed vehicles predicted to hit the ego while the ego is not at fault.
+
+        Over ``horizon_s`` the ego is extrapolated at constant speed along its path and every nearby
+        replayed vehicle along its recording; the first predicted overlap decides by the
+        front-contact rule of :func:`classify_fault`.
+        """
         rec = self.rec
         sl = rec.rows_at(f)
         tr = rec.row_track[sl]
-        ex, ey, eh = self.ego_path.pose(self.ego_s)
-        reach = self.config.horizon_s * (self.ego_v + 20.0) + 10.0
-        dx = rec.row_x[sl] - ex
-        dy = rec.row_y[sl] - ey
-        near = (dx * dx + dy * dy) < reach * reach
-        near &= tr != self.ego_k
+        ex, ey, _ = self.ego_path.pose(self.ego_s)
+        d = rec.row_xy[sl] - (ex, ey)
+        reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
+        near = (np.einsum("ij,ij->i", d, d) < reach * reach) & ~self._skip_mask[tr]
         if not near.any():
             return 0
-        steps = int(round(self.config.horizon_s / DT))
-        ks = np.arange(1, steps + 1)
-        es = self.ego_s + self.ego_v * DT * ks  # ego at constant speed along its path
-        px, py, ph = self.ego_path.poses(es)
-        el, ew = float(rec.length[self.ego_k]), float(rec.width[self.ego_k])
+        K = tr[near]
+        ks = self._ks
+        px, py, ph = self.ego_path.poses(self.ego_s + self.ego_v * DT * ks)
+        j0 = f - rec.first_frame[K]
+        idx = rec.trk_start[K, None] + np.minimum(j0[:, None] + ks[None, :], rec.trk_n[K, None] - 1)
+        jx, jy = rec.trk_x[idx], rec.trk_y[idx]
+        el, ew = self._ego_len, self._ego_wid
+        reach2 = 0.5 * (math.hypot(el, ew) + np.hypot(rec.length[K], rec.width[K]))
+        close = np.hypot(jx - px, jy - py) < reach2[:, None]  # (m, H)
+        if not close.any():
+            return 0
         count = 0
-        for k in tr[near]:
-            k = int(k)
-            if k in self.reactive or k in self._gone or int(rec.track_ids[k]) not in rec.vehicles:
-                continue
-            tid = int(rec.track_ids[k])
-            path = rec.path(tid)
-            j0 = f - int(rec.first_frame[k])
-            idx = np.minimum(j0 + ks, len(path.s_at_frame) - 1)
-            jx, jy, jh = path.poses(path.s_at_frame[idx])
+        for row in np.flatnonzero(close.any(axis=1)):
+            k = int(K[row])
+            jh = rec.trk_h[idx[row]]
             jl, jw = float(rec.length[k]), float(rec.width[k])
-            close = np.hypot(jx - px, jy - py) < 0.5 * (math.hypot(el, ew) + math.hypot(jl, jw))
-            if not close.any():
-                continue
-            for i in np.flatnonzero(close):
-                hit = overlaps_one_to_many(np.array([px[i], py[i]]), float(ph[i]), el, ew,
-                                           np.array([[jx[i], jy[i]]]), np.array([jh[i]]), np.array([jl]), np.array([jw]))
-                if hit[0]:
-                    ego_fault = classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew,
-                                               np.array([[jx[i], jy[i]]]), np.array([jh[i]]), np.array([jl]), np.array([jw]))
-                    if not ego_fault[0]:
-                        s0 = float(path.s_at_frame[min(j0, len(path.s_at_frame) - 1)])
-                        v0 = float(path.speed_at_frame[min(j0, len(path.speed_at_frame) - 1)])
-                        self.reactive[k] = _Reactive(k, path, s0, v0)
+            for i in np.flatnonzero(close[row]):
+                other = (np.array([[jx[row, i], jy[row, i]]]), np.array([jh[i]]), np.array([jl]), np.array([jw]))
+                ego = (np.array([px[i], py[i]]), float(ph[i]), el, ew)
+                if overlaps_one_to_many(*ego, *other)[0]:
+                    if not classify_fault(*ego, *other)[0]:
+                        path = rec.path(int(rec.track_ids[k]))
+                        jj = min(int(j0[row]), len(path.s_at_frame) - 1)
+                        self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
+                        self._skip.add(k)
+                        self._skip_mask[k] = True
+                        self._hidden[k] = True
                         count += 1
                     break
         self.handover_total += count
         return count
+
+    def _min_gap(self, k: int) -> float:
+        info = self.rec.vehicles.get(int(self.rec.track_ids[k]))
+        return float(info.vtype.get("minGap", 2.5)) if info else 2.5
+
+    def _enters_behind_ego(self, k: int, f: int) -> bool:
+        """A vehicle appearing where the ego stands (the recording has no free-space check) is handed
+        over at once, entering no faster than it can still stop behind the ego."""
+        rec = self.rec
+        tid = int(rec.track_ids[k])
+        path = rec.path(tid)
+        j0 = min(f - int(rec.first_frame[k]), len(path.s_at_frame) - 1)
+        s0, v0 = float(path.s_at_frame[j0]), float(path.speed_at_frame[j0])
+        gap = self._gap_to_ego(path, s0, k)
+        if gap is None or gap > v0 * v0 / (2 * 3.0) + 5.0:
+            return False
+        v_safe = math.sqrt(2 * 4.5 * max(gap - 1.0, 0.0))
+        self.reactive[k] = _Reactive(k, path, s0, min(v0, v_safe))
+        self._skip.add(k)
+        self._skip_mask[k] = True
+        self._hidden[k] = True
+        self.handover_total += 1
+        return True
+
+    def _gap_to_ego(self, path: RecordedPath, s: float, k: int) -> float | None:
+        """Bumper gap along ``path`` from arc length ``s`` to the ego, if the ego is on it ahead."""
+        ex, ey, eh = self.ego_path.pose(self.ego_s)
+        hit = _path_gap(path, s, self._ahead, float(self.rec.length[k]), float(self.rec.width[k]),
+                        ex, ey, eh, self._ego_len, self._ego_wid)
+        return None if hit is None else hit[0]
 
     def _advance_reactive(self) -> None:
         """Car-following speed for every handed-over vehicle, then move it along its path."""
@@ -325,32 +376,51 @@ class CoSimulation:
             return
         rec = self.rec
         ex, ey, eh = self.ego_path.pose(self.ego_s)
-        others = [(ex, ey, eh, self.ego_v, float(rec.length[self.ego_k]), float(rec.width[self.ego_k]), -1)]
+        others = [(ex, ey, eh, self.ego_v, self._ego_len, self._ego_wid, -1)]
         for k, r in self.reactive.items():
             x, y, h = r.path.pose(r.s)
             others.append((x, y, h, r.v, float(rec.length[k]), float(rec.width[k]), k))
-        ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
         new = {}
         for k, r in self.reactive.items():
-            qx, qy, qh = r.path.poses(r.s + ahead)
+            lk, wk = float(rec.length[k]), float(rec.width[k])
             best_gap, lead_v = math.inf, 0.0
             for ox, oy, oh, ov, ol, ow, ok in others:
                 if ok == k:
                     continue
-                d = np.hypot(qx - ox, qy - oy)
-                i = int(np.argmin(d))
-                if d[i] < 0.5 * (float(rec.width[k]) + ow) + 0.3 and i > 0:
-                    gap = ahead[i] - 0.5 * (float(rec.length[k]) + ol)
-                    if gap < best_gap:
-                        best_gap, lead_v = gap, max(0.0, ov * math.cos(oh - float(qh[i])))
+                hit = _path_gap(r.path, r.s, self._ahead, lk, wk, ox, oy, oh, ol, ow)
+                if hit is not None and hit[0] < best_gap:
+                    best_gap, lead_v = hit[0], max(0.0, ov * math.cos(oh - hit[1]))
             vid = str(int(rec.track_ids[k]))
             v_free = max(r.path.recorded_speed_at(r.s), 0.5)
             if math.isfinite(best_gap):
-                v_next = self.t.vehicle.getFollowSpeed(vid, r.v, max(best_gap, 0.0), lead_v, self.config.leader_decel)
-                v_next = min(v_next, max(v_free, r.v))
+                # SUMO's car-following models take the gap net of minGap (IDM's s0)
+                net_gap = max(best_gap - self._min_gap(k), 0.0)
+                v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
+                # IDM's one-step speed can still close a gap that is already too short: never drive
+                # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
+                v_stop = math.sqrt(2.0 * self.config.stop_decel * max(best_gap - 0.3, 0.0)) + lead_v
+                v_next = min(v_next, max(v_free, r.v), v_stop)
             else:
                 v_next = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
             new[k] = v_next
         for k, v_next in new.items():
             r = self.reactive[k]
             r.s, r.v, r.a = step_dynamics(r.s, r.v, (v_next - r.v) / DT)
+
+
+def _path_gap(path: RecordedPath, s: float, ahead: np.ndarray, length: float, width: float,
+              ox: float, oy: float, oh: float, ol: float, ow: float, margin: float = 0.3) -> tuple[float, float] | None:
+    """Where a vehicle following ``path`` from arc length ``s`` would first touch another vehicle's
+    rectangle (a leader, or a car standing in a merge or crossing): (bumper gap, path heading
+    there), or None if the rectangle is not on the path within the look-ahead."""
+    qx, qy, qh = path.poses(s + ahead)
+    c, sn = math.cos(oh), math.sin(oh)
+    dx, dy = qx - ox, qy - oy
+    u = np.abs(dx * c + dy * sn) - 0.5 * ol
+    w = np.abs(-dx * sn + dy * c) - 0.5 * ow
+    out = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0))
+    touching = np.flatnonzero(out < 0.5 * width + margin)
+    if len(touching) == 0:
+        return None
+    i = int(touching[0])
+    return float(ahead[i]) - 0.5 * length, float(qh[i])

@@ -56,6 +56,15 @@ class RecordingData:
     row_speed: np.ndarray = field(repr=False)
     frame0: int = 0
     frame_start: np.ndarray = field(default=None, repr=False)  # (frames + 1,)
+    row_xy: np.ndarray = field(default=None, repr=False)  # (N, 2) centres
+    # per row, as Python lists for the per-step SUMO calls: front bumper x, y, SUMO angle (deg), id
+    row_front: tuple[list, list, list, list, list] = field(default=None, repr=False)
+    # per track samples in track order: rows trk_start[k] .. trk_start[k] + trk_n[k]
+    trk_start: np.ndarray = field(default=None, repr=False)
+    trk_n: np.ndarray = field(default=None, repr=False)
+    trk_x: np.ndarray = field(default=None, repr=False)
+    trk_y: np.ndarray = field(default=None, repr=False)
+    trk_h: np.ndarray = field(default=None, repr=False)
     # per track raw samples (for paths)
     _samples: dict[int, tuple[np.ndarray, ...]] = field(default_factory=dict, repr=False)
 
@@ -135,6 +144,13 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
     frame0 = int(f_sorted[0]) if len(f_sorted) else 0
     nframes = int(f_sorted[-1]) - frame0 + 1 if len(f_sorted) else 0
     frame_start = np.searchsorted(f_sorted, np.arange(frame0, frame0 + nframes + 1))
+    rx, ry, rh = tracks["x"][order], tracks["y"][order], tracks["heading"][order]
+    rl = tracks["length"].astype(float)[row_track_all[order]]
+    fx = rx + 0.5 * rl * np.cos(rh)
+    fy = ry + 0.5 * rl * np.sin(rh)
+    ang = np.mod(90.0 - np.degrees(rh), 360.0)
+    rk = row_track_all[order]
+    row_front = (fx.tolist(), fy.tolist(), ang.tolist(), [str(int(ids[k])) for k in rk], rk.tolist())
     samples = {}
     for k, tid in enumerate(ids):
         a, b = off[k], off[k + 1]
@@ -145,5 +161,7 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
         first_frame=frames[off[:-1]], last_frame=frames[off[1:] - 1], vehicles=vehicles,
         row_track=row_track_all[order], row_x=tracks["x"][order], row_y=tracks["y"][order],
         row_heading=tracks["heading"][order], row_speed=tracks["speed"][order],
-        frame0=frame0, frame_start=frame_start, _samples=samples,
+        frame0=frame0, frame_start=frame_start, row_xy=np.column_stack([rx, ry]), row_front=row_front,
+        trk_start=off[:-1].astype(np.int64), trk_n=counts.astype(np.int64), trk_x=tracks["x"], trk_y=tracks["y"],
+        trk_h=tracks["heading"], _samples=samples,
     )

@@ -41,7 +41,7 @@ class SumoSession:
     def args(self) -> list[str]:
         a = [sumo_binary("sumo"), "-n", str(self.net_file), "--step-length", f"{STEP_LENGTH}",
              "--begin", f"{self.begin:.1f}", "--time-to-teleport", "-1", "--no-step-log", "true",
-             "--no-warnings", "true", "--collision.action", "warn", "--collision.check-junctions", "false",
+             "--no-warnings", "true",
              "--default.action-step-length", f"{STEP_LENGTH}", "--seed", "0"]
         if self.additional:
             a += ["-a", ",".join(str(p) for p in self.additional)]
@@ -56,7 +56,6 @@ class SumoSession:
                 "a SUMO simulation is already running in this process (libsumo allows one per process); "
                 "close it first or run environments in subprocesses (SubprocVecEnv)"
             )
-        os.environ.setdefault("LIBSUMO_AS_TRACI", "1")
         import libsumo
 
         try:

@@ -1,0 +1,342 @@
+"""Co-simulation: replay exactness, expert replay, reactive handover, the Gymnasium env, FCD export.
+
+Runs on the committed synthetic scenario (sumo_nets/SYN_Roundabout); the FT checks need the shared data.
+libsumo allows one simulation per process, so every test closes what it opens.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import shail_sumo  # noqa: F401  (registers ShailSumo-v0)
+from shail_sumo.errors import InputError
+from shail_sumo.envs.shail_env import ShailSumoEnv
+from shail_sumo.paths import SYNTHETIC_SCENARIO
+from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
+from shail_sumo.sim.data import load_recording
+from shail_sumo.sim.path import RecordedPath, expert_accelerations, step_dynamics
+
+REPO = Path(__file__).resolve().parents[1]
+DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
+needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
+SCN = SYNTHETIC_SCENARIO
+
+
+def _centre_from_sumo(t, vid: str, length: float) -> tuple[float, float, float]:
+    """SUMO reports the front bumper and a navigational angle; back to centre and math heading."""
+    x, y = t.vehicle.getPosition(vid)
+    h = math.radians(90.0 - t.vehicle.getAngle(vid))
+    return x - 0.5 * length * math.cos(h), y - 0.5 * length * math.sin(h), h
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+@pytest.fixture()
+def sim():
+    s = CoSimulation(SCN, [0], CoSimConfig(reactive=False))
+    yield s
+    s.close()
+
+
+def test_replayed_vehicles_sit_at_their_recorded_pose(sim: CoSimulation) -> None:
+    rec = sim.data[0]
+    ego = int(rec.egos()[10])
+    sim.reset(0, ego)
+    worst_d = worst_h = 0.0
+    checked = 0
+    for _ in range(150):
+        res = sim.step(0.0)
+        snap = res.snapshot
+        ids_in_sumo = set(sim.t.vehicle.getIDList())
+        assert str(ego) in ids_in_sumo
+        # every recorded, routed vehicle of this frame is in SUMO, under its track id
+        sl = rec.rows_at(sim.frame)
+        expected = {str(int(rec.track_ids[k])) for k in rec.row_track[sl] if int(rec.track_ids[k]) in rec.vehicles}
+        assert expected <= ids_in_sumo and ids_in_sumo <= expected | {str(ego)}
+        for tid, (x, y), h, L in zip(snap.ids, snap.xy, snap.heading, snap.length):
+            cx, cy, ch = _centre_from_sumo(sim.t, str(int(tid)), float(L))
+            worst_d = max(worst_d, math.hypot(cx - x, cy - y))
+            worst_h = max(worst_h, abs(_wrap(ch - h)))
+            checked += 1
+        if res.reached_end:
+            break
+    assert checked > 200
+    assert worst_d < 0.05 and math.degrees(worst_h) < 1.0
+
+
+def test_vehicles_enter_and_leave_at_their_recorded_frames(sim: CoSimulation) -> None:
+    rec = sim.data[0]
+    ego = int(rec.egos()[0])
+    sim.reset(0, ego)
+    for _ in range(300):
+        sim.step(0.0)
+        present = set(sim.t.vehicle.getIDList()) - {str(ego)}
+        f = sim.frame
+        alive = {str(int(t)) for t, f0, f1 in zip(rec.track_ids, rec.first_frame, rec.last_frame)
+                 if f0 <= f <= f1 and int(t) in rec.vehicles and int(t) != ego}
+        assert present == alive
+
+
+def test_expert_replay_tracks_the_recording() -> None:
+    rec = load_recording(SCN, 0)
+    worst = []
+    for tid in rec.egos()[:60]:
+        path = rec.path(int(tid))
+        acc, v0 = rec.expert[int(tid)]
+        s, v, err = 0.0, v0, 0.0
+        for k, a in enumerate(acc):
+            s, v, _ = step_dynamics(s, v, a)
+            err = max(err, abs(s - path.s_at_frame[k + 1]))
+        worst.append(err)
+        assert np.all(np.abs(acc) <= 10.0)
+    assert np.mean(np.array(worst) < 0.5) >= 0.95
+
+
+def test_expert_accelerations_are_smooth() -> None:
+    t = np.arange(0, 20, 0.1)
+    s = 5 * t + 0.2 * np.sin(3 * t)  # smooth motion plus 0.2 m wobble
+    noisy = s + np.random.default_rng(0).normal(0, 0.03, len(t))  # 3 cm tracking noise
+    x = noisy
+    path = RecordedPath.from_samples(1, x, np.zeros_like(x), np.zeros_like(x), np.gradient(x, 0.1))
+    acc, _ = expert_accelerations(path)
+    deadbeat = np.diff(np.gradient(noisy, 0.1)) / 0.1
+    assert np.std(np.diff(acc)) < 0.25 * np.std(np.diff(deadbeat))
+
+
+def test_ego_moves_along_its_recorded_path_with_commanded_acceleration(sim: CoSimulation) -> None:
+    rec = sim.data[0]
+    ego = int(rec.egos()[3])
+    res = sim.reset(0, ego)
+    v0 = sim.ego_v
+    for k in range(10):
+        res = sim.step(2.0)
+    assert sim.ego_v == pytest.approx(v0 + 2.0, abs=1e-9)
+    x, y = res.snapshot.ego_xy
+    path = rec.path(ego)
+    d = np.min(np.hypot(path.x - x, path.y - y))
+    assert d < 0.6  # on the recorded polyline (between its samples)
+    for _ in range(40):
+        res = sim.step(-10.0)
+    assert sim.ego_v == 0.0 and res.snapshot.ego_accel == 0.0
+
+
+def _stop_case(reactive: bool, stop_at: float, n_egos: int = 40, decel: float = -10.0):
+    """Egos that brake once they have covered ``stop_at`` of their path (the synthetic scene's
+    paths run entry -> ring -> exit, so about 0.5 stops them inside the ring).
+
+    Returns per ego: (ego, not-at-fault hit?, handovers, heading difference to the hitter in
+    degrees, a handed-over follower came to a stop?).
+    """
+    sim = CoSimulation(SCN, [0], CoSimConfig(reactive=reactive))
+    out = []
+    try:
+        rec = sim.data[0]
+        for ego in rec.egos()[:n_egos]:
+            sim.reset(0, int(ego))
+            hit, dh, stopped_behind = False, 0.0, False
+            for k in range(300):
+                braking = sim.ego_s >= stop_at * sim.ego_path.length
+                res = sim.step(decel if braking else 0.0)
+                c = res.collision
+                if c.ego_collided and not c.ego_at_fault:
+                    snap = res.snapshot
+                    j = int(np.flatnonzero(snap.ids == c.not_at_fault_ids[0])[0])
+                    dh = abs(math.degrees(_wrap(float(snap.heading[j]) - snap.ego_heading)))
+                    hit = True
+                    break
+                if c.ego_collided or res.reached_end:
+                    break
+                if braking and sim.ego_v == 0.0 and sim.reactive:
+                    stopped_behind = stopped_behind or any(r.v < 0.05 for r in sim.reactive.values())
+            out.append((int(ego), hit, sim.handover_total, dh, stopped_behind))
+    finally:
+        sim.close()
+    return out
+
+
+def test_ego_stopped_in_the_ring_is_not_rear_ended_and_its_follower_stops() -> None:
+    off = _stop_case(False, 0.5)
+    rear = [e for e, h, _, dh, _ in off if h and dh < 30.0]
+    assert rear, "no ego is rear-ended in pure replay: the case tests nothing"
+    on = {e: rest for e, *rest in _stop_case(True, 0.5)}
+    assert not any(on[e][0] for e in rear), "a stopped ego was rear-ended although traffic is reactive"
+    assert all(on[e][1] >= 1 for e in rear)
+    assert sum(on[e][3] for e in rear) >= len(rear) // 2  # followers come to a stop behind it
+
+
+def test_ego_in_the_ring_is_not_hit_by_an_entering_vehicle() -> None:
+    # an ego standing in the ring where an entry merges is hit in the side by vehicles that entered
+    # on the recorded gap; handed over, they yield to it
+    off = _stop_case(False, 0.5)
+    side = [e for e, h, _, dh, _ in off if h and dh >= 30.0]
+    assert side, "no entering vehicle hits the ego in pure replay: the case tests nothing"
+    on = {e: rest for e, *rest in _stop_case(True, 0.5)}
+    assert not any(on[e][0] for e in side)
+
+
+def test_vehicles_spawning_behind_a_standing_ego_do_not_hit_it() -> None:
+    off = _stop_case(False, 0.05)
+    hit = [e for e, h, *_ in off if h]
+    assert hit
+    on = {e: rest for e, *rest in _stop_case(True, 0.05)}
+    assert not any(on[e][0] for e in hit)
+
+
+def test_env_checker_and_spaces() -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    env = ShailSumoEnv(SCN, [0])
+    try:
+        check_env(env, skip_render_check=True)
+        obs, info = env.reset(seed=3)
+        assert env.observation_space.contains(obs)
+        assert {"x", "y", "speed", "accel", "ego_collision", "handovers"} <= set(info)
+    finally:
+        env.close()
+
+
+def test_make_registered_env_and_same_seed_same_trajectory() -> None:
+    def run(seed: int) -> np.ndarray:
+        env = gym.make("ShailSumo-v0", scenario=str(SCN), recordings=[0], reactive=True)
+        try:
+            obs, info = env.reset(seed=seed)
+            env.action_space.seed(seed)
+            traj = [obs]
+            for _ in range(80):
+                obs, r, te, tr, info = env.step(env.action_space.sample())
+                traj.append(np.concatenate([obs, [r, info["x"], info["y"]]])[: len(obs)])
+                if te or tr:
+                    obs, info = env.reset()
+            return np.array(traj)
+        finally:
+            env.close()
+
+    a, b, c = run(7), run(7), run(8)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_env_misuse_errors() -> None:
+    env = ShailSumoEnv(SCN, [0])
+    try:
+        with pytest.raises(InputError, match="before reset"):
+            env.step(np.array([0.0]))
+        with pytest.raises(InputError, match="track 999999"):
+            env.reset(options={"ego": 999999})
+        env.reset(seed=0)
+        with pytest.raises(InputError, match="not finite"):
+            env.step(np.array([np.nan]))
+    finally:
+        env.close()
+
+
+def test_one_simulation_per_process() -> None:
+    env = ShailSumoEnv(SCN, [0])
+    try:
+        env.reset(seed=0)
+        other = CoSimulation(SCN, [0])
+        with pytest.raises(Exception, match="one per process"):
+            other.reset(0, int(other.data[0].egos()[0]))
+        other.close()
+    finally:
+        env.close()
+        env.close()  # closing twice is safe
+
+
+def test_episode_ends_with_success_at_the_end_of_the_path() -> None:
+    env = ShailSumoEnv(SCN, [0], reactive=True)
+    try:
+        rec = env.sim.data[0]
+        ego = int(rec.egos()[5])
+        env.reset(options={"ego": ego})
+        acc, _ = rec.expert[ego]
+        done, k, info = False, 0, {}
+        while not done:
+            _, _, te, tr, info = env.step(np.array([acc[min(k, len(acc) - 1)] / 10.0]))
+            k += 1
+            done = te or tr
+        assert info["success"] and not info["ego_collision"]
+        assert info["s"] == pytest.approx(info["path_length"], abs=1.0)
+    finally:
+        env.close()
+
+
+def test_subproc_vec_env_two_workers() -> None:
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    venv = make_vec_env(ShailSumoEnv, n_envs=2, seed=0, vec_env_cls=SubprocVecEnv,
+                        env_kwargs={"scenario": str(SCN), "recordings": [0]},
+                        vec_env_kwargs={"start_method": "fork"})
+    try:
+        obs = venv.reset()
+        assert obs.shape == (2, 27)
+        for _ in range(30):
+            obs, rew, done, infos = venv.step(np.zeros((2, 1), np.float32))
+        assert obs.shape == (2, 27) and len(infos) == 2
+        assert infos[0]["ego"] != infos[1]["ego"] or infos[0]["t"] != infos[1]["t"]
+    finally:
+        venv.close()
+
+
+def test_export_fcd_holds_recorded_poses_at_recorded_times(tmp_path: Path) -> None:
+    import sumolib
+
+    rec = load_recording(SCN, 0)
+    ego = int(rec.egos()[12])
+    out = tmp_path / "trace.xml"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(SCN),
+                           "--recording", "0", "--ego", str(ego), "--policy", "expert", "--out", str(out)],
+                          capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 0, proc.stderr
+    k_of = {int(t): k for k, t in enumerate(rec.track_ids)}
+    n_checked, worst, ids_seen = 0, 0.0, set()
+    for step, veh in sumolib.xml.parse_fast_nested(str(out), "timestep", ["time"], "vehicle", ["id", "x", "y", "angle"]):
+        tid = int(veh.id)
+        ids_seen.add(tid)
+        if tid == ego:
+            continue
+        k = k_of[tid]
+        frame = int(round(float(step.time) * 10))
+        j = frame - int(rec.first_frame[k])
+        x, y, hdg = rec.trk_x[rec.trk_start[k] + j], rec.trk_y[rec.trk_start[k] + j], rec.trk_h[rec.trk_start[k] + j]
+        h = math.radians(90.0 - float(veh.angle))
+        cx, cy = float(veh.x) - 0.5 * rec.length[k] * math.cos(h), float(veh.y) - 0.5 * rec.length[k] * math.sin(h)
+        worst = max(worst, math.hypot(cx - x, cy - y))
+        n_checked += 1
+    assert ego in ids_seen and len(ids_seen) > 3 and n_checked > 100
+    assert worst < 0.05
+
+
+def test_export_fcd_bad_input_exits_2(tmp_path: Path) -> None:
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(tmp_path),
+                           "--ego", "1", "--out", str(tmp_path / "t.xml")], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 2 and "manifest.json" in proc.stderr and "Traceback" not in proc.stderr
+
+
+@needs_data
+def test_ft_expert_replay_within_half_a_metre() -> None:
+    from converters.tracks import read_tracks
+
+    rec = read_tracks(DATA / "recorded_trackfiles" / "DR_USA_Roundabout_FT" / "vehicle_tracks_000.csv")
+    ok = 0
+    for tr in rec.tracks:
+        path = RecordedPath.from_samples(tr.track_id, tr.x, tr.y, tr.psi, tr.speed)
+        acc, v0 = expert_accelerations(path)
+        s, v, worst = 0.0, v0, 0.0
+        for k, a in enumerate(acc):
+            s, v, _ = step_dynamics(s, v, a)
+            x, y, _ = path.pose(s)
+            worst = max(worst, math.hypot(x - tr.x[k + 1], y - tr.y[k + 1]))
+        ok += worst <= 0.5
+    assert ok / len(rec.tracks) >= 0.95
