@@ -17,6 +17,7 @@ import pytest
 
 from shail_sumo.errors import ConfigError
 from shail_sumo.features.observations import (
+    shail_observation_fast,
     DV_MAX,
     LIDAR_RANGE,
     OBSERVATIONS,
@@ -477,7 +478,7 @@ def test_reference12_and_shail_agree_on_shared_quantities() -> None:
 def test_registered_names_and_sizes() -> None:
     assert {"shail", "reference12", "reference12_curvature", "reference12_clipped"} <= set(OBSERVATIONS)
     assert get_observation("shail").size == 27
-    assert get_observation("shail").fn is shail_observation
+    assert get_observation("shail").fn is shail_observation_fast
     np.testing.assert_array_equal(get_observation("shail").low, SHAIL_LOW)
     np.testing.assert_array_equal(get_observation("shail").high, SHAIL_HIGH)
     for name in ("reference12", "reference12_curvature", "reference12_clipped"):
@@ -501,7 +502,7 @@ def test_register_rejects_a_duplicate_name(monkeypatch: pytest.MonkeyPatch) -> N
     spec = ObservationSpec("shail", 1, np.zeros(1), np.ones(1), lambda s: np.zeros(1, np.float32), "dup")
     with pytest.raises(ConfigError, match="'shail'"):
         register_observation(spec)
-    assert mod.OBSERVATIONS["shail"].fn is shail_observation
+    assert mod.OBSERVATIONS["shail"].fn is shail_observation_fast
     new = ObservationSpec("speed_only", 1, np.zeros(1), np.ones(1), lambda s: np.array([s.ego_speed / 20], np.float32))
     assert register_observation(new) is new
     assert get_observation("speed_only").fn(make_snapshot([], ego_speed=10.0)).tolist() == [0.5]
@@ -587,3 +588,17 @@ def test_time_per_call_with_15_vehicles() -> None:
         fn = get_observation(name).fn
         per_call = min(timeit.repeat(lambda: fn(snap), number=2000, repeat=20)) / 2000
         assert per_call < 100e-6, f"{name}: {per_call * 1e6:.1f} us per call"
+
+
+def test_fast_path_equals_the_numpy_implementation() -> None:
+    from shail_sumo.features.observations import FAST_PATH_MAX, shail_observation, shail_observation_fast
+
+    rng = np.random.default_rng(42)
+    for _ in range(2000):
+        n = int(rng.integers(0, FAST_PATH_MAX + 6))
+        snap = Snapshot(0.0, 1, rng.uniform(-5, 5, 2), float(rng.uniform(-4, 4)), float(rng.uniform(0, 25)),
+                        float(rng.uniform(-2, 2)), 0.0, 4.5, 1.8, ids=np.arange(n), xy=rng.uniform(-70, 70, (n, 2)),
+                        heading=rng.uniform(-4, 4, n), speed=rng.uniform(0, 25, n), length=np.full(n, 4.5),
+                        width=np.full(n, 1.8))
+        assert np.array_equal(shail_observation(snap), shail_observation_fast(snap))
+    assert get_observation("shail").fn(snap).dtype == np.float32

@@ -28,13 +28,19 @@ import numpy as np
 from lxml import etree
 
 from shail_sumo.errors import ConfigError, InputError
-from shail_sumo.features.safety import CollisionReport, classify_fault, collision_report, overlaps_one_to_many
+from shail_sumo.features.safety import (
+    CollisionReport,
+    classify_fault,
+    collision_report,
+    overlaps_pairs,
+)
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
 from shail_sumo.sim.session import SumoSession
 
 _DEG = 180.0 / math.pi
+_NO_COLLISION = CollisionReport()
 
 
 @dataclass(frozen=True)
@@ -174,6 +180,9 @@ class CoSimulation:
         self._ego_vid = str(self.ego_id)
         self._ego_len = float(rec.length[k])
         self._ego_wid = float(rec.width[k])
+        self._ego_radius = 0.5 * math.hypot(self._ego_len, self._ego_wid)
+        self._frame_pairs = rec.frame_pairs
+        self._half_diag = rec.half_diagonal
         self._ego_end = self.ego_path.length - 1e-6
         self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
         self._ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
@@ -287,9 +296,32 @@ class CoSimulation:
             ego_width=self._ego_wid, ids=rec.track_ids[tk], xy=xy, heading=heading, speed=speed,
             length=rec.length[tk], width=rec.width[tk], reactive=react,
         )
-        report = collision_report(snap)
+        report = self._collisions(snap, tk)
         return StepResult(snap, report, self.ego_s >= self._ego_end, handovers,
                           tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
+
+    def _collisions(self, snap: Snapshot, tk: np.ndarray) -> CollisionReport:
+        """:func:`collision_report` of the snapshot, with a fast path for the usual step: no vehicle
+        near the ego and no handed-over vehicle, where the only possible overlaps are between two
+        replayed vehicles, which the recording fixes per frame (computed once per frame, cached)."""
+        if self.reactive:
+            return collision_report(snap)
+        rec = self.rec
+        d = snap.xy - snap.ego_xy
+        reach = self._ego_radius + self._half_diag[tk]
+        if np.any(np.einsum("ij,ij->i", d, d) < reach * reach):
+            return collision_report(snap)
+        pairs = self._frame_pairs.get(self.frame)
+        if pairs is None:
+            sl = rec.rows_at(self.frame)
+            kk = rec.row_track[sl]
+            i, j = overlaps_pairs(rec.row_xy[sl], rec.row_heading[sl], rec.length[kk], rec.width[kk])
+            pairs = self._frame_pairs[self.frame] = np.column_stack([kk[i], kk[j]])
+        if len(pairs) == 0:
+            return _NO_COLLISION
+        n = int(np.count_nonzero(~(self._hidden[pairs[:, 0]] | self._hidden[pairs[:, 1]]
+                                   | self._skip_mask[pairs[:, 0]] | self._skip_mask[pairs[:, 1]])))
+        return CollisionReport(other_pairs=n) if n else _NO_COLLISION
 
     # ------------------------------------------------------------------------------------------
     def _check_handover(self, f: int) -> int:
@@ -322,21 +354,22 @@ class CoSimulation:
         count = 0
         for row in np.flatnonzero(close.any(axis=1)):
             k = int(K[row])
-            jh = rec.trk_h[idx[row]]
+            cols = np.flatnonzero(close[row])
+            jh = rec.trk_h[idx[row, cols]]
             jl, jw = float(rec.length[k]), float(rec.width[k])
-            for i in np.flatnonzero(close[row]):
-                other = (np.array([[jx[row, i], jy[row, i]]]), np.array([jh[i]]), np.array([jl]), np.array([jw]))
-                ego = (np.array([px[i], py[i]]), float(ph[i]), el, ew)
-                if overlaps_one_to_many(*ego, *other)[0]:
-                    if not classify_fault(*ego, *other)[0]:
-                        path = rec.path(int(rec.track_ids[k]))
-                        jj = min(int(j0[row]), len(path.s_at_frame) - 1)
-                        self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
-                        self._skip.add(k)
-                        self._skip_mask[k] = True
-                        self._hidden[k] = True
-                        count += 1
-                    break
+            hit = _overlap_paired(px[cols], py[cols], ph[cols], el, ew, jx[row, cols], jy[row, cols], jh, jl, jw)
+            if not hit.any():
+                continue
+            i = int(cols[np.argmax(hit)])  # the first predicted contact decides
+            other = (np.array([[jx[row, i], jy[row, i]]]), np.array([rec.trk_h[idx[row, i]]]), np.array([jl]), np.array([jw]))
+            if not classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew, *other)[0]:
+                path = rec.path(int(rec.track_ids[k]))
+                jj = min(int(j0[row]), len(path.s_at_frame) - 1)
+                self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
+                self._skip.add(k)
+                self._skip_mask[k] = True
+                self._hidden[k] = True
+                count += 1
         self.handover_total += count
         return count
 
@@ -376,26 +409,49 @@ class CoSimulation:
             return
         rec = self.rec
         ex, ey, eh = self.ego_path.pose(self.ego_s)
-        others = [(ex, ey, eh, self.ego_v, self._ego_len, self._ego_wid, -1)]
-        for k, r in self.reactive.items():
-            x, y, h = r.path.pose(r.s)
-            others.append((x, y, h, r.v, float(rec.length[k]), float(rec.width[k]), k))
+        keys = [-1] + list(self.reactive)
+        poses = [(ex, ey, eh)] + [r.path.pose(r.s) for r in self.reactive.values()]
+        o = np.array(poses)  # (m, 3) of the possible leaders: the ego and every handed-over vehicle
+        ov = np.array([self.ego_v] + [r.v for r in self.reactive.values()])
+        ol = np.array([self._ego_len] + [float(rec.length[k]) for k in self.reactive])
+        ow = np.array([self._ego_wid] + [float(rec.width[k]) for k in self.reactive])
+        cos_o, sin_o = np.cos(o[:, 2]), np.sin(o[:, 2])
+        ahead = self._ahead
+        # only vehicles with a possible leader within reach need the path test
+        d2 = (o[:, None, 0] - o[None, :, 0]) ** 2 + (o[:, None, 1] - o[None, :, 1]) ** 2
+        reach = min(self.config.lookahead_m, float(ov.max()) ** 2 / (2 * 2.5) + 15.0) + 10.0
+        np.fill_diagonal(d2, np.inf)
+        has_near = (d2 < reach * reach).any(axis=1)
         new = {}
-        for k, r in self.reactive.items():
+        for n, (k, r) in enumerate(self.reactive.items(), start=1):
             lk, wk = float(rec.length[k]), float(rec.width[k])
+            if not has_near[n]:
+                v_free = max(r.path.recorded_speed_at(r.s), 0.5)
+                new[k] = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
+                continue
+            qx, qy, qh = r.path.poses(r.s + ahead)
+            dx = qx[None, :] - o[:, 0:1]
+            dy = qy[None, :] - o[:, 1:2]
+            u = np.abs(dx * cos_o[:, None] + dy * sin_o[:, None]) - 0.5 * ol[:, None]
+            w = np.abs(-dx * sin_o[:, None] + dy * cos_o[:, None]) - 0.5 * ow[:, None]
+            touch = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0)) < 0.5 * wk + 0.3  # (m, points)
+            touch[n] = False  # not itself
             best_gap, lead_v = math.inf, 0.0
-            for ox, oy, oh, ov, ol, ow, ok in others:
-                if ok == k:
-                    continue
-                hit = _path_gap(r.path, r.s, self._ahead, lk, wk, ox, oy, oh, ol, ow)
-                if hit is not None and hit[0] < best_gap:
-                    best_gap, lead_v = hit[0], max(0.0, ov * math.cos(oh - hit[1]))
+            if touch.any():
+                first = np.where(touch.any(axis=1), touch.argmax(axis=1), len(ahead))
+                m = int(np.argmin(first))
+                i = int(first[m])
+                best_gap = float(ahead[i]) - 0.5 * lk
+                lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - float(qh[i])))
             vid = str(int(rec.track_ids[k]))
             v_free = max(r.path.recorded_speed_at(r.s), 0.5)
             if math.isfinite(best_gap):
                 # SUMO's car-following models take the gap net of minGap (IDM's s0)
                 net_gap = max(best_gap - self._min_gap(k), 0.0)
-                v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
+                if self.t.vehicle.getLaneID(vid):
+                    v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
+                else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
+                    v_next = idm_speed(r.v, best_gap, lead_v, self.rec.vehicles[int(rec.track_ids[k])].vtype)
                 # IDM's one-step speed can still close a gap that is already too short: never drive
                 # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
                 v_stop = math.sqrt(2.0 * self.config.stop_decel * max(best_gap - 0.3, 0.0)) + lead_v
@@ -406,6 +462,34 @@ class CoSimulation:
         for k, v_next in new.items():
             r = self.reactive[k]
             r.s, r.v, r.a = step_dynamics(r.s, r.v, (v_next - r.v) / DT)
+
+
+def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, aw: float,
+                    bx: np.ndarray, by: np.ndarray, bh: np.ndarray, bl: float, bw: float) -> np.ndarray:
+    """Separating-axis test of rectangle a[i] against rectangle b[i] for every i (same semantics as
+    :func:`shail_sumo.features.safety.overlaps_one_to_many`: touching is no overlap)."""
+    ca, sa, cb, sb = np.cos(ah), np.sin(ah), np.cos(bh), np.sin(bh)
+    dx, dy = bx - ax, by - ay
+    overlap = np.ones(len(ax), bool)
+    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):
+        dist = np.abs(dx * ux + dy * uy)
+        ra = 0.5 * al * np.abs(ca * ux + sa * uy) + 0.5 * aw * np.abs(-sa * ux + ca * uy)
+        rb = 0.5 * bl * np.abs(cb * ux + sb * uy) + 0.5 * bw * np.abs(-sb * ux + cb * uy)
+        overlap &= dist < ra + rb - 1e-6
+    return overlap
+
+
+def idm_speed(v: float, gap: float, v_lead: float, vtype: dict[str, str], dt: float = DT) -> float:
+    """Next speed of the Intelligent Driver Model with a vType's parameters (bumper ``gap`` in m)."""
+    a = float(vtype.get("accel", 3.0))
+    b = float(vtype.get("decel", 2.5))
+    tau = float(vtype.get("tau", 0.5))
+    s0 = float(vtype.get("minGap", 3.0))
+    delta = float(vtype.get("delta", 4.0))
+    v0 = float(vtype.get("maxSpeed", 13.9)) * float(vtype.get("speedFactor", 1.0))
+    s_star = s0 + max(0.0, v * tau + v * (v - v_lead) / (2.0 * math.sqrt(a * b)))
+    acc = a * (1.0 - (v / v0) ** delta - (s_star / max(gap, 0.01)) ** 2)
+    return max(0.0, v + max(acc, -float(vtype.get("emergencyDecel", 9.0))) * dt)
 
 
 def _path_gap(path: RecordedPath, s: float, ahead: np.ndarray, length: float, width: float,

@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import os
 from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -67,6 +66,15 @@ class RecordingData:
     trk_h: np.ndarray = field(default=None, repr=False)
     # per track raw samples (for paths)
     _samples: dict[int, tuple[np.ndarray, ...]] = field(default_factory=dict, repr=False)
+    _paths: dict[int, RecordedPath] = field(default_factory=dict, repr=False)
+    #: recorded vehicles overlapping each other, per frame: (k, 2) track-index pairs (filled lazily)
+    frame_pairs: dict[int, np.ndarray] = field(default_factory=dict, repr=False)
+    _expert: dict[int, tuple[np.ndarray, float]] = field(default_factory=dict, repr=False)
+
+    @property
+    def half_diagonal(self) -> np.ndarray:
+        """Circumscribed-circle radius of every track's rectangle."""
+        return 0.5 * np.hypot(self.length, self.width)
 
     @property
     def frame_end(self) -> int:
@@ -88,23 +96,39 @@ class RecordingData:
             )
         return int(k[0])
 
-    @cached_property
-    def paths(self) -> dict[int, RecordedPath]:
-        return {tid: RecordedPath.from_samples(tid, *self._samples[tid]) for tid in self._samples}
-
     def path(self, track_id: int) -> RecordedPath:
-        return self.paths[track_id]
+        """The track's recorded path (built on first use)."""
+        p = self._paths.get(track_id)
+        if p is None:
+            p = self._paths[track_id] = RecordedPath.from_samples(track_id, *self._samples[track_id])
+        return p
 
-    @cached_property
-    def expert(self) -> dict[int, tuple[np.ndarray, float]]:
-        """Per track: expert accelerations (one per frame transition) and initial speed."""
-        return {tid: expert_accelerations(p) for tid, p in self.paths.items()}
+    def expert_for(self, track_id: int) -> tuple[np.ndarray, float]:
+        """The track's expert accelerations (one per frame transition) and initial speed."""
+        e = self._expert.get(track_id)
+        if e is None:
+            e = self._expert[track_id] = expert_accelerations(self.path(track_id))
+        return e
+
+    @property
+    def expert(self) -> "_ExpertView":
+        return _ExpertView(self)
 
     def egos(self, min_frames: int = 10) -> np.ndarray:
         """Track ids that can be the ego: routed, and present for at least ``min_frames`` frames."""
         ok = [tid for tid, f0, f1 in zip(self.track_ids, self.first_frame, self.last_frame)
               if int(tid) in self.vehicles and f1 - f0 + 1 >= min_frames]
         return np.array(ok, dtype=np.int64)
+
+
+class _ExpertView:
+    """``rec.expert[tid]`` -> :meth:`RecordingData.expert_for` (computed per track on first use)."""
+
+    def __init__(self, rec: RecordingData) -> None:
+        self._rec = rec
+
+    def __getitem__(self, track_id: int) -> tuple[np.ndarray, float]:
+        return self._rec.expert_for(int(track_id))
 
 
 def scenario_manifest(scenario: str | os.PathLike[str]) -> dict:

@@ -1,0 +1,157 @@
+"""Simulation speed: bare libsumo replay vs the Gymnasium env (reactive traffic off and on), and a soak.
+
+    python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--soak 200000] [--json OUT]
+
+Single process, random actions (seeded). ``bare`` is the floor: the same recording replayed in the
+same SUMO session settings (vehicles added, placed with moveToXY every step, removed) with no
+features, collision checks or ego. ``env`` is ``ShailSumoEnv`` stepped directly; ``env (gym.make)``
+adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are included.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from shail_sumo.sim.cosim import CoSimConfig, CoSimulation  # noqa: E402
+from shail_sumo.sim.path import DT  # noqa: E402
+
+
+def rss_mb() -> float:
+    with open("/proc/self/statm") as f:
+        pages = int(f.read().split()[1])
+    return pages * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+def bare_replay(scenario: Path, recording: int, steps: int) -> float:
+    """Steps/s of a plain replay of every routed vehicle (no ego, no features)."""
+    sim = CoSimulation(scenario, [recording], CoSimConfig(reactive=False))
+    rec = sim.data[recording]
+    sim._start()
+    t = sim.t
+    prefix = f"r{recording}_"
+    fx, fy, ang, vids, rk = rec.row_front
+    routed = {k for k, tid in enumerate(rec.track_ids) if int(tid) in rec.vehicles}
+    n = 0
+    t0 = time.perf_counter()
+    while n < steps:
+        present: set[int] = set()
+        for f in range(rec.frame0, rec.frame_end):
+            sl = rec.rows_at(f)
+            now = set(rk[sl.start:sl.stop]) & routed
+            for k in now - present:
+                tid = int(rec.track_ids[k])
+                t.vehicle.add(str(tid), f"{prefix}{tid}", typeID=f"{prefix}t{tid}", depart="now",
+                              departLane="first", departPos="base", departSpeed="0")
+                t.vehicle.setSpeedMode(str(tid), 0)
+                t.vehicle.setLaneChangeMode(str(tid), 0)
+            for i in range(sl.start, sl.stop):
+                if rk[i] in routed:
+                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], 2, 5.0)
+            for k in present - now:
+                t.vehicle.remove(str(int(rec.track_ids[k])))
+            present = now
+            t.simulationStep()
+            n += 1
+            if n >= steps:
+                break
+        for vid in t.vehicle.getIDList():
+            t.vehicle.remove(vid)
+    rate = n / (time.perf_counter() - t0)
+    sim.close()
+    return rate
+
+
+def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped: bool, seed: int = 0) -> dict:
+    import gymnasium as gym
+
+    import shail_sumo  # noqa: F401
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    if wrapped:
+        env = gym.make("ShailSumo-v0", scenario=str(scenario), recordings=[recording], reactive=reactive)
+    else:
+        env = ShailSumoEnv(scenario, [recording], reactive=reactive)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1, 1, (steps, 1)).astype(np.float32)
+    episodes = handovers = 0
+    t0 = time.perf_counter()
+    for i in range(steps):
+        _, _, te, tr, info = env.step(actions[i])
+        if te or tr:
+            episodes += 1
+            handovers += info["handovers_total"]
+            env.reset()
+    rate = steps / (time.perf_counter() - t0)
+    env.close()
+    return {"steps_per_s": rate, "episodes": episodes, "handovers": handovers}
+
+
+def soak(scenario: Path, recording: int, steps: int) -> dict:
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    env = ShailSumoEnv(scenario, [recording], reactive=True)
+    env.reset(seed=1)
+    rng = np.random.default_rng(1)
+    warm = min(20_000, steps // 10)
+    start = None
+    samples = []
+    for i in range(steps):
+        _, _, te, tr, _ = env.step(rng.uniform(-1, 1, 1))
+        if te or tr:
+            env.reset()
+        if i == warm:
+            start = rss_mb()
+        if i % 20_000 == 0:
+            samples.append((i, rss_mb()))
+    end = rss_mb()
+    env.close()
+    return {"steps": steps, "rss_after_warmup_mb": start, "rss_end_mb": end, "growth_mb": end - start,
+            "samples": samples}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scenario", type=Path, required=True)
+    ap.add_argument("--recording", type=int, default=0)
+    ap.add_argument("--steps", type=int, default=20_000)
+    ap.add_argument("--soak", type=int, default=0, help="steps of the memory soak (0: skip)")
+    ap.add_argument("--json", type=Path)
+    args = ap.parse_args()
+    res: dict = {"scenario": str(args.scenario), "recording": args.recording, "steps": args.steps}
+    res["bare_steps_per_s"] = bare_replay(args.scenario, args.recording, args.steps)
+    for reactive in (False, True):
+        key = "reactive_on" if reactive else "reactive_off"
+        res[key] = env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=False)
+        res[key + "_gym_make"] = env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=True)
+    bare_us = 1e6 / res["bare_steps_per_s"]
+    for key in ("reactive_off", "reactive_on"):
+        res[key]["time_per_step_vs_bare"] = (1e6 / res[key]["steps_per_s"]) / bare_us
+    if args.soak:
+        res["soak"] = soak(args.scenario, args.recording, args.soak)
+    print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step)")
+    for key in ("reactive_off", "reactive_on"):
+        r, g = res[key], res[key + "_gym_make"]
+        print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare; "
+              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers)")
+    if args.soak:
+        s = res["soak"]
+        print(f"soak {s['steps']} steps: RSS {s['rss_after_warmup_mb']:.1f} -> {s['rss_end_mb']:.1f} MB "
+              f"(growth {s['growth_mb']:.1f} MB)")
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(res, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
