@@ -355,3 +355,28 @@ def test_paired_overlap_agrees_with_the_safety_module() -> None:
                                           np.array([4.0]), np.array([1.7]))[0] for i in range(n)])
     assert got.any() and (~got).any()
     assert np.array_equal(got, want)
+
+
+def test_export_fcd_with_a_checkpoint_policy(tmp_path: Path) -> None:
+    from stable_baselines3 import PPO
+
+    env = ShailSumoEnv(SCN, [0])
+    try:
+        model = PPO("MlpPolicy", env, n_steps=64, batch_size=32, seed=0, device="cpu")
+        model.save(tmp_path / "policy.zip")
+    finally:
+        env.close()
+    ego = int(load_recording(SCN, 0).egos()[2])
+    out = tmp_path / "trace.xml"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(SCN), "--ego",
+                           str(ego), "--policy", str(tmp_path / "policy.zip"), "--out", str(out)],
+                          capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 0, proc.stderr
+    assert out.stat().st_size > 1000 and f'id="{ego}"' in out.read_text()
+    bad = tmp_path / "bad.zip"
+    bad.write_text("no")
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(SCN), "--ego",
+                           str(ego), "--policy", str(bad), "--out", str(tmp_path / "t2.xml")],
+                          capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 2 and "not a Stable-Baselines3 checkpoint" in proc.stderr
+    assert not (tmp_path / "t2.xml").exists()

@@ -105,6 +105,7 @@ class CoSimulation:
         self.reactive: dict[int, _Reactive] = {}
         self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
+        self.last: StepResult | None = None  # what the last reset/step produced
 
     # ------------------------------------------------------------------------------------------
     def _start(self, begin_frame: int | None = None) -> None:
@@ -297,8 +298,9 @@ class CoSimulation:
             length=rec.length[tk], width=rec.width[tk], reactive=react,
         )
         report = self._collisions(snap, tk)
-        return StepResult(snap, report, self.ego_s >= self._ego_end, handovers,
-                          tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
+        self.last = StepResult(snap, report, self.ego_s >= self._ego_end, handovers,
+                               tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
+        return self.last
 
     def _collisions(self, snap: Snapshot, tk: np.ndarray) -> CollisionReport:
         """:func:`collision_report` of the snapshot, with a fast path for the usual step: no vehicle
