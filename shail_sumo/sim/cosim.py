@@ -49,7 +49,7 @@ class CoSimConfig:
 
     reactive: bool = True
     horizon_s: float = 2.0  # handover look-ahead
-    check_every: int = 3  # steps between handover checks
+    check_every: int = 4  # steps between handover checks
     lookahead_m: float = 40.0  # path look-ahead of handed-over vehicles
     match_threshold: float = 5.0  # moveToXY map-matching search radius (m)
     leader_decel: float = 2.5  # assumed leader max deceleration for getFollowSpeed
@@ -306,13 +306,19 @@ class CoSimulation:
         """:func:`collision_report` of the snapshot, with a fast path for the usual step: no vehicle
         near the ego and no handed-over vehicle, where the only possible overlaps are between two
         replayed vehicles, which the recording fixes per frame (computed once per frame, cached)."""
-        if self.reactive:
-            return collision_report(snap)
         rec = self.rec
         d = snap.xy - snap.ego_xy
-        reach = self._ego_radius + self._half_diag[tk]
+        r_all = self._half_diag[tk]
+        reach = self._ego_radius + r_all
         if np.any(np.einsum("ij,ij->i", d, d) < reach * reach):
             return collision_report(snap)
+        if self.reactive:  # handed-over vehicles may touch anyone: test their circles against all
+            rv = np.flatnonzero(snap.reactive)
+            dd = snap.xy[rv, None, :] - snap.xy[None, :, :]
+            near = np.einsum("ijk,ijk->ij", dd, dd) < (r_all[rv, None] + r_all[None, :]) ** 2
+            near[np.arange(len(rv)), rv] = False
+            if near.any():
+                return collision_report(snap)
         pairs = self._frame_pairs.get(self.frame)
         if pairs is None:
             sl = rec.rows_at(self.frame)
