@@ -373,10 +373,7 @@ class CoSimulation:
             if not classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew, *other)[0]:
                 path = rec.path(int(rec.track_ids[k]))
                 jj = min(int(j0[row]), len(path.s_at_frame) - 1)
-                self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
-                self._skip.add(k)
-                self._skip_mask[k] = True
-                self._hidden[k] = True
+                self._hand_over(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
                 count += 1
         self.handover_total += count
         return count
@@ -397,19 +394,24 @@ class CoSimulation:
         if gap is None or gap > v0 * v0 / (2 * 3.0) + 5.0:
             return False
         v_safe = math.sqrt(2 * 4.5 * max(gap - 1.0, 0.0))
-        self.reactive[k] = _Reactive(k, path, s0, min(v0, v_safe))
+        self._hand_over(k, path, s0, min(v0, v_safe))
+        self.handover_total += 1
+        return True
+
+    def _hand_over(self, k: int, path: RecordedPath, s: float, v: float) -> None:
+        """From now on vehicle ``k`` moves by its (s, v) state along its path, not by the recording."""
+        self.reactive[k] = _Reactive(k, path, s, v)
         self._skip.add(k)
         self._skip_mask[k] = True
         self._hidden[k] = True
-        self.handover_total += 1
-        return True
 
     def _gap_to_ego(self, path: RecordedPath, s: float, k: int) -> float | None:
         """Bumper gap along ``path`` from arc length ``s`` to the ego, if the ego is on it ahead."""
         ex, ey, eh = self.ego_path.pose(self.ego_s)
-        hit = _path_gap(path, s, self._ahead, float(self.rec.length[k]), float(self.rec.width[k]),
-                        ex, ey, eh, self._ego_len, self._ego_wid)
-        return None if hit is None else hit[0]
+        qx, qy, _ = path.poses(s + self._ahead)
+        hit = _first_touch(qx, qy, float(self.rec.width[k]), np.array([[ex, ey, eh]]), np.array([math.cos(eh)]),
+                           np.array([math.sin(eh)]), np.array([self._ego_len]), np.array([self._ego_wid]))
+        return None if hit is None else float(self._ahead[hit[1]]) - 0.5 * float(self.rec.length[k])
 
     def _advance_reactive(self) -> None:
         """Car-following speed for every handed-over vehicle, then move it along its path."""
@@ -417,7 +419,6 @@ class CoSimulation:
             return
         rec = self.rec
         ex, ey, eh = self.ego_path.pose(self.ego_s)
-        keys = [-1] + list(self.reactive)
         poses = [(ex, ey, eh)] + [r.path.pose(r.s) for r in self.reactive.values()]
         o = np.array(poses)  # (m, 3) of the possible leaders: the ego and every handed-over vehicle
         ov = np.array([self.ego_v] + [r.v for r in self.reactive.values()])
@@ -438,17 +439,12 @@ class CoSimulation:
                 new[k] = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
                 continue
             qx, qy, qh = r.path.poses(r.s + ahead)
-            dx = qx[None, :] - o[:, 0:1]
-            dy = qy[None, :] - o[:, 1:2]
-            u = np.abs(dx * cos_o[:, None] + dy * sin_o[:, None]) - 0.5 * ol[:, None]
-            w = np.abs(-dx * sin_o[:, None] + dy * cos_o[:, None]) - 0.5 * ow[:, None]
-            touch = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0)) < 0.5 * wk + 0.3  # (m, points)
-            touch[n] = False  # not itself
+            own, ow[n] = ow[n], -1e9  # never its own leader
+            hit = _first_touch(qx, qy, wk, o, cos_o, sin_o, ol, ow)
+            ow[n] = own
             best_gap, lead_v = math.inf, 0.0
-            if touch.any():
-                first = np.where(touch.any(axis=1), touch.argmax(axis=1), len(ahead))
-                m = int(np.argmin(first))
-                i = int(first[m])
+            if hit is not None:
+                m, i = hit
                 best_gap = float(ahead[i]) - 0.5 * lk
                 lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - float(qh[i])))
             vid = str(int(rec.track_ids[k]))
@@ -500,19 +496,18 @@ def idm_speed(v: float, gap: float, v_lead: float, vtype: dict[str, str], dt: fl
     return max(0.0, v + max(acc, -float(vtype.get("emergencyDecel", 9.0))) * dt)
 
 
-def _path_gap(path: RecordedPath, s: float, ahead: np.ndarray, length: float, width: float,
-              ox: float, oy: float, oh: float, ol: float, ow: float, margin: float = 0.3) -> tuple[float, float] | None:
-    """Where a vehicle following ``path`` from arc length ``s`` would first touch another vehicle's
-    rectangle (a leader, or a car standing in a merge or crossing): (bumper gap, path heading
-    there), or None if the rectangle is not on the path within the look-ahead."""
-    qx, qy, qh = path.poses(s + ahead)
-    c, sn = math.cos(oh), math.sin(oh)
-    dx, dy = qx - ox, qy - oy
-    u = np.abs(dx * c + dy * sn) - 0.5 * ol
-    w = np.abs(-dx * sn + dy * c) - 0.5 * ow
-    out = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0))
-    touching = np.flatnonzero(out < 0.5 * width + margin)
-    if len(touching) == 0:
+def _first_touch(qx: np.ndarray, qy: np.ndarray, width: float, o: np.ndarray, cos_o: np.ndarray,
+                 sin_o: np.ndarray, ol: np.ndarray, ow: np.ndarray, margin: float = 0.3) -> tuple[int, int] | None:
+    """The first look-ahead point (qx, qy) of a vehicle of ``width`` that comes within ``margin`` of
+    one of m rectangles (centres/headings ``o`` (m, 3), sizes ``ol``, ``ow``): (rectangle, point),
+    or None. Finds leaders and cars standing in a merge or crossing alike."""
+    dx = qx[None, :] - o[:, 0:1]
+    dy = qy[None, :] - o[:, 1:2]
+    u = np.abs(dx * cos_o[:, None] + dy * sin_o[:, None]) - 0.5 * ol[:, None]
+    w = np.abs(-dx * sin_o[:, None] + dy * cos_o[:, None]) - 0.5 * ow[:, None]
+    touch = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0)) < 0.5 * width + margin  # (m, points)
+    if not touch.any():
         return None
-    i = int(touching[0])
-    return float(ahead[i]) - 0.5 * length, float(qh[i])
+    first = np.where(touch.any(axis=1), touch.argmax(axis=1), touch.shape[1])
+    m = int(np.argmin(first))
+    return m, int(first[m])
