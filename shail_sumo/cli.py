@@ -182,12 +182,44 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_evaluate(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="evaluate a model on every test ego of an experiment (A: FT 000, B: FT 004)")
+    p.add_argument("--experiment", choices=("A", "B"), default="A")
+    p.add_argument("--model", choices=("expert", "idm"), required=True)
+    p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario (convert-scenario --recordings 0-4)")
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--no-reactive", action="store_true")
+    p.add_argument("--max-egos", type=int, default=None, help="evaluate only the first N test egos (smoke runs)")
+    p.set_defaults(func=cmd_evaluate)
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+    from rich.table import Table
+
+    from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
+
+    cfg = EvalConfig(str(args.scenario), args.experiment, args.model, not args.no_reactive, max_egos=args.max_egos)
+    with Progress(transient=True) as bar:
+        task = bar.add_task(f"{args.model} on experiment {args.experiment}", total=None)
+        summary = evaluate(cfg, args.out, lambda n, total: bar.update(task, completed=n, total=total))
+    t = Table(title=f"{args.model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
+    t.add_column("metric")
+    t.add_column("value", justify="right")
+    for k, v in summary.items():
+        t.add_row(k, f"{v:.4g}" if isinstance(v, float) else str(v))
+    Console().print(t)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="shail-sumo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     _add_convert(sub)
     _add_demo(sub)
     _add_export_fcd(sub)
+    _add_evaluate(sub)
     return parser
 
 

@@ -1,0 +1,122 @@
+"""Evaluate a model on the paper's protocol: every test ego once, deterministic, reactive traffic on.
+
+Experiments (FT = DR_USA_Roundabout_FT): ``A`` tests on recording 000, ``B`` on recording 004.
+For every test ego the *expert* episode (the recorded ego's derived accelerations, driven through
+the same env) is run as well; metrics compare the model against it
+(:mod:`shail_sumo.evaluation.metrics`). One time limit (100 s) for every model.
+
+Outputs in ``OUT``: ``summary.json`` (metric -> value), ``episodes.csv`` (every step of every
+episode of the model), ``expert_episodes.csv`` and ``config.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from shail_sumo.errors import ConfigError
+
+EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4}
+EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3)}
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """What an evaluation runs."""
+
+    scenario: str
+    experiment: str = "A"
+    model: str = "expert"  # expert | idm
+    reactive: bool = True
+    time_limit_s: float = 100.0
+    max_egos: int | None = None
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.experiment not in EXPERIMENT_TEST_RECORDING:
+            raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
+        if self.model not in ("expert", "idm"):
+            raise ConfigError(f"model {self.model!r} is unknown here; use expert or idm")
+        if self.time_limit_s <= 0:
+            raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
+
+    @property
+    def recording(self) -> int:
+        return EXPERIMENT_TEST_RECORDING[self.experiment]
+
+
+#: An agent: (env, info of the last step) -> normalised action in [-1, 1].
+Agent = Callable[[object, dict], float]
+
+
+def _expert_agent(env, info: dict) -> float:
+    sim = env.sim
+    acc, _ = sim.rec.expert_for(sim.ego_id)
+    j = sim.frame - int(sim.rec.first_frame[sim.ego_k])
+    return float(acc[j]) / 10.0 if j < len(acc) else 0.0
+
+
+def _idm_agent() -> Agent:
+    from shail_sumo.policies.idm import IDMPolicy
+
+    policy = IDMPolicy()
+
+    def act(env, info: dict) -> float:
+        sim = env.sim
+        return float(policy.normalised_action(sim.last.snapshot, sim.ego_path, sim.ego_s))
+
+    return act
+
+
+def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=None) -> list:
+    """One deterministic episode per ego; returns :class:`EpisodeRecord` objects."""
+    from shail_sumo.evaluation.metrics import EpisodeRecord
+
+    rec = env.sim.data[recording]
+    end_t = (rec.frame_end - 1) * 0.1
+    out = []
+    for n, ego in enumerate(egos):
+        _, info = env.reset(options={"ego": int(ego), "recording": recording})
+        infos = [info]
+        done = False
+        while not done:
+            a = agent(env, info)
+            _, _, te, tr, info = env.step(np.array([a], np.float32))
+            infos.append(info)
+            done = te or tr
+        out.append(EpisodeRecord.from_steps(infos, recording_end_t=end_t, success_end=bool(env.sim.last.reached_end)))
+        if progress:
+            progress(n + 1, len(egos))
+    return out
+
+
+def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
+    """Run the model and the expert on every test ego; write and return the summary."""
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+    from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
+
+    env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s)
+    try:
+        egos = [int(e) for e in env.sim.data[cfg.recording].egos(env.config.min_ego_frames)][: cfg.max_egos]
+        expert = run_episodes(env, _expert_agent, egos, cfg.recording, progress)
+        if cfg.model == "expert":
+            policy = expert
+        else:
+            policy = run_episodes(env, _idm_agent(), egos, cfg.recording, progress)
+    finally:
+        env.close()
+    summary = summarize(policy, expert)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_episodes_csv(out_dir / "episodes.csv", policy)
+    write_episodes_csv(out_dir / "expert_episodes.csv", expert)
+    (out_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=1) + "\n")
+    tmp = out_dir / ".summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=1, sort_keys=True) + "\n")
+    os.replace(tmp, out_dir / "summary.json")
+    return summary
