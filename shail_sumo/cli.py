@@ -185,7 +185,9 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
 def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="evaluate a model on every test ego of an experiment (A: FT 000, B: FT 004)")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
-    p.add_argument("--model", choices=("expert", "idm"), required=True)
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--model", choices=("expert", "idm"))
+    src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train)")
     p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario (convert-scenario --recordings 0-4)")
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--no-reactive", action="store_true")
@@ -200,16 +202,79 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
     from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
 
-    cfg = EvalConfig(str(args.scenario), args.experiment, args.model, not args.no_reactive, max_egos=args.max_egos)
+    import json
+
+    from shail_sumo.errors import InputError
+
+    model, run = args.model, None
+    if args.run is not None:
+        cfg_file = args.run / "config.json"
+        if not cfg_file.is_file():
+            raise InputError(f"{args.run}: not a training run (no config.json); pass a directory made by 'shail-sumo train'")
+        model, run = json.loads(cfg_file.read_text())["model"], str(args.run)
+    cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
+                     run_dir=run)
     with Progress(transient=True) as bar:
-        task = bar.add_task(f"{args.model} on experiment {args.experiment}", total=None)
+        task = bar.add_task(f"{model} on experiment {args.experiment}", total=None)
         summary = evaluate(cfg, args.out, lambda n, total: bar.update(task, completed=n, total=total))
-    t = Table(title=f"{args.model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
+    t = Table(title=f"{model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
     t.add_column("metric")
     t.add_column("value", justify="right")
     for k, v in summary.items():
         t.add_row(k, f"{v:.4g}" if isinstance(v, float) else str(v))
     Console().print(t)
+    return 0
+
+
+def _add_train(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train a learned model (bc) on an experiment's training recordings")
+    p.add_argument("--model", choices=("bc",), required=True)
+    p.add_argument("--experiment", choices=("A", "B"), default="A")
+    p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario with recordings 0-4")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", type=Path, required=True, help="run directory (policy.pt, config.json, history.json)")
+    p.set_defaults(func=cmd_train)
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    import json
+    from dataclasses import asdict
+
+    from shail_sumo.evaluation.evaluate import EXPERIMENT_TRAIN_RECORDINGS
+    from shail_sumo.training.bc import BCConfig, train_bc
+    from shail_sumo.training.expert_data import ExpertData, expert_data
+
+    recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
+    data = ExpertData.concat([expert_data(args.scenario, r) for r in recs])
+    cfg = BCConfig(seed=args.seed)
+    policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard")
+    args.out.mkdir(parents=True, exist_ok=True)
+    policy.save(args.out / "policy.pt")
+    (args.out / "config.json").write_text(json.dumps(
+        {"model": args.model, "experiment": args.experiment, "train_recordings": list(recs), "scenario": str(args.scenario),
+         "bc": asdict(cfg)}, indent=1) + "\n")
+    print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}) on {len(data)} pairs: "
+          f"best validation NLL {history['best_val_nll']:.3f} at epoch {history['best_epoch']} -> {args.out}")
+    return 0
+
+
+def _add_table(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("table", help="the paper's results table from evaluation directories")
+    p.add_argument("runs", type=Path, nargs="+", help="directories written by 'shail-sumo evaluate --out'")
+    p.add_argument("--format", choices=("md", "latex"), default="md")
+    p.add_argument("--json", type=Path, help="also write experiment -> model -> metric -> {mean, two_sigma, n_seeds}")
+    p.set_defaults(func=cmd_table)
+
+
+def cmd_table(args: argparse.Namespace) -> int:
+    import json
+
+    from shail_sumo.evaluation.table import collect, render
+
+    results = collect(args.runs)
+    print(render(results, args.format), end="")
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
     return 0
 
 
@@ -220,6 +285,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_demo(sub)
     _add_export_fcd(sub)
     _add_evaluate(sub)
+    _add_train(sub)
+    _add_table(sub)
     return parser
 
 

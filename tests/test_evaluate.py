@@ -43,3 +43,49 @@ def test_config_errors_and_cli(tmp_path: Path) -> None:
                           capture_output=True, text=True, cwd=REPO)
     assert proc.returncode == 0, proc.stderr
     assert "success_rate" in proc.stdout and (tmp_path / "o" / "summary.json").is_file()
+
+
+def test_train_bc_then_evaluate_the_run(tmp_path: Path) -> None:
+    import shutil
+
+    scn = tmp_path / "scn"
+    shutil.copytree(SYNTHETIC_SCENARIO, scn)
+    run = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "train", "--model", "bc", "--experiment", "A",
+                           "--scenario", str(scn), "--seed", "3", "--out", str(run)], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 0, proc.stderr
+    assert (run / "policy.pt").is_file() and json.loads((run / "config.json").read_text())["model"] == "bc"
+    out = tmp_path / "ev"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--run", str(run), "--scenario", str(scn),
+                           "--out", str(out), "--max-egos", "10"], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 0, proc.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["n_episodes"] == 10 and 0.0 <= s["success_rate"] <= 1.0 and s["travel_distance"] > 10.0
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--run", str(tmp_path), "--scenario",
+                           str(scn), "--out", str(out)], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 2 and "not a training run" in proc.stderr
+
+
+def test_table_aggregates_seeds(tmp_path: Path) -> None:
+    from shail_sumo.evaluation.table import collect, render
+
+    base = {"success_rate": 0.5, "travel_distance": 60.0, "rmse_10s": 10.0, "rmse_10s_survivors": 9.0,
+            "delta_v_avg": 1.0, "accel_jsd": 0.02}
+    for seed, sr in ((1, 0.6), (2, 0.8)):
+        d = tmp_path / f"bc{seed}"
+        d.mkdir()
+        (d / "summary.json").write_text(json.dumps({**base, "success_rate": sr}))
+        (d / "config.json").write_text(json.dumps({"experiment": "A", "model": "bc"}))
+    d = tmp_path / "idm"
+    d.mkdir()
+    (d / "summary.json").write_text(json.dumps(base))
+    (d / "config.json").write_text(json.dumps({"experiment": "A", "model": "idm"}))
+    res = collect(sorted(tmp_path.iterdir()))
+    assert res["A"]["bc"]["success_rate"] == {"mean": 0.7, "two_sigma": pytest.approx(0.2), "n_seeds": 2}
+    md = render(res, "md")
+    assert "| A | IDM | 50.0 | 60.0 | 10.0 | 1.00 | 0.020 |" in md
+    assert "70.0 ± 20.0" in md and md.index("IDM") < md.index("BC")
+    assert r"70.0 $\pm$ 20.0" in render(res, "latex")
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", str(tmp_path)], capture_output=True,
+                          text=True, cwd=REPO)
+    assert proc.returncode == 2 and "not an evaluation directory" in proc.stderr

@@ -31,17 +31,20 @@ class EvalConfig:
 
     scenario: str
     experiment: str = "A"
-    model: str = "expert"  # expert | idm
+    model: str = "expert"  # expert | idm | bc (with run_dir)
     reactive: bool = True
     time_limit_s: float = 100.0
     max_egos: int | None = None
     seed: int = 0
+    run_dir: str | None = None  # a training run (shail-sumo train) for learned models
 
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
             raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
-        if self.model not in ("expert", "idm"):
-            raise ConfigError(f"model {self.model!r} is unknown here; use expert or idm")
+        if self.model not in ("expert", "idm", "bc"):
+            raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm or a --run of bc")
+        if self.model == "bc" and not self.run_dir:
+            raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
 
@@ -106,8 +109,14 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
         expert = run_episodes(env, _expert_agent, egos, cfg.recording, progress)
         if cfg.model == "expert":
             policy = expert
-        else:
+        elif cfg.model == "idm":
             policy = run_episodes(env, _idm_agent(), egos, cfg.recording, progress)
+        else:
+            from shail_sumo.policies.bc import GaussianMLPPolicy
+            from shail_sumo.training.bc import bc_agent
+
+            net = GaussianMLPPolicy.load(Path(cfg.run_dir) / "policy.pt")
+            policy = run_episodes(env, bc_agent(net), egos, cfg.recording, progress)
     finally:
         env.close()
     summary = summarize(policy, expert)

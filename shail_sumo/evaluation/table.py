@@ -1,0 +1,66 @@
+"""The paper's results table from evaluation directories (``shail-sumo evaluate --out DIR``).
+
+Runs are grouped by (experiment, model); learned models' seeds are aggregated as mean +- 2 sigma
+(numpy population std, like the reference). Columns as in the paper: Success %, Travel Dist.,
+RMSE10s, |dV_avg|, Accel. JSD.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Sequence
+
+from shail_sumo.errors import InputError
+from shail_sumo.evaluation.metrics import aggregate_seeds
+
+COLUMNS = (("success_rate", "Success %", 100.0, 1), ("travel_distance", "Travel Dist.", 1.0, 1),
+           ("rmse_10s", "RMSE10s", 1.0, 1), ("delta_v_avg", "|ΔV_avg|", 1.0, 2), ("accel_jsd", "Accel. JSD", 1.0, 3))
+MODEL_ORDER = ("expert", "idm", "sumo", "bc", "gail", "hail", "shail")
+
+
+def collect(runs: Sequence[Path]) -> dict[str, dict[str, dict]]:
+    """experiment -> model -> metric -> {mean, two_sigma, n_seeds}, from evaluation directories."""
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for run in runs:
+        run = Path(run)
+        summary, config = run / "summary.json", run / "config.json"
+        if not summary.is_file() or not config.is_file():
+            raise InputError(f"{run}: not an evaluation directory (needs summary.json and config.json); "
+                             "pass directories written by 'shail-sumo evaluate --out'")
+        cfg = json.loads(config.read_text())
+        groups.setdefault((cfg["experiment"], cfg["model"]), []).append(json.loads(summary.read_text()))
+    out: dict[str, dict[str, dict]] = {}
+    for (exp, model), summaries in sorted(groups.items()):
+        out.setdefault(exp, {})[model] = aggregate_seeds(summaries)
+    return out
+
+
+def _cell(stats: dict, scale: float, digits: int, latex: bool) -> str:
+    mean, two = stats["mean"] * scale, stats["two_sigma"] * scale
+    pm = r" $\pm$ " if latex else " ± "
+    return f"{mean:.{digits}f}" if stats["n_seeds"] <= 1 else f"{mean:.{digits}f}{pm}{two:.{digits}f}"
+
+
+def render(results: dict[str, dict[str, dict]], fmt: str = "md") -> str:
+    """The table as Markdown (``md``) or a LaTeX ``tabular`` (``latex``)."""
+    if fmt not in ("md", "latex"):
+        raise InputError(f"--format {fmt!r}: use md or latex")
+    latex = fmt == "latex"
+    lines = []
+    head = ["Exp.", "Model"] + [c[1] for c in COLUMNS]
+    if latex:
+        lines += [r"\begin{tabular}{ll" + "r" * len(COLUMNS) + "}", r"\toprule",
+                  " & ".join(h.replace("%", r"\%").replace("ΔV", r"$\Delta V$") for h in head) + r" \\", r"\midrule"]
+    else:
+        lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for exp in sorted(results):
+        models = sorted(results[exp], key=lambda m: MODEL_ORDER.index(m) if m in MODEL_ORDER else 99)
+        for model in models:
+            stats = results[exp][model]
+            name = "Expert" if model == "expert" else model.upper()
+            cells = [exp, name] + [_cell(stats[key], scale, d, latex) for key, _, scale, d in COLUMNS]
+            lines.append(" & ".join(cells) + r" \\" if latex else "| " + " | ".join(cells) + " |")
+    if latex:
+        lines += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
