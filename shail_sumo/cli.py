@@ -186,7 +186,7 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="evaluate a model on every test ego of an experiment (A: FT 000, B: FT 004)")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
     src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--model", choices=("expert", "idm"))
+    src.add_argument("--model", choices=("expert", "idm", "sumo"))
     src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train)")
     p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario (convert-scenario --recordings 0-4)")
     p.add_argument("--out", type=Path, required=True)

@@ -380,3 +380,27 @@ def test_export_fcd_with_a_checkpoint_policy(tmp_path: Path) -> None:
                           capture_output=True, text=True, cwd=REPO)
     assert proc.returncode == 2 and "not a Stable-Baselines3 checkpoint" in proc.stderr
     assert not (tmp_path / "t2.xml").exists()
+
+
+def test_sumo_driver_mode_hands_the_ego_to_sumo() -> None:
+    from shail_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="ego_driver"):
+        CoSimConfig(ego_driver="human")
+    env = ShailSumoEnv(SCN, [0], ego_driver="sumo")
+    try:
+        rec = env.sim.data[0]
+        ego = int(rec.egos()[4])
+        _, info = env.reset(options={"ego": ego})
+        start = np.array([info["x"], info["y"]])
+        done, steps, speeds = False, 0, []
+        while not done and steps < 1000:
+            _, _, te, tr, info = env.step(np.array([-1.0], np.float32))  # ignored: SUMO drives
+            speeds.append(info["speed"])
+            steps += 1
+            done = te or tr
+        assert max(speeds) > 3.0  # it drove although the action said "brake"
+        assert np.hypot(info["x"] - start[0], info["y"] - start[1]) > 20.0
+        assert info["success"] or info["ego_collision"] or tr
+    finally:
+        env.close()

@@ -47,13 +47,13 @@ class ShailSumoEnv(gym.Env):
 
     def __init__(self, scenario: str | Path, recordings: Sequence[int] = (0,), reactive: bool = True,
                  observation: str = "shail", time_limit_s: float = 100.0, egos: Sequence[int] | None = None,
-                 min_ego_frames: int = 10, cosim: CoSimConfig | None = None) -> None:
+                 min_ego_frames: int = 10, cosim: CoSimConfig | None = None, ego_driver: str = "path") -> None:
         super().__init__()
         self.config = EnvConfig(time_limit_s, min_ego_frames, observation)
         self.obs_spec = get_observation(observation)
-        cfg = cosim or CoSimConfig(reactive=reactive)
-        if cosim is not None and cosim.reactive != reactive:
-            cfg = CoSimConfig(**{**cosim.__dict__, "reactive": reactive})
+        cfg = cosim or CoSimConfig(reactive=reactive, ego_driver=ego_driver)
+        if cosim is not None and (cosim.reactive != reactive or cosim.ego_driver != ego_driver):
+            cfg = CoSimConfig(**{**cosim.__dict__, "reactive": reactive, "ego_driver": ego_driver})
         self.sim = CoSimulation(scenario, recordings, cfg)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = gym.spaces.Box(np.asarray(self.obs_spec.low, np.float32),

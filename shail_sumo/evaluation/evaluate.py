@@ -41,8 +41,8 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
             raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
-        if self.model not in ("expert", "idm", "bc"):
-            raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm or a --run of bc")
+        if self.model not in ("expert", "idm", "sumo", "bc"):
+            raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm, sumo or a --run of bc")
         if self.model == "bc" and not self.run_dir:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
@@ -111,6 +111,11 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             policy = expert
         elif cfg.model == "idm":
             policy = run_episodes(env, _idm_agent(), egos, cfg.recording, progress)
+        elif cfg.model == "sumo":  # SUMO drives the ego: the action is ignored
+            env.close()
+            env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
+                               ego_driver="sumo")
+            policy = run_episodes(env, lambda e, i: 0.0, egos, cfg.recording, progress)
         else:
             from shail_sumo.policies.bc import GaussianMLPPolicy
             from shail_sumo.training.bc import bc_agent

@@ -57,8 +57,14 @@ class CoSimConfig:
     fcd_file: Path | None = None  # write SUMO's FCD output here (export mode)
     fcd_geo: bool = False
     sumo_collisions: bool = False  # SUMO's own collision check (a cross-check; costs time)
+    #: "path": the ego follows its recorded path with the commanded acceleration; "sumo": the ego is
+    #: handed to SUMO (its vType's IDM car following and SUMO's junction logic along its route)
+    ego_driver: str = "path"
+    sumo_driver_v0: float = 8.94  # desired speed of the SUMO-driven ego (the paper's IDM v0)
 
     def __post_init__(self) -> None:
+        if self.ego_driver not in ("path", "sumo"):
+            raise ConfigError(f"ego_driver={self.ego_driver!r}: use 'path' or 'sumo'")
         if self.horizon_s <= 0 or self.check_every < 1 or self.lookahead_m <= 0 or self.match_threshold <= 0:
             raise ConfigError("CoSimConfig horizon_s, check_every, lookahead_m and match_threshold must be > 0")
 
@@ -179,6 +185,9 @@ class CoSimulation:
         self.offset = sumo_frame - f0  # SUMO labels the step that places recorded frame f with f + offset
         self._prefix = f"r{recording}_"
         self._ego_vid = str(self.ego_id)
+        self._sumo_ego = self.config.ego_driver == "sumo"
+        self._ego_arrived = False
+        self._sumo_pose = self.ego_path.pose(self.ego_s)
         self._ego_len = float(rec.length[k])
         self._ego_wid = float(rec.width[k])
         self._ego_radius = 0.5 * math.hypot(self._ego_len, self._ego_wid)
@@ -195,6 +204,8 @@ class CoSimulation:
         self._hidden[k] = True
         self._place(f0, first=True)
         t.simulationStep()
+        if self._sumo_ego:
+            self._read_sumo_ego()
         return self._observe(handovers=0)
 
     # ------------------------------------------------------------------------------------------
@@ -203,15 +214,18 @@ class CoSimulation:
         if self.rec is None:
             raise InputError("step() before reset(); call reset(recording, ego) first")
         f = self.frame + 1
-        s, v, a = step_dynamics(self.ego_s, self.ego_v, float(accel))
-        self.ego_s, self.ego_v, self.ego_a = s, v, a
-        x, y, h = self.ego_path.pose(s)
-        self.ego_yaw_rate = (h - self.ego_heading) / DT
-        self.ego_heading = h
+        if not self._sumo_ego:
+            s, v, a = step_dynamics(self.ego_s, self.ego_v, float(accel))
+            self.ego_s, self.ego_v, self.ego_a = s, v, a
+            x, y, h = self.ego_path.pose(s)
+            self.ego_yaw_rate = (h - self.ego_heading) / DT
+            self.ego_heading = h
         self._advance_reactive()
         self.frame = f
         self._place(f)
         self.t.simulationStep()
+        if self._sumo_ego:
+            self._read_sumo_ego()
         self.step_count += 1
         handovers = 0
         if self.config.reactive and self.step_count % self.config.check_every == 0:
@@ -223,6 +237,38 @@ class CoSimulation:
         c, s_ = math.cos(h), math.sin(h)
         self.t.vehicle.moveToXY(vid, "", -1, x + 0.5 * length * c, y + 0.5 * length * s_,
                                 (90.0 - h * _DEG) % 360.0, 2, self.config.match_threshold)
+
+    def _ego_pose(self) -> tuple[float, float, float]:
+        """The ego's centre and heading: on its path, or where SUMO drives it."""
+        return self._sumo_pose if self._sumo_ego else self.ego_path.pose(self.ego_s)
+
+    def _add_ego(self) -> None:
+        """Insert the ego as a SUMO-driven vehicle at its matched departure lane and position."""
+        info = self.rec.vehicles[self.ego_id]
+        vid = self._ego_vid
+        self.t.vehicle.add(vid, f"{self._prefix}{self.ego_id}", typeID=f"{self._prefix}t{self.ego_id}", depart="now",
+                           departLane=str(info.depart_lane), departPos=f"{info.depart_pos:.2f}",
+                           departSpeed=f"{min(self.ego_v, self.config.sumo_driver_v0):.2f}")
+        self.t.vehicle.setMaxSpeed(vid, self.config.sumo_driver_v0)
+        self.t.vehicle.setSpeedFactor(vid, 1.0)
+        self._in_sumo.add(self.ego_k)
+
+    def _read_sumo_ego(self) -> None:
+        """After a step: the SUMO-driven ego's state (front bumper -> centre), or its arrival."""
+        t, vid = self.t, self._ego_vid
+        if vid not in t.vehicle.getIDList():
+            if self.step_count > 2 or t.simulation.getArrivedNumber() > 0:
+                self._ego_arrived = True
+            return
+        x, y = t.vehicle.getPosition(vid)
+        h = math.radians(90.0 - t.vehicle.getAngle(vid))
+        v = t.vehicle.getSpeed(vid)
+        self.ego_a = (v - self.ego_v) / DT
+        self.ego_s += DT * (v + self.ego_v) / 2.0
+        self.ego_v = v
+        self.ego_yaw_rate = math.remainder(h - self.ego_heading, 2 * math.pi) / DT
+        self.ego_heading = h
+        self._sumo_pose = (x - 0.5 * self._ego_len * math.cos(h), y - 0.5 * self._ego_len * math.sin(h), h)
 
     def _add(self, k: int) -> None:
         tid = int(self.rec.track_ids[k])
@@ -262,9 +308,10 @@ class CoSimulation:
             self._move(vids_of(rec, k), x, y, h, float(rec.length[k]))
         present.add(self.ego_k)
         if self.ego_k not in in_sumo:
-            self._add(self.ego_k)
-        x, y, h = self.ego_path.pose(self.ego_s)
-        self._move(self._ego_vid, x, y, h, self._ego_len)
+            self._add_ego() if self._sumo_ego else self._add(self.ego_k)
+        if not self._sumo_ego:
+            x, y, h = self.ego_path.pose(self.ego_s)
+            self._move(self._ego_vid, x, y, h, self._ego_len)
         gone = in_sumo - present
         if gone:
             for k in gone:
@@ -290,7 +337,7 @@ class CoSimulation:
             speed = np.concatenate([speed, [r.v for r in self.reactive.values()]])
             tk = np.concatenate([tk, ks])
             react = np.concatenate([react, np.ones(len(ks), bool)])
-        x, y, h = self.ego_path.pose(self.ego_s)
+        x, y, h = self._ego_pose()
         snap = Snapshot(
             t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
             ego_yaw_rate=self.ego_yaw_rate, ego_accel=self.ego_a, ego_length=self._ego_len,
@@ -298,7 +345,7 @@ class CoSimulation:
             length=rec.length[tk], width=rec.width[tk], reactive=react,
         )
         report = self._collisions(snap, tk)
-        self.last = StepResult(snap, report, self.ego_s >= self._ego_end, handovers,
+        self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
                                tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
         return self.last
 
@@ -342,7 +389,7 @@ class CoSimulation:
         rec = self.rec
         sl = rec.rows_at(f)
         tr = rec.row_track[sl]
-        ex, ey, _ = self.ego_path.pose(self.ego_s)
+        ex, ey, _ = self._ego_pose()
         d = rec.row_xy[sl] - (ex, ey)
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
         near = (np.einsum("ij,ij->i", d, d) < reach * reach) & ~self._skip_mask[tr]
@@ -407,7 +454,7 @@ class CoSimulation:
 
     def _gap_to_ego(self, path: RecordedPath, s: float, k: int) -> float | None:
         """Bumper gap along ``path`` from arc length ``s`` to the ego, if the ego is on it ahead."""
-        ex, ey, eh = self.ego_path.pose(self.ego_s)
+        ex, ey, eh = self._ego_pose()
         qx, qy, _ = path.poses(s + self._ahead)
         hit = _first_touch(qx, qy, float(self.rec.width[k]), np.array([[ex, ey, eh]]), np.array([math.cos(eh)]),
                            np.array([math.sin(eh)]), np.array([self._ego_len]), np.array([self._ego_wid]))
@@ -418,7 +465,7 @@ class CoSimulation:
         if not self.reactive:
             return
         rec = self.rec
-        ex, ey, eh = self.ego_path.pose(self.ego_s)
+        ex, ey, eh = self._ego_pose()
         poses = [(ex, ey, eh)] + [r.path.pose(r.s) for r in self.reactive.values()]
         o = np.array(poses)  # (m, 3) of the possible leaders: the ego and every handed-over vehicle
         ov = np.array([self.ego_v] + [r.v for r in self.reactive.values()])
