@@ -228,7 +228,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _add_train(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train a learned model (bc) on an experiment's training recordings")
-    p.add_argument("--model", choices=("bc",), required=True)
+    p.add_argument("--model", choices=("bc", "gail"), required=True)
+    p.add_argument("--steps", type=int, default=None, help="gail: environment steps (default 1,000,000)")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
     p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario with recordings 0-4")
     p.add_argument("--seed", type=int, default=0)
@@ -246,6 +247,15 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     data = ExpertData.concat([expert_data(args.scenario, r) for r in recs])
+    if args.model == "gail":
+        from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
+
+        gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
+                          **({"total_steps": args.steps} if args.steps else {}))
+        train_gail(str(args.scenario), data, gcfg, args.out, progress=False)
+        save_run_config(args.out, args.experiment, str(args.scenario), gcfg)
+        print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
+        return 0
     cfg = BCConfig(seed=args.seed)
     policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard")
     args.out.mkdir(parents=True, exist_ok=True)

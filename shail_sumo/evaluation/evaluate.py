@@ -41,9 +41,9 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
             raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
-        if self.model not in ("expert", "idm", "sumo", "bc"):
+        if self.model not in ("expert", "idm", "sumo", "bc", "gail"):
             raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm, sumo or a --run of bc")
-        if self.model == "bc" and not self.run_dir:
+        if self.model in ("bc", "gail") and not self.run_dir:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
@@ -116,6 +116,12 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
                                ego_driver="sumo")
             policy = run_episodes(env, lambda e, i: 0.0, egos, cfg.recording, progress)
+        elif cfg.model == "gail":
+            from shail_sumo.policies.loading import load_sb3_model
+            from shail_sumo.training.gail import gail_agent
+
+            model = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+            policy = run_episodes(env, gail_agent(model), egos, cfg.recording, progress)
         else:
             from shail_sumo.policies.bc import GaussianMLPPolicy
             from shail_sumo.training.bc import bc_agent

@@ -1,0 +1,211 @@
+"""GAIL: a discriminator over (observation, action) and a PPO generator from Stable-Baselines3.
+
+* Discriminator D(s, a) = P(pair is expert), an MLP on the concatenated observation and normalised
+  action, trained with binary cross-entropy on policy pairs of the last rollout against expert
+  pairs **drawn at random** from the whole demonstration set every update (the reference took the
+  first n after a deterministic roll, so most of B's expert data was never seen, B8).
+* Reward: r = -log(1 - D(s, a)) (= -log D_gen, the reference's form; always > 0), computed for each
+  environment step with the current discriminator by a VecEnv wrapper.
+* Generator: SB3 PPO (MLP 40-40 tanh like the reference's policy, separate value net) on
+  ``SubprocVecEnv`` workers (libsumo runs one simulation per process), reactive traffic on.
+* Logs to TensorBoard (SB3's logger plus ``gail/*`` discriminator scalars).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+import numpy as np
+
+from shail_sumo.errors import ConfigError
+from shail_sumo.training.expert_data import ExpertData
+
+
+@dataclass(frozen=True)
+class GAILConfig:
+    """GAIL hyperparameters (defaults: the reference's where they carry over)."""
+
+    total_steps: int = 1_000_000
+    n_envs: int = 2
+    n_steps: int = 1024  # per env per rollout
+    batch_size: int = 256
+    n_epochs: int = 10
+    learning_rate: float = 3e-4
+    gamma: float = 0.99
+    gae_lambda: float = 0.9
+    clip_range: float = 0.2
+    ent_coef: float = 0.0
+    hidden: int = 40
+    disc_hidden: int = 64
+    disc_lr: float = 1e-3
+    disc_weight_decay: float = 1e-4
+    disc_updates: int = 10
+    disc_batch: int = 512
+    time_limit_s: float = 20.0  # training episodes are cut at 20 s, as the reference's 200-step rollouts
+    seed: int = 0
+    recordings: tuple[int, ...] = field(default=(0,))
+
+    def __post_init__(self) -> None:
+        for name in ("total_steps", "n_envs", "n_steps", "batch_size", "n_epochs", "disc_updates", "disc_batch",
+                     "hidden", "disc_hidden"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+                raise ConfigError(f"GAILConfig.{name}={v!r} must be a positive integer")
+        for name in ("learning_rate", "disc_lr", "time_limit_s"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"GAILConfig.{name}={getattr(self, name)!r} must be > 0")
+        if not 0 < self.gamma <= 1 or not 0 < self.gae_lambda <= 1:
+            raise ConfigError(f"GAILConfig gamma={self.gamma}, gae_lambda={self.gae_lambda} must lie in (0, 1]")
+        if not self.recordings:
+            raise ConfigError("GAILConfig.recordings is empty; give the training recordings, e.g. (0,)")
+
+
+def make_discriminator(obs_dim: int, hidden: int):
+    import torch.nn as nn
+
+    return nn.Sequential(nn.Linear(obs_dim + 1, hidden), nn.Tanh(), nn.Linear(hidden, hidden), nn.Tanh(),
+                         nn.Linear(hidden, 1))
+
+
+class Discriminator:
+    """D(s, a) with its optimiser; ``reward`` and ``update`` work on numpy arrays."""
+
+    def __init__(self, obs_dim: int, cfg: GAILConfig, expert: ExpertData, seed: int) -> None:
+        import torch
+
+        torch.manual_seed(seed)
+        self.net = make_discriminator(obs_dim, cfg.disc_hidden)
+        self.opt = torch.optim.Adam(self.net.parameters(), lr=cfg.disc_lr, weight_decay=cfg.disc_weight_decay)
+        self.cfg = cfg
+        self.expert_obs = torch.as_tensor(expert.obs)
+        self.expert_act = torch.as_tensor(expert.act)
+        self.rng = np.random.default_rng(seed)
+
+    def logits(self, obs, act):
+        import torch
+
+        return self.net(torch.cat([obs, act], dim=1)).squeeze(1)
+
+    def reward(self, obs: np.ndarray, act: np.ndarray) -> np.ndarray:
+        """-log(1 - D(s, a)) = softplus(logit)."""
+        import torch
+
+        with torch.no_grad():
+            z = self.logits(torch.as_tensor(obs, dtype=torch.float32),
+                            torch.as_tensor(np.clip(act, -1, 1), dtype=torch.float32).reshape(-1, 1))
+            return torch.nn.functional.softplus(z).numpy()
+
+    def update(self, gen_obs: np.ndarray, gen_act: np.ndarray) -> dict[str, float]:
+        """Some BCE steps: expert pairs (label 1, drawn at random) against the rollout's pairs (0)."""
+        import torch
+        import torch.nn.functional as F
+
+        g_obs = torch.as_tensor(gen_obs, dtype=torch.float32)
+        g_act = torch.as_tensor(np.clip(gen_act, -1, 1), dtype=torch.float32).reshape(-1, 1)
+        stats = {}
+        for _ in range(self.cfg.disc_updates):
+            n = min(self.cfg.disc_batch, len(g_obs))
+            gi = torch.as_tensor(self.rng.integers(0, len(g_obs), n))
+            ei = torch.as_tensor(self.rng.integers(0, len(self.expert_obs), n))
+            ze = self.logits(self.expert_obs[ei], self.expert_act[ei])
+            zg = self.logits(g_obs[gi], g_act[gi])
+            loss = F.binary_cross_entropy_with_logits(ze, torch.ones_like(ze)) + \
+                F.binary_cross_entropy_with_logits(zg, torch.zeros_like(zg))
+            self.opt.zero_grad()
+            loss.backward()
+            self.opt.step()
+            with torch.no_grad():
+                acc = 0.5 * ((ze > 0).float().mean() + (zg < 0).float().mean())
+            stats = {"disc_loss": float(loss.detach()), "disc_accuracy": float(acc)}
+        return stats
+
+
+def _reward_wrapper(venv, disc: Discriminator):
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class GAILReward(VecEnvWrapper):
+        """Replaces the env reward with the discriminator's (the env reward stays in ``info``)."""
+
+        def reset(self):
+            self._obs = self.venv.reset()
+            return self._obs
+
+        def step_async(self, actions):
+            self._act = np.asarray(actions)
+            self.venv.step_async(actions)
+
+        def step_wait(self):
+            obs, rew, done, infos = self.venv.step_wait()
+            r = disc.reward(self._obs, self._act).astype(np.float32)
+            for i, info in enumerate(infos):
+                info["env_reward"] = float(rew[i])
+            self._obs = obs
+            return obs, r, done, infos
+
+    return GAILReward(venv)
+
+
+def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path, progress: bool = False):
+    """Train; writes ``policy.zip``, ``discriminator.pt`` and ``config.json`` into ``run_dir``."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed, vec_env_cls=SubprocVecEnv,
+                        env_kwargs={"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
+                                    "time_limit_s": cfg.time_limit_s},
+                        vec_env_kwargs={"start_method": "fork"})
+    disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
+    env = _reward_wrapper(venv, disc)
+
+    class DiscriminatorUpdate(BaseCallback):
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            buf = self.model.rollout_buffer
+            obs = buf.observations.reshape(-1, buf.observations.shape[-1])
+            act = buf.actions.reshape(-1, 1)
+            for k, v in disc.update(obs, act).items():
+                self.logger.record(f"gail/{k}", v)
+            self.logger.record("gail/mean_reward", float(buf.rewards.mean()))
+
+    torch.set_num_threads(1)
+    model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
+                learning_rate=cfg.learning_rate, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+                ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu", tensorboard_log=str(run_dir / "tensorboard"),
+                policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
+                               "activation_fn": torch.nn.Tanh})
+    try:
+        model.learn(total_timesteps=cfg.total_steps, callback=DiscriminatorUpdate(), progress_bar=progress)
+    finally:
+        env.close()
+    model.save(run_dir / "policy.zip")
+    torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
+    return model, disc
+
+
+def save_run_config(run_dir: Path, experiment: str, scenario: str, cfg: GAILConfig) -> None:
+    d = asdict(cfg)
+    d["recordings"] = list(cfg.recordings)
+    (Path(run_dir) / "config.json").write_text(json.dumps(
+        {"model": "gail", "experiment": experiment, "train_recordings": list(cfg.recordings), "scenario": scenario,
+         "gail": d}, indent=1) + "\n")
+
+
+def gail_agent(model):
+    """(env, info) -> deterministic normalised action of a trained PPO generator."""
+
+    def act(env, info: dict) -> float:
+        a, _ = model.predict(env.obs_spec.fn(env.sim.last.snapshot), deterministic=True)
+        return float(np.clip(np.asarray(a).reshape(-1)[0], -1.0, 1.0))
+
+    return act
+

@@ -1,0 +1,49 @@
+"""A tiny GAIL run: the discriminator learns to tell expert from generator, the run saves and evaluates."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shail_sumo.errors import ConfigError
+from shail_sumo.paths import SYNTHETIC_SCENARIO
+from shail_sumo.training.expert_data import generate_expert_data
+from shail_sumo.training.gail import Discriminator, GAILConfig, train_gail
+
+
+def test_discriminator_separates_expert_from_other_actions() -> None:
+    rng = np.random.default_rng(0)
+    obs = rng.uniform(0, 1, (3000, 27)).astype(np.float32)
+    from shail_sumo.training.expert_data import ExpertData
+
+    act = (0.5 * obs[:, :1] - 0.2).astype(np.float32)
+    n = len(obs)
+    expert = ExpertData(obs, act, np.arange(n), np.zeros(n, np.int32), np.array([0, n]), np.array([0]),
+                        np.array([False]), np.zeros(n, np.int64))
+    disc = Discriminator(27, GAILConfig(disc_updates=200), expert, seed=0)
+    gen_act = rng.uniform(-1, 1, (n, 1)).astype(np.float32)
+    first = disc.update(obs, gen_act)
+    for _ in range(5):
+        last = disc.update(obs, gen_act)
+    assert last["disc_loss"] < first["disc_loss"] and last["disc_accuracy"] > 0.8
+    # the reward favours expert-like actions
+    assert disc.reward(obs[:200], act[:200]).mean() > disc.reward(obs[:200], gen_act[:200]).mean()
+
+
+def test_tiny_gail_run(tmp_path: Path) -> None:
+    expert = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=10)
+    cfg = GAILConfig(total_steps=512, n_envs=2, n_steps=128, batch_size=64, n_epochs=2, disc_updates=5, seed=1)
+    model, disc = train_gail(str(SYNTHETIC_SCENARIO), expert, cfg, tmp_path)
+    assert (tmp_path / "policy.zip").is_file() and (tmp_path / "discriminator.pt").is_file()
+    assert list((tmp_path / "tensorboard").rglob("events.out.tfevents*"))
+    a, _ = model.predict(expert.obs[:5], deterministic=True)
+    assert a.shape == (5, 1)
+
+
+def test_gail_config_errors() -> None:
+    with pytest.raises(ConfigError, match="n_envs"):
+        GAILConfig(n_envs=0)
+    with pytest.raises(ConfigError, match="recordings"):
+        GAILConfig(recordings=())
