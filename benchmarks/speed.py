@@ -22,7 +22,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from shail_sumo.sim.cosim import CoSimConfig, CoSimulation  # noqa: E402
-from shail_sumo.sim.path import DT  # noqa: E402
 
 
 def rss_mb() -> float:

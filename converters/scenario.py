@@ -28,9 +28,9 @@ import numpy as np
 from lxml import etree
 
 from converters import CONVERTER_VERSION
-from converters.lanelet2 import LaneletMap, Origin, read_lanelet_map
+from converters.lanelet2 import Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
-from converters.network import NetworkBuild, NetworkConfig, build_network
+from converters.network import NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, read_tracks
 from shail_sumo.errors import ConversionError, InputError

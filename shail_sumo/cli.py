@@ -43,7 +43,7 @@ def _parse_origin(text: str):
 def cmd_convert(args: argparse.Namespace) -> int:
     import re
 
-    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
+    from converters.scenario import ConvertRequest, recordings_from_root
     from shail_sumo.errors import InputError
     from shail_sumo.paths import parse_recordings, resolve_data_root
 

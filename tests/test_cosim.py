@@ -309,7 +309,7 @@ def test_export_fcd_holds_recorded_poses_at_recorded_times(tmp_path: Path) -> No
         k = k_of[tid]
         frame = int(round(float(step.time) * 10))
         j = frame - int(rec.first_frame[k])
-        x, y, hdg = rec.trk_x[rec.trk_start[k] + j], rec.trk_y[rec.trk_start[k] + j], rec.trk_h[rec.trk_start[k] + j]
+        x, y = rec.trk_x[rec.trk_start[k] + j], rec.trk_y[rec.trk_start[k] + j]
         h = math.radians(90.0 - float(veh.angle))
         cx, cy = float(veh.x) - 0.5 * rec.length[k] * math.cos(h), float(veh.y) - 0.5 * rec.length[k] * math.sin(h)
         worst = max(worst, math.hypot(cx - x, cy - y))

@@ -14,7 +14,7 @@ import pytest
 
 from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
 from converters.sumonet import read_sumo_net
-from shail_sumo.errors import ConversionError, InputError, TracksError
+from shail_sumo.errors import InputError, TracksError
 from shail_sumo.paths import SYNTHETIC_ROOT, SYNTHETIC_SCENARIO, SYNTHETIC_SCENE
 from shail_sumo.replay import replay_headless
 

@@ -6,7 +6,6 @@ same process is refused with a clear error.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Sequence
 
