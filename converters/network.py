@@ -438,11 +438,10 @@ def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> N
     for u in units:
         _pad_and_close(u, cfg)
 
-    row_notes: list[dict] = []
     for _ in range(4):  # grow junctions until every right-of-way element meets at one junction
         pieces = _make_pieces(units, cfg)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-        changed, row_notes = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg)
+        changed = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg)
         if not changed:
             break
     pieces = _make_pieces(units, cfg)
@@ -454,15 +453,14 @@ def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> N
             for p in lst:
                 if not p.junction:
                     a, b = _piece_keys(m, units, pieces, p)
-                    if uf.find(a) == uf.find(b) and _root_has_junction(uf.find(a), uf, pieces):
+                    if uf.find(a) == uf.find(b) and _is_junction_root(uf.find(a), uf, pieces):
                         units[ui].mark[p.first : p.last + 1] = True
                         loop = True
         if not loop:
             break
         pieces = _make_pieces(units, cfg)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-    _, row_notes = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg, apply=False)
-    return _emit(m, units, where, pieces, uf, succ, row_notes)
+    return _emit(m, units, where, pieces, uf, succ)
 
 
 def _road_ends(units: list[Unit], pieces: list[list[Piece]], m: LaneletMap, uf: _UnionFind, ui: int) -> list[tuple[Piece, object]]:
@@ -477,43 +475,25 @@ def _road_ends(units: list[Unit], pieces: list[list[Piece]], m: LaneletMap, uf: 
 
 def _enforce_right_of_way(
     m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
-    uf: _UnionFind, succ: dict[int, list[int]], cfg: NetworkConfig, apply: bool = True,
-) -> tuple[bool, list[dict]]:
-    """Make the yield and priority lanelets of each element end in one common junction.
-
-    Returns whether marks changed and, per element, the junction root and the two road pieces found.
-    """
+    uf: _UnionFind, succ: dict[int, list[int]], cfg: NetworkConfig,
+) -> bool:
+    """Grow junction runs so that, where the geometry allows, a road piece of the yield lanelet and
+    one of the priority lanelet of each element end in one common junction. Returns whether marks
+    changed. (Which junction finally carries each element is decided on the connections, in
+    :func:`_assign_right_of_way`.)"""
     changed = False
-    notes: list[dict] = []
     for row in m.right_of_way:
-        found = None
+        if not row.yield_ or not row.priority:
+            continue
+        met = False
         for y in row.yield_:
             for pr in row.priority:
-                uy, up = where[y][0], where[pr][0]
-                ends_y = _road_ends(units, pieces, m, uf, uy)
-                ends_p = {root: p for p, root in _road_ends(units, pieces, m, uf, up)}
-                for py, root in ends_y:
-                    if root in ends_p and _is_junction_root(root, uf, pieces):
-                        found = (y, pr, py, ends_p[root], root)
-                        break
-                if found:
-                    break
-            if found:
-                break
-        if found:
-            notes.append({"id": row.id, "yield": found[0], "priority": found[1], "yield_piece": found[2],
-                          "priority_piece": found[3], "root": found[4]})
-            continue
-        notes.append({"id": row.id, "yield": row.yield_[0] if row.yield_ else None,
-                      "priority": row.priority[0] if row.priority else None, "root": None})
-        if not apply or not row.yield_ or not row.priority:
-            continue
-        changed |= _grow_towards_meeting(m, units, where, succ, row.yield_[0], row.priority[0], cfg)
-    return changed, notes
-
-
-def _root_has_junction(root: object, uf: _UnionFind, pieces: list[list[Piece]]) -> bool:
-    return _is_junction_root(root, uf, pieces)
+                ends_p = {root for _, root in _road_ends(units, pieces, m, uf, where[pr][0])}
+                met = met or any(root in ends_p and _is_junction_root(root, uf, pieces)
+                                 for _, root in _road_ends(units, pieces, m, uf, where[y][0]))
+        if not met:
+            changed |= _grow_towards_meeting(m, units, where, succ, row.yield_[0], row.priority[0], cfg)
+    return changed
 
 
 def _is_junction_root(root: object, uf: _UnionFind, pieces: list[list[Piece]]) -> bool:
@@ -594,7 +574,7 @@ def _grow_towards_meeting(
 
 def _emit(
     m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
-    uf: _UnionFind, succ: dict[int, list[int]], row_notes: list[dict],
+    uf: _UnionFind, succ: dict[int, list[int]],
 ) -> NetworkBuild:
     # node ids
     node_of: dict[object, str] = {}
