@@ -58,10 +58,7 @@ Agent = Callable[[object, dict], float]
 
 
 def _expert_agent(env, info: dict) -> float:
-    sim = env.sim
-    acc, _ = sim.rec.expert_for(sim.ego_id)
-    j = sim.frame - int(sim.rec.first_frame[sim.ego_k])
-    return float(acc[j]) / 10.0 if j < len(acc) else 0.0
+    return env.sim.expert_accel() / 10.0
 
 
 def _idm_agent() -> Agent:

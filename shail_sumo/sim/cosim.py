@@ -232,6 +232,12 @@ class CoSimulation:
             handovers = self._check_handover(f)
         return self._observe(handovers)
 
+    def expert_accel(self) -> float:
+        """The recorded ego's derived acceleration for the next step (0 past its recording)."""
+        acc, _ = self.rec.expert_for(self.ego_id)
+        j = self.frame - int(self.rec.first_frame[self.ego_k])
+        return float(acc[j]) if j < len(acc) else 0.0
+
     # ------------------------------------------------------------------------------------------
     def _move(self, vid: str, x: float, y: float, h: float, length: float) -> None:
         c, s_ = math.cos(h), math.sin(h)

@@ -23,9 +23,7 @@ Policy = Callable[[int, CoSimulation], float]
 
 def expert_policy(k: int, sim: CoSimulation) -> float:
     """The recorded ego's derived accelerations (see :func:`shail_sumo.sim.path.expert_accelerations`)."""
-    acc, _ = sim.rec.expert[sim.ego_id]
-    j = sim.frame - int(sim.rec.first_frame[sim.ego_k])
-    return float(acc[j]) if j < len(acc) else 0.0
+    return sim.expert_accel()
 
 
 def idle_policy(k: int, sim: CoSimulation) -> float:
