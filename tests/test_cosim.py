@@ -404,3 +404,20 @@ def test_sumo_driver_mode_hands_the_ego_to_sumo() -> None:
         assert info["success"] or info["ego_collision"] or tr
     finally:
         env.close()
+
+
+def test_sumo_driven_egos_drive_before_they_arrive() -> None:
+    env = ShailSumoEnv(SCN, [0], ego_driver="sumo")
+    try:
+        short = 0
+        for ego in env.sim.data[0].egos()[:12]:
+            env.reset(options={"ego": int(ego)})
+            steps, done, info = 0, False, {}
+            while not done:
+                _, _, te, tr, info = env.step(np.array([0.0], np.float32))
+                steps += 1
+                done = te or tr
+            short += info["success"] and steps < 30  # "arrived" within 3 s: not a real trip
+        assert short == 0
+    finally:
+        env.close()

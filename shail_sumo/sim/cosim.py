@@ -187,6 +187,7 @@ class CoSimulation:
         self._ego_vid = str(self.ego_id)
         self._sumo_ego = self.config.ego_driver == "sumo"
         self._ego_arrived = False
+        self._ego_seen = False
         self._sumo_pose = self.ego_path.pose(self.ego_s)
         self._ego_len = float(rec.length[k])
         self._ego_wid = float(rec.width[k])
@@ -254,7 +255,7 @@ class CoSimulation:
         vid = self._ego_vid
         self.t.vehicle.add(vid, f"{self._prefix}{self.ego_id}", typeID=f"{self._prefix}t{self.ego_id}", depart="now",
                            departLane=str(info.depart_lane), departPos=f"{info.depart_pos:.2f}",
-                           departSpeed=f"{min(self.ego_v, self.config.sumo_driver_v0):.2f}")
+                           departSpeed="max")  # the highest speed SUMO deems safe there
         self.t.vehicle.setMaxSpeed(vid, self.config.sumo_driver_v0)
         self.t.vehicle.setSpeedFactor(vid, 1.0)
         self._in_sumo.add(self.ego_k)
@@ -263,9 +264,11 @@ class CoSimulation:
         """After a step: the SUMO-driven ego's state (front bumper -> centre), or its arrival."""
         t, vid = self.t, self._ego_vid
         if vid not in t.vehicle.getIDList():
-            if self.step_count > 2 or t.simulation.getArrivedNumber() > 0:
-                self._ego_arrived = True
+            # gone after having driven: it arrived at its route's end; never inserted: SUMO could
+            # not place it (the episode then runs out as truncated, never as a success)
+            self._ego_arrived = self._ego_seen
             return
+        self._ego_seen = True
         x, y = t.vehicle.getPosition(vid)
         h = math.radians(90.0 - t.vehicle.getAngle(vid))
         v = t.vehicle.getSpeed(vid)
