@@ -92,7 +92,7 @@ def test_expert_replay_tracks_the_recording() -> None:
     worst = []
     for tid in rec.egos()[:60]:
         path = rec.path(int(tid))
-        acc, v0 = rec.expert[int(tid)]
+        acc, v0 = rec.expert_for(int(tid))
         s, v, err = 0.0, v0, 0.0
         for k, a in enumerate(acc):
             s, v, _ = step_dynamics(s, v, a)
@@ -259,7 +259,7 @@ def test_episode_ends_with_success_at_the_end_of_the_path() -> None:
         rec = env.sim.data[0]
         ego = int(rec.egos()[5])
         env.reset(options={"ego": ego})
-        acc, _ = rec.expert[ego]
+        acc, _ = rec.expert_for(ego)
         done, k, info = False, 0, {}
         while not done:
             _, _, te, tr, info = env.step(np.array([acc[min(k, len(acc) - 1)] / 10.0]))

@@ -13,7 +13,7 @@ acceleration-controlled ego.
   the speed it was recorded with at that place; it stays handed over until it leaves.
 
 SUMO time runs on across episodes (one session per process); ``frame`` is always the *recorded*
-frame, ``offset`` maps it to SUMO's step count.
+frame (only the FCD export starts SUMO at the ego's first frame, so that the two coincide).
 """
 
 from __future__ import annotations
@@ -172,7 +172,7 @@ class CoSimulation:
         self.ego_k = k
         self.ego_id = int(ego_id)
         self.ego_path = rec.path(self.ego_id)
-        acc, v0 = rec.expert[self.ego_id]
+        _, v0 = rec.expert_for(self.ego_id)
         self.ego_s = float(self.ego_path.s_at_frame[f0 - rec.first_frame[k]])
         self.ego_v = v0 if f0 == rec.first_frame[k] else float(rec.path(self.ego_id).speed_at_frame[f0 - rec.first_frame[k]])
         self.ego_a = 0.0
@@ -181,8 +181,6 @@ class CoSimulation:
         self.ego_yaw_rate = 0.0
         self.frame = f0
         self.step_count = 0
-        sumo_frame = int(round(t.simulation.getTime() / DT))
-        self.offset = sumo_frame - f0  # SUMO labels the step that places recorded frame f with f + offset
         self._prefix = f"r{recording}_"
         self._ego_vid = str(self.ego_id)
         self._sumo_ego = self.config.ego_driver == "sumo"

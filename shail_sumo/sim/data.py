@@ -110,25 +110,11 @@ class RecordingData:
             e = self._expert[track_id] = expert_accelerations(self.path(track_id))
         return e
 
-    @property
-    def expert(self) -> "_ExpertView":
-        return _ExpertView(self)
-
     def egos(self, min_frames: int = 10) -> np.ndarray:
         """Track ids that can be the ego: routed, and present for at least ``min_frames`` frames."""
         ok = [tid for tid, f0, f1 in zip(self.track_ids, self.first_frame, self.last_frame)
               if int(tid) in self.vehicles and f1 - f0 + 1 >= min_frames]
         return np.array(ok, dtype=np.int64)
-
-
-class _ExpertView:
-    """``rec.expert[tid]`` -> :meth:`RecordingData.expert_for` (computed per track on first use)."""
-
-    def __init__(self, rec: RecordingData) -> None:
-        self._rec = rec
-
-    def __getitem__(self, track_id: int) -> tuple[np.ndarray, float]:
-        return self._rec.expert_for(int(track_id))
 
 
 def scenario_manifest(scenario: str | os.PathLike[str]) -> dict:
