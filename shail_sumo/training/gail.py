@@ -27,8 +27,11 @@ class GAILConfig:
     """GAIL hyperparameters (defaults: the reference's where they carry over)."""
 
     total_steps: int = 1_000_000
-    n_envs: int = 2
-    n_steps: int = 1024  # per env per rollout
+    # 8 SubprocVecEnv workers x 256 steps = one 2048-sample rollout. On two cores 8 workers collect
+    # 1.8x faster than 2 (benchmarks/speed.py --gail: 1881 vs 1069 samples/s), since the main process
+    # and the pipes wait less per sample.
+    n_envs: int = 8
+    n_steps: int = 256  # per env per rollout
     batch_size: int = 256
     n_epochs: int = 10
     learning_rate: float = 3e-4
