@@ -421,3 +421,28 @@ def test_sumo_driven_egos_drive_before_they_arrive() -> None:
         assert short == 0
     finally:
         env.close()
+
+
+def test_handover_prediction_of_a_sumo_driven_ego_starts_where_sumo_has_it() -> None:
+    """A SUMO-driven ego leaves its recorded path (other lane centre, waiting at a yield line), so the
+    handover prediction extrapolates its SUMO pose (constant speed and yaw rate), never the recorded
+    path at the same arc length."""
+    env = ShailSumoEnv(SCN, [0], ego_driver="sumo")
+    try:
+        ego = int(env.sim.data[0].egos()[4])
+        env.reset(options={"ego": ego})
+        worst_path_gap = 0.0
+        for _ in range(60):
+            env.step(np.array([0.0], np.float32))
+            sim = env.sim
+            x, y, h = sim._sumo_pose
+            t = np.array([0.0, 1.0, 2.0])
+            px, py, ph = sim._ego_prediction(t)
+            assert math.hypot(px[0] - x, py[0] - y) < 1e-9 and abs(ph[0] - h) < 1e-9
+            # one second ahead it has moved about v * 1 s from where SUMO has it
+            assert abs(math.hypot(px[1] - x, py[1] - y) - sim.ego_v) < 0.05 * sim.ego_v + 1e-6
+            rx, ry, _ = sim.ego_path.pose(sim.ego_s)
+            worst_path_gap = max(worst_path_gap, math.hypot(rx - x, ry - y))
+        assert worst_path_gap > 0.1  # the SUMO ego did leave its recorded path, so the test means something
+    finally:
+        env.close()

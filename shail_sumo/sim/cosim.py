@@ -404,7 +404,7 @@ class CoSimulation:
             return 0
         K = tr[near]
         ks = self._ks
-        px, py, ph = self.ego_path.poses(self.ego_s + self.ego_v * DT * ks)
+        px, py, ph = self._ego_prediction(ks * DT)
         j0 = f - rec.first_frame[K]
         idx = rec.trk_start[K, None] + np.minimum(j0[:, None] + ks[None, :], rec.trk_n[K, None] - 1)
         jx, jy = rec.trk_x[idx], rec.trk_y[idx]
@@ -431,6 +431,19 @@ class CoSimulation:
                 count += 1
         self.handover_total += count
         return count
+
+    def _ego_prediction(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The ego's predicted centres and headings ``t`` seconds ahead: at constant speed along its
+        recorded path, or, when SUMO drives it (it leaves that path: other lane, waiting at a yield
+        line), at constant speed and yaw rate from where SUMO has it."""
+        if not self._sumo_ego:
+            return self.ego_path.poses(self.ego_s + self.ego_v * t)
+        x, y, h = self._sumo_pose
+        v, w = self.ego_v, min(max(self.ego_yaw_rate, -1.0), 1.0)  # a lane switch's jump is no turn
+        ph = h + w * t
+        if abs(w) < 1e-3:
+            return x + v * t * math.cos(h), y + v * t * math.sin(h), ph
+        return x + v / w * (np.sin(ph) - math.sin(h)), y - v / w * (np.cos(ph) - math.cos(h)), ph
 
     def _min_gap(self, k: int) -> float:
         info = self.rec.vehicles.get(int(self.rec.track_ids[k]))
