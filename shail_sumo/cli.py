@@ -273,6 +273,7 @@ def _add_table(sub: argparse._SubParsersAction) -> None:
     p.add_argument("runs", type=Path, nargs="+", help="directories written by 'shail-sumo evaluate --out'")
     p.add_argument("--format", choices=("md", "latex"), default="md")
     p.add_argument("--json", type=Path, help="also write experiment -> model -> metric -> {mean, two_sigma, n_seeds}")
+    p.add_argument("--figure", type=Path, help="also draw the metrics and acceleration distributions into this PNG")
     p.set_defaults(func=cmd_table)
 
 
@@ -285,6 +286,10 @@ def cmd_table(args: argparse.Namespace) -> int:
     print(render(results, args.format), end="")
     if args.json:
         args.json.write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
+    if args.figure:
+        from shail_sumo.evaluation.figures import results_figure
+
+        results_figure(results, args.runs, args.figure)
     return 0
 
 

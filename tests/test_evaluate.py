@@ -89,3 +89,19 @@ def test_table_aggregates_seeds(tmp_path: Path) -> None:
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", str(tmp_path)], capture_output=True,
                           text=True, cwd=REPO)
     assert proc.returncode == 2 and "not an evaluation directory" in proc.stderr
+
+
+def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
+    import numpy as np
+
+    from shail_sumo.evaluation.figures import pooled_accelerations, results_figure
+    from shail_sumo.evaluation.table import collect
+
+    run = tmp_path / "idm"
+    evaluate(EvalConfig(str(SYNTHETIC_SCENARIO), "A", "idm", max_egos=3), run)
+    acc = pooled_accelerations([run])
+    eps = read_episodes_csv(run / "episodes.csv")
+    assert np.array_equal(acc[("A", "idm")], np.concatenate([e.step_accel for e in eps]))
+    assert acc[("A", "expert")].size > 0  # the expert replays stored beside the run
+    out = results_figure(collect([run]), [run], tmp_path / "fig" / "results.png")
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
