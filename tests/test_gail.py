@@ -47,3 +47,20 @@ def test_gail_config_errors() -> None:
         GAILConfig(n_envs=0)
     with pytest.raises(ConfigError, match="recordings"):
         GAILConfig(recordings=())
+
+
+def test_gail_same_seed_same_policy(tmp_path: Path) -> None:
+    """Two runs with one seed give bit-identical generator and discriminator weights."""
+    import torch
+
+    expert = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=6)
+    cfg = GAILConfig(total_steps=256, n_envs=2, n_steps=64, batch_size=64, n_epochs=2, disc_updates=3, seed=3)
+    params = []
+    for name in ("a", "b"):
+        model, disc = train_gail(str(SYNTHETIC_SCENARIO), expert, cfg, tmp_path / name)
+        params.append([p.detach().clone() for p in model.policy.parameters()] +
+                      [p.detach().clone() for p in disc.net.parameters()])
+    assert all(torch.equal(p, q) for p, q in zip(*params))
+    other = GAILConfig(total_steps=256, n_envs=2, n_steps=64, batch_size=64, n_epochs=2, disc_updates=3, seed=4)
+    model, _ = train_gail(str(SYNTHETIC_SCENARIO), expert, other, tmp_path / "c")
+    assert not all(torch.equal(p, q) for p, q in zip(model.policy.parameters(), params[0]))
