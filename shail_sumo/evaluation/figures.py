@@ -64,7 +64,9 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
         ax = fig.add_subplot(grid[0, col])
         for i, exp in enumerate(exps):
             mean = [results[exp][m][key]["mean"] * scale if m in results[exp] else np.nan for m in models]
-            err = [results[exp][m][key]["two_sigma"] * scale if m in results[exp] else 0.0 for m in models]
+            # whiskers only for seeded models (a deterministic model is one run, no spread to show)
+            err = [results[exp][m][key]["two_sigma"] * scale
+                   if m in results[exp] and results[exp][m][key]["n_seeds"] > 1 else np.nan for m in models]
             ax.bar(x + (i - (len(exps) - 1) / 2) * width, mean, width, yerr=err, capsize=2, label=f"exp. {exp}")
         ax.set_xticks(x, [_label(m) for m in models], rotation=30)
         ax.set_title(label)
