@@ -117,9 +117,11 @@ def print_summary(manifest: dict, out: Path) -> None:
 
 
 def _add_demo(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("demo", help="convert the embedded synthetic roundabout and replay one recording headless")
+    p = sub.add_parser("demo", help="convert the embedded synthetic roundabout, replay one recording headless and "
+                                    "evaluate the Expert, IDM and SUMO driver on some of its egos")
     p.add_argument("--out", type=Path, default=None, help="scenario directory (default: a temporary one)")
     p.add_argument("--recording", type=int, default=0)
+    p.add_argument("--egos", type=int, default=20, help="egos of experiment A's test recording to evaluate (0: skip)")
     p.set_defaults(func=cmd_demo)
 
 
@@ -145,6 +147,17 @@ def cmd_demo(args: argparse.Namespace) -> int:
         for k, v in stats.items():
             t.add_row(k, str(v))
         Console().print(t)
+        if args.egos > 0:
+            from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
+            from shail_sumo.evaluation.table import collect, render
+
+            runs = []
+            for model in ("expert", "idm", "sumo"):
+                run = Path(tmp) / f"eval_A_{model}"
+                evaluate(EvalConfig(str(out), "A", model, max_egos=args.egos), run)
+                runs.append(run)
+            print(f"\nexperiment A on the synthetic scene, first {args.egos} test egos, reactive traffic on:")
+            print(render(collect(runs), "md"), end="")
     return 0
 
 

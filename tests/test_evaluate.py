@@ -105,3 +105,14 @@ def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
     assert acc[("A", "expert")].size > 0  # the expert replays stored beside the run
     out = results_figure(collect([run]), [run], tmp_path / "fig" / "results.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
+
+
+def test_demo_converts_replays_and_evaluates(tmp_path: Path) -> None:
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "demo", "--out", str(tmp_path / "syn"), "--egos", "3"],
+                          capture_output=True, text=True, cwd=REPO, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (tmp_path / "syn" / "manifest.json").is_file()
+    assert "headless SUMO replay of recording 000" in proc.stdout
+    rows = [line for line in proc.stdout.splitlines() if line.startswith("| A |")]
+    assert [r.split("|")[2].strip() for r in rows] == ["Expert", "IDM", "SUMO"]
+    assert rows[0].split("|")[3].strip() == "100.0"  # the expert never crashes on these egos
