@@ -90,9 +90,9 @@ def collection_rate(scenario: Path, n_envs: int, steps: int, seed: int = 1) -> d
     c, t = np.array(collect_s[2:]), np.array(train_s[2:])
     rollout = cfg.n_envs * cfg.n_steps
     per_step = (c.mean() + t.mean()) / rollout
-    return {"n_envs": n_envs, "rollouts_measured": int(len(c)), "collect_ms_per_rollout": round(1000 * c.mean(), 1),
-            "samples_per_s": round(rollout / c.mean(), 1), "ppo_update_ms": round(1000 * t.mean(), 1),
-            "projected_1M_min": round(per_step * 1e6 / 60, 2)}
+    return {"n_envs": n_envs, "rollouts_measured": int(len(c)), "collect_ms_per_rollout": round(float(1000 * c.mean()), 1),
+            "samples_per_s": round(float(rollout / c.mean()), 1), "ppo_update_ms": round(float(1000 * t.mean()), 1),
+            "projected_1M_min": round(float(per_step * 1e6 / 60), 2)}
 
 
 def gail_time(scenario: Path, steps: int | None, seed: int) -> dict:

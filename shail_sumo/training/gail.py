@@ -28,7 +28,7 @@ class GAILConfig:
 
     total_steps: int = 1_000_000
     # 8 SubprocVecEnv workers x 256 steps = one 2048-sample rollout. On two cores 8 workers collect
-    # 1.8x faster than 2 (1881 vs 1069 samples/s, benchmarks/training_time.py --collection 2,8):
+    # 1.8x faster than 2 (1802 vs 1012 samples/s, benchmarks/training_time.py --collection 2,8):
     # the main process and the pipes wait less per sample.
     n_envs: int = 8
     n_steps: int = 256  # per env per rollout
