@@ -265,12 +265,23 @@ def cmd_train(args: argparse.Namespace) -> int:
 
         gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
                           **({"total_steps": args.steps} if args.steps else {}))
-        train_gail(str(args.scenario), data, gcfg, args.out, progress=False)
+        from rich.progress import Progress
+
+        with Progress(transient=True) as bar:
+            task = bar.add_task(f"GAIL, experiment {args.experiment}, seed {args.seed}", total=gcfg.total_steps)
+            train_gail(str(args.scenario), data, gcfg, args.out,
+                       progress=lambda n, total: bar.update(task, completed=n, total=total))
         save_run_config(args.out, args.experiment, str(args.scenario), gcfg)
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
     cfg = BCConfig(seed=args.seed)
-    policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard")
+    from rich.progress import Progress
+
+    with Progress(transient=True) as bar:
+        task = bar.add_task(f"BC, experiment {args.experiment}, seed {args.seed} (epochs, early stopping)",
+                            total=cfg.max_epochs)
+        policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard",
+                                   progress=lambda n, total: bar.update(task, completed=n, total=total))
     args.out.mkdir(parents=True, exist_ok=True)
     policy.save(args.out / "policy.pt")
     (args.out / "config.json").write_text(json.dumps(

@@ -58,7 +58,9 @@ def test_ego_split_is_disjoint_and_sized() -> None:
         assert sorted(val + train) == list(range(100, 140))
     assert split_egos(data, 0.2, 3) == split_egos(data, 0.2, 3)
     assert split_egos(data, 0.2, 3)[0] != split_egos(data, 0.2, 4)[0]
-    _, h = train_bc(data, BCConfig(max_epochs=1, seed=3))
+    calls: list[tuple[int, int]] = []
+    _, h = train_bc(data, BCConfig(max_epochs=1, seed=3), progress=lambda n, t: calls.append((n, t)))
+    assert calls == [(1, 1)]  # one progress report per epoch
     assert h["val_egos"] == split_egos(data, 0.2, 3)[0]
     assert h["n_val_pairs"] == 8 * 5 and h["n_train_pairs"] == 32 * 5
     one, _ = data.split_by_ego({100})

@@ -35,7 +35,9 @@ def test_discriminator_separates_expert_from_other_actions() -> None:
 def test_tiny_gail_run(tmp_path: Path) -> None:
     expert = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=10)
     cfg = GAILConfig(total_steps=512, n_envs=2, n_steps=128, batch_size=64, n_epochs=2, disc_updates=5, seed=1)
-    model, disc = train_gail(str(SYNTHETIC_SCENARIO), expert, cfg, tmp_path)
+    calls: list[tuple[int, int]] = []
+    model, disc = train_gail(str(SYNTHETIC_SCENARIO), expert, cfg, tmp_path, progress=lambda n, t: calls.append((n, t)))
+    assert calls == [(256, 512), (512, 512)]  # one progress report per 2 x 128-step rollout
     assert (tmp_path / "policy.zip").is_file() and (tmp_path / "discriminator.pt").is_file()
     assert list((tmp_path / "tensorboard").rglob("events.out.tfevents*"))
     a, _ = model.predict(expert.obs[:5], deterministic=True)

@@ -96,7 +96,8 @@ def _nll(policy: GaussianMLPPolicy, obs: torch.Tensor, act: torch.Tensor, chunk:
     return tot / len(obs)
 
 
-def train_bc(data: ExpertData, cfg: BCConfig, log_dir: Path | None = None) -> tuple[GaussianMLPPolicy, dict[str, Any]]:
+def train_bc(data: ExpertData, cfg: BCConfig, log_dir: Path | None = None,
+             progress: Callable[[int, int], None] | None = None) -> tuple[GaussianMLPPolicy, dict[str, Any]]:
     """Fit a :class:`GaussianMLPPolicy` to ``data``; returns (policy with the best-validation weights,
     history).
 
@@ -162,6 +163,8 @@ def train_bc(data: ExpertData, cfg: BCConfig, log_dir: Path | None = None) -> tu
             if writer is not None:
                 writer.add_scalar("bc/train_nll", tr, epoch + 1)
                 writer.add_scalar("bc/val_nll", va, epoch + 1)
+            if progress is not None:
+                progress(epoch + 1, cfg.max_epochs)
             if va < best:
                 best, best_epoch, since = va, epoch, 0
                 best_state = copy.deepcopy(policy.state_dict())

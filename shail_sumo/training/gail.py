@@ -16,6 +16,8 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Callable
+
 import numpy as np
 
 from shail_sumo.errors import ConfigError
@@ -149,8 +151,10 @@ def _reward_wrapper(venv, disc: Discriminator):
     return GAILReward(venv)
 
 
-def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path, progress: bool = False):
-    """Train; writes ``policy.zip``, ``discriminator.pt`` and ``config.json`` into ``run_dir``."""
+def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path,
+               progress: Callable[[int, int], None] | None = None):
+    """Train; writes ``policy.zip`` and ``discriminator.pt`` into ``run_dir``. ``progress(steps_done,
+    total_steps)`` is called after every rollout."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
@@ -179,6 +183,8 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
             for k, v in disc.update(obs, act).items():
                 self.logger.record(f"gail/{k}", v)
             self.logger.record("gail/mean_reward", float(buf.rewards.mean()))
+            if progress is not None:
+                progress(min(int(self.num_timesteps), cfg.total_steps), cfg.total_steps)
 
     torch.set_num_threads(1)
     model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
@@ -187,7 +193,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
                 policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
                                "activation_fn": torch.nn.Tanh})
     try:
-        model.learn(total_timesteps=cfg.total_steps, callback=DiscriminatorUpdate(), progress_bar=progress)
+        model.learn(total_timesteps=cfg.total_steps, callback=DiscriminatorUpdate())
     finally:
         env.close()
     model.save(run_dir / "policy.zip")
