@@ -39,7 +39,16 @@ def test_tiny_gail_run(tmp_path: Path) -> None:
     model, disc = train_gail(str(SYNTHETIC_SCENARIO), expert, cfg, tmp_path, progress=lambda n, t: calls.append((n, t)))
     assert calls == [(256, 512), (512, 512)]  # one progress report per 2 x 128-step rollout
     assert (tmp_path / "policy.zip").is_file() and (tmp_path / "discriminator.pt").is_file()
-    assert list((tmp_path / "tensorboard").rglob("events.out.tfevents*"))
+    events = list((tmp_path / "tensorboard").rglob("events.out.tfevents*"))
+    assert events
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    acc = EventAccumulator(str(events[0]))
+    acc.Reload()
+    first = [e.value for e in acc.Scalars("gail/disc_loss_first")]
+    last = [e.value for e in acc.Scalars("gail/disc_loss")]
+    assert len(first) == len(last) >= 1
+    assert all(b < a for a, b in zip(first, last))  # every update improves the discriminator on its rollout
     a, _ = model.predict(expert.obs[:5], deterministic=True)
     assert a.shape == (5, 1)
 

@@ -108,7 +108,8 @@ class Discriminator:
 
         g_obs = torch.as_tensor(gen_obs, dtype=torch.float32)
         g_act = torch.as_tensor(np.clip(gen_act, -1, 1), dtype=torch.float32).reshape(-1, 1)
-        stats = {}
+        stats: dict[str, float] = {}
+        first = None
         for _ in range(self.cfg.disc_updates):
             n = min(self.cfg.disc_batch, len(g_obs))
             gi = torch.as_tensor(self.rng.integers(0, len(g_obs), n))
@@ -122,7 +123,8 @@ class Discriminator:
             self.opt.step()
             with torch.no_grad():
                 acc = 0.5 * ((ze > 0).float().mean() + (zg < 0).float().mean())
-            stats = {"disc_loss": float(loss.detach()), "disc_accuracy": float(acc)}
+            first = float(loss.detach()) if first is None else first
+            stats = {"disc_loss": float(loss.detach()), "disc_loss_first": first, "disc_accuracy": float(acc)}
         return stats
 
 
