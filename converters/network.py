@@ -38,7 +38,8 @@ from lxml import etree
 
 from converters.geometry import cumulative_length, point_in_polygon, resample_normalised, simplify_keep
 from converters.lanelet2 import Lanelet, LaneletMap
-from shail_sumo.errors import ConfigError, ConversionError
+from shail_sumo.checks import check_number
+from shail_sumo.errors import ConversionError
 from shail_sumo.sumo_home import sumo_binary
 
 DEFAULT_SPEED = 13.89  # m/s where the map has no speed limit
@@ -58,10 +59,10 @@ class NetworkConfig:
 
     def __post_init__(self) -> None:
         for name in ("sample_spacing", "min_road_piece", "width_tolerance", "min_width_piece"):
-            if getattr(self, name) <= 0:
-                raise ConfigError(f"NetworkConfig.{name}={getattr(self, name)} must be > 0; use a positive length")
-        if self.junction_pad < 0 or self.overlap_margin < 0 or self.successor_tolerance < 0:
-            raise ConfigError("NetworkConfig pads and tolerances must be >= 0; use non-negative lengths")
+            check_number("NetworkConfig", name, getattr(self, name), minimum=0.0, hint="use a positive length")
+        for name in ("junction_pad", "overlap_margin", "successor_tolerance"):
+            check_number("NetworkConfig", name, getattr(self, name), minimum=0.0, strict=False,
+                         hint="use a non-negative length")
 
 
 # --------------------------------------------------------------------------------------------

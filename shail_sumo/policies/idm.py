@@ -39,6 +39,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from shail_sumo.checks import check_number
 from shail_sumo.errors import ConfigError
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.path import A_MAX, A_MIN, RecordedPath
@@ -82,10 +83,7 @@ class IDMConfig:
 
     def __post_init__(self) -> None:
         for name in ("v0", "s0", "T", "a_max", "b", "delta", "look_ahead", "spacing", "match_radius"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-                    or value <= 0:
-                raise ConfigError(f"IDMConfig.{name} = {value!r}: must be a finite number > 0")
+            check_number("IDMConfig", name, getattr(self, name), minimum=0.0)
         h = self.max_heading_diff_deg
         if isinstance(h, bool) or not isinstance(h, (int, float)) or not (0 < h <= 180):
             raise ConfigError(f"IDMConfig.max_heading_diff_deg = {h!r}: must be in (0, 180] degrees")

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import copy
 import json
-import math
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -25,6 +24,7 @@ from typing import Any, Callable
 import numpy as np
 import torch
 
+from shail_sumo.checks import check_int, check_number
 from shail_sumo.errors import ConfigError, InputError
 from shail_sumo.policies.bc import GaussianMLPPolicy
 from shail_sumo.training.expert_data import ExpertData
@@ -46,21 +46,13 @@ class BCConfig:
 
     def __post_init__(self) -> None:
         for name in ("hidden", "layers", "batch_size", "max_epochs", "patience"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise ConfigError(f"BCConfig {name}={v!r} must be an integer >= 1")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ConfigError(f"BCConfig seed={self.seed!r} must be an integer >= 0")
-        for name in ("lr", "val_fraction", "weight_decay"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise ConfigError(f"BCConfig {name}={v!r} must be a finite number")
-        if self.lr <= 0:
-            raise ConfigError(f"BCConfig lr={self.lr!r} must be > 0")
-        if not 0.0 < self.val_fraction < 1.0:
-            raise ConfigError(f"BCConfig val_fraction={self.val_fraction!r} must be strictly between 0 and 1")
-        if self.weight_decay < 0:
-            raise ConfigError(f"BCConfig weight_decay={self.weight_decay!r} must be >= 0")
+            check_int("BCConfig", name, getattr(self, name))
+        check_int("BCConfig", "seed", self.seed, minimum=0)
+        check_number("BCConfig", "lr", self.lr, minimum=0.0)
+        check_number("BCConfig", "val_fraction", self.val_fraction, minimum=0.0)
+        if self.val_fraction >= 1.0:
+            raise ConfigError(f"BCConfig.val_fraction={self.val_fraction!r} must be strictly between 0 and 1")
+        check_number("BCConfig", "weight_decay", self.weight_decay, minimum=0.0, strict=False)
 
 
 def split_egos(data: ExpertData, val_fraction: float, seed: int) -> tuple[list[int], list[int]]:

@@ -20,6 +20,7 @@ from typing import Callable
 
 import numpy as np
 
+from shail_sumo.checks import check_int, check_number
 from shail_sumo.errors import ConfigError
 from shail_sumo.training.expert_data import ExpertData
 
@@ -54,12 +55,9 @@ class GAILConfig:
     def __post_init__(self) -> None:
         for name in ("total_steps", "n_envs", "n_steps", "batch_size", "n_epochs", "disc_updates", "disc_batch",
                      "hidden", "disc_hidden"):
-            v = getattr(self, name)
-            if not isinstance(v, int) or isinstance(v, bool) or v < 1:
-                raise ConfigError(f"GAILConfig.{name}={v!r} must be a positive integer")
+            check_int("GAILConfig", name, getattr(self, name))
         for name in ("learning_rate", "disc_lr", "time_limit_s"):
-            if not getattr(self, name) > 0:
-                raise ConfigError(f"GAILConfig.{name}={getattr(self, name)!r} must be > 0")
+            check_number("GAILConfig", name, getattr(self, name), minimum=0.0)
         if not 0 < self.gamma <= 1 or not 0 < self.gae_lambda <= 1:
             raise ConfigError(f"GAILConfig gamma={self.gamma}, gae_lambda={self.gae_lambda} must lie in (0, 1]")
         if not self.recordings:
