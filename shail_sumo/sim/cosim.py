@@ -176,8 +176,9 @@ class CoSimulation:
         self.ego_s = float(self.ego_path.s_at_frame[f0 - rec.first_frame[k]])
         self.ego_v = v0 if f0 == rec.first_frame[k] else float(rec.path(self.ego_id).speed_at_frame[f0 - rec.first_frame[k]])
         self.ego_a = 0.0
-        x, y, h = self.ego_path.pose(self.ego_s)
-        self.ego_heading = h
+        # the ego's centre and heading, set wherever the ego moves: on its path, or where SUMO has it
+        self._pose = self.ego_path.pose(self.ego_s)
+        self.ego_heading = self._pose[2]
         self.ego_yaw_rate = 0.0
         self.frame = f0
         self.step_count = 0
@@ -186,7 +187,6 @@ class CoSimulation:
         self._sumo_ego = self.config.ego_driver == "sumo"
         self._ego_arrived = False
         self._ego_seen = False
-        self._sumo_pose = self.ego_path.pose(self.ego_s)
         self._ego_len = float(rec.length[k])
         self._ego_wid = float(rec.width[k])
         self._ego_radius = 0.5 * math.hypot(self._ego_len, self._ego_wid)
@@ -216,7 +216,8 @@ class CoSimulation:
         if not self._sumo_ego:
             s, v, a = step_dynamics(self.ego_s, self.ego_v, float(accel))
             self.ego_s, self.ego_v, self.ego_a = s, v, a
-            x, y, h = self.ego_path.pose(s)
+            self._pose = self.ego_path.pose(s)
+            h = self._pose[2]
             self.ego_yaw_rate = (h - self.ego_heading) / DT
             self.ego_heading = h
         self._advance_reactive()
@@ -245,7 +246,7 @@ class CoSimulation:
 
     def _ego_pose(self) -> tuple[float, float, float]:
         """The ego's centre and heading: on its path, or where SUMO drives it."""
-        return self._sumo_pose if self._sumo_ego else self.ego_path.pose(self.ego_s)
+        return self._pose
 
     def _add_ego(self) -> None:
         """Insert the ego as a SUMO-driven vehicle at its matched departure lane and position."""
@@ -275,7 +276,7 @@ class CoSimulation:
         self.ego_v = v
         self.ego_yaw_rate = math.remainder(h - self.ego_heading, 2 * math.pi) / DT
         self.ego_heading = h
-        self._sumo_pose = (x - 0.5 * self._ego_len * math.cos(h), y - 0.5 * self._ego_len * math.sin(h), h)
+        self._pose = (x - 0.5 * self._ego_len * math.cos(h), y - 0.5 * self._ego_len * math.sin(h), h)
 
     def _add(self, k: int) -> None:
         tid = int(self.rec.track_ids[k])
@@ -317,8 +318,7 @@ class CoSimulation:
         if self.ego_k not in in_sumo:
             self._add_ego() if self._sumo_ego else self._add(self.ego_k)
         if not self._sumo_ego:
-            x, y, h = self.ego_path.pose(self.ego_s)
-            self._move(self._ego_vid, x, y, h, self._ego_len)
+            self._move(self._ego_vid, *self._pose, self._ego_len)
         gone = in_sumo - present
         if gone:
             for k in gone:
@@ -438,7 +438,7 @@ class CoSimulation:
         line), at constant speed and yaw rate from where SUMO has it."""
         if not self._sumo_ego:
             return self.ego_path.poses(self.ego_s + self.ego_v * t)
-        x, y, h = self._sumo_pose
+        x, y, h = self._pose
         v, w = self.ego_v, min(max(self.ego_yaw_rate, -1.0), 1.0)  # a lane switch's jump is no turn
         ph = h + w * t
         if abs(w) < 1e-3:
@@ -501,9 +501,11 @@ class CoSimulation:
         new = {}
         for n, (k, r) in enumerate(self.reactive.items(), start=1):
             lk, wk = float(rec.length[k]), float(rec.width[k])
+            v_free = max(r.path.recorded_speed_at(r.s), 0.5)
+            # free road: approach the recorded speed of this place at +3 / -2.5 m/s^2
+            v_road = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
             if not has_near[n]:
-                v_free = max(r.path.recorded_speed_at(r.s), 0.5)
-                new[k] = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
+                new[k] = v_road
                 continue
             qx, qy, qh = r.path.poses(r.s + ahead)
             own, ow[n] = ow[n], -1e9  # never its own leader
@@ -515,7 +517,6 @@ class CoSimulation:
                 best_gap = float(ahead[i]) - 0.5 * lk
                 lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - float(qh[i])))
             vid = str(int(rec.track_ids[k]))
-            v_free = max(r.path.recorded_speed_at(r.s), 0.5)
             if math.isfinite(best_gap):
                 # SUMO's car-following models take the gap net of minGap (IDM's s0)
                 net_gap = max(best_gap - self._min_gap(k), 0.0)
@@ -528,7 +529,7 @@ class CoSimulation:
                 v_stop = math.sqrt(2.0 * self.config.stop_decel * max(best_gap - 0.3, 0.0)) + lead_v
                 v_next = min(v_next, max(v_free, r.v), v_stop)
             else:
-                v_next = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
+                v_next = v_road
             new[k] = v_next
         for k, v_next in new.items():
             r = self.reactive[k]
