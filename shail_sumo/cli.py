@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Sequence
+from typing import Callable, Iterator, Sequence
 
 from shail_sumo.errors import ShailSumoError
 
@@ -208,16 +209,24 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_evaluate)
 
 
-def cmd_evaluate(args: argparse.Namespace) -> int:
-    from rich.console import Console
+@contextmanager
+def _progress(title: str, total: int | None) -> Iterator[Callable[[int, int], None]]:
+    """A transient rich progress bar; yields the ``(done, total)`` callback that advances it."""
     from rich.progress import Progress
-    from rich.table import Table
 
-    from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
+    with Progress(transient=True) as bar:
+        task = bar.add_task(title, total=total)
+        yield lambda n, t: bar.update(task, completed=n, total=t)
 
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
     import json
 
+    from rich.console import Console
+    from rich.table import Table
+
     from shail_sumo.errors import InputError
+    from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
 
     model, run = args.model, None
     if args.run is not None:
@@ -227,9 +236,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         model, run = json.loads(cfg_file.read_text())["model"], str(args.run)
     cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
                      run_dir=run)
-    with Progress(transient=True) as bar:
-        task = bar.add_task(f"{model} on experiment {args.experiment}", total=None)
-        summary = evaluate(cfg, args.out, lambda n, total: bar.update(task, completed=n, total=total))
+    with _progress(f"{model} on experiment {args.experiment}", None) as advance:
+        summary = evaluate(cfg, args.out, advance)
     t = Table(title=f"{model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
     t.add_column("metric")
     t.add_column("value", justify="right")
@@ -240,13 +248,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _add_train(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train a learned model (bc) on an experiment's training recordings")
+    p = sub.add_parser("train", help="train a learned model (bc or gail) on an experiment's training recordings")
     p.add_argument("--model", choices=("bc", "gail"), required=True)
     p.add_argument("--steps", type=int, default=None, help="gail: environment steps (default 1,000,000)")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
     p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario with recordings 0-4")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", type=Path, required=True, help="run directory (policy.pt, config.json, history.json)")
+    p.add_argument("--out", type=Path, required=True, help="run directory (policy, config.json, tensorboard/)")
     p.set_defaults(func=cmd_train)
 
 
@@ -265,23 +273,15 @@ def cmd_train(args: argparse.Namespace) -> int:
 
         gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
                           **({"total_steps": args.steps} if args.steps else {}))
-        from rich.progress import Progress
-
-        with Progress(transient=True) as bar:
-            task = bar.add_task(f"GAIL, experiment {args.experiment}, seed {args.seed}", total=gcfg.total_steps)
-            train_gail(str(args.scenario), data, gcfg, args.out,
-                       progress=lambda n, total: bar.update(task, completed=n, total=total))
+        with _progress(f"GAIL, experiment {args.experiment}, seed {args.seed}", gcfg.total_steps) as advance:
+            train_gail(str(args.scenario), data, gcfg, args.out, progress=advance)
         save_run_config(args.out, args.experiment, str(args.scenario), gcfg)
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
     cfg = BCConfig(seed=args.seed)
-    from rich.progress import Progress
-
-    with Progress(transient=True) as bar:
-        task = bar.add_task(f"BC, experiment {args.experiment}, seed {args.seed} (epochs, early stopping)",
-                            total=cfg.max_epochs)
-        policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard",
-                                   progress=lambda n, total: bar.update(task, completed=n, total=total))
+    with _progress(f"BC, experiment {args.experiment}, seed {args.seed} (epochs, early stopping)",
+                   cfg.max_epochs) as advance:
+        policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard", progress=advance)
     args.out.mkdir(parents=True, exist_ok=True)
     policy.save(args.out / "policy.pt")
     (args.out / "config.json").write_text(json.dumps(

@@ -532,4 +532,3 @@ def _register_builtins() -> None:
 
 
 _register_builtins()
-

@@ -174,7 +174,7 @@ class CoSimulation:
         self.ego_path = rec.path(self.ego_id)
         _, v0 = rec.expert_for(self.ego_id)
         self.ego_s = float(self.ego_path.s_at_frame[f0 - rec.first_frame[k]])
-        self.ego_v = v0 if f0 == rec.first_frame[k] else float(rec.path(self.ego_id).speed_at_frame[f0 - rec.first_frame[k]])
+        self.ego_v = v0 if f0 == rec.first_frame[k] else float(self.ego_path.speed_at_frame[f0 - rec.first_frame[k]])
         self.ego_a = 0.0
         # the ego's centre and heading, set wherever the ego moves: on its path, or where SUMO has it
         self._pose = self.ego_path.pose(self.ego_s)
