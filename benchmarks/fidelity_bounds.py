@@ -39,11 +39,17 @@ def lanelet_polygons(osm: Path) -> list[np.ndarray]:
     return [np.vstack([ll.left.xy, ll.right.xy[::-1]]) for ll in m.lanelets.values()]
 
 
-def outside_polygons(points: np.ndarray, polys: list[np.ndarray], margin: float = MARGIN_M) -> np.ndarray:
-    """Mask of the points more than ``margin`` outside every polygon."""
+def inside_polygons(points: np.ndarray, polys: list[np.ndarray]) -> np.ndarray:
+    """Mask of the points inside some polygon."""
     inside = np.zeros(len(points), bool)
     for poly in polys:
         inside |= PolygonPath(poly).contains_points(points)
+    return inside
+
+
+def outside_polygons(points: np.ndarray, polys: list[np.ndarray], margin: float = MARGIN_M) -> np.ndarray:
+    """Mask of the points more than ``margin`` outside every polygon."""
+    inside = inside_polygons(points, polys)
     out = np.flatnonzero(~inside)
     if len(out) == 0:
         return ~inside
@@ -76,7 +82,7 @@ def measure(data_root: Path, scene: str, recording: int, scenario: Path | None) 
             o = p[ex > F.LANE_MARGIN_M]
             out_route += len(o)
             if len(o):
-                out_in_lanelet += int((~outside_polygons(o, polys, 0.0)).sum())
+                out_in_lanelet += int(inside_polygons(o, polys).sum())
         rep.update({"routed_points": total, "outside_route_lanes": out_route,
                     "outside_route_lanes_inside_some_lanelet": out_in_lanelet,
                     "outside_route_lanes_inside_no_lanelet": out_route - out_in_lanelet,
