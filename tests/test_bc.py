@@ -99,10 +99,8 @@ def test_save_load_round_trip_and_agent(tmp_path: Path) -> None:
     assert back.config == policy.config
     assert np.array_equal(back.act_deterministic(data.obs), policy.act_deterministic(data.obs))
     assert back.act_deterministic(data.obs[0]).shape == (1,)
-    # the agent reads the observation of the env's current snapshot
-    env = SimpleNamespace(obs_spec=SimpleNamespace(fn=lambda snap: snap["obs"]),
-                          sim=SimpleNamespace(last=SimpleNamespace(snapshot={"obs": data.obs[3]})))
-    a = bc_agent(back)(env, {})
+    # the agent acts on the observation the env returned
+    a = bc_agent(back)(SimpleNamespace(), data.obs[3], {})
     assert isinstance(a, float) and a == pytest.approx(float(policy.act_deterministic(data.obs[3])[0]))
     with pytest.raises(InputError, match="does not exist"):
         GaussianMLPPolicy.load(tmp_path / "missing.pt")

@@ -53,11 +53,11 @@ class EvalConfig:
         return EXPERIMENT_TEST_RECORDING[self.experiment]
 
 
-#: An agent: (env, info of the last step) -> normalised action in [-1, 1].
-Agent = Callable[[object, dict], float]
+#: An agent: (env, observation and info of the last step) -> normalised action in [-1, 1].
+Agent = Callable[[object, np.ndarray, dict], float]
 
 
-def _expert_agent(env, info: dict) -> float:
+def _expert_agent(env, obs: np.ndarray, info: dict) -> float:
     return env.sim.expert_accel() / 10.0
 
 
@@ -66,7 +66,7 @@ def _idm_agent() -> Agent:
 
     policy = IDMPolicy()
 
-    def act(env, info: dict) -> float:
+    def act(env, obs: np.ndarray, info: dict) -> float:
         sim = env.sim
         return float(policy.normalised_action(sim.last.snapshot, sim.ego_path, sim.ego_s))
 
@@ -81,12 +81,12 @@ def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=No
     end_t = (rec.frame_end - 1) * 0.1
     out = []
     for n, ego in enumerate(egos):
-        _, info = env.reset(options={"ego": int(ego), "recording": recording})
+        obs, info = env.reset(options={"ego": int(ego), "recording": recording})
         infos = [info]
         done = False
         while not done:
-            a = agent(env, info)
-            _, _, te, tr, info = env.step(np.array([a], np.float32))
+            a = agent(env, obs, info)
+            obs, _, te, tr, info = env.step(np.array([a], np.float32))
             infos.append(info)
             done = te or tr
         out.append(EpisodeRecord.from_steps(infos, recording_end_t=end_t, success_end=bool(env.sim.last.reached_end)))
@@ -112,7 +112,7 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             env.close()
             env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
                                ego_driver="sumo")
-            policy = run_episodes(env, lambda e, i: 0.0, egos, cfg.recording, progress)
+            policy = run_episodes(env, lambda e, o, i: 0.0, egos, cfg.recording, progress)
         elif cfg.model == "gail":
             from shail_sumo.policies.loading import load_sb3_model
             from shail_sumo.training.gail import gail_agent

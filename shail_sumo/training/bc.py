@@ -182,12 +182,11 @@ def train_bc(data: ExpertData, cfg: BCConfig, log_dir: Path | None = None,
     return policy, hist
 
 
-def bc_agent(policy: GaussianMLPPolicy) -> Callable[[Any, dict], float]:
+def bc_agent(policy: GaussianMLPPolicy) -> Callable[[Any, np.ndarray, dict], float]:
     """An evaluation agent: the policy's deterministic normalised action on the env's current observation."""
     policy.eval()
 
-    def act(env: Any, info: dict) -> float:
-        obs = env.obs_spec.fn(env.sim.last.snapshot)
+    def act(env: Any, obs: np.ndarray, info: dict) -> float:
         return float(policy.act_deterministic(np.asarray(obs, np.float32))[0])
 
     return act

@@ -210,10 +210,10 @@ def save_run_config(run_dir: Path, experiment: str, scenario: str, cfg: GAILConf
 
 
 def gail_agent(model):
-    """(env, info) -> deterministic normalised action of a trained PPO generator."""
+    """(env, observation, info) -> deterministic normalised action of a trained PPO generator."""
 
-    def act(env, info: dict) -> float:
-        a, _ = model.predict(env.obs_spec.fn(env.sim.last.snapshot), deterministic=True)
+    def act(env, obs: np.ndarray, info: dict) -> float:
+        a, _ = model.predict(obs, deterministic=True)
         return float(np.clip(np.asarray(a).reshape(-1)[0], -1.0, 1.0))
 
     return act
