@@ -1,11 +1,17 @@
 """Simulation speed: bare libsumo replay vs the Gymnasium env (reactive traffic off and on), and a soak.
 
-    python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--soak 200000] [--json OUT]
+    python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--repeat 3] [--soak 200000] [--json OUT]
 
 Single process, random actions (seeded). ``bare`` is the floor: the same recording replayed in the
 same SUMO session settings (vehicles added, placed with moveToXY every step, removed) with no
 features, collision checks or ego. ``env`` is ``ShailSumoEnv`` stepped directly; ``env (gym.make)``
 adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are included.
+
+Timings on a shared machine drift by several per cent between runs, so bare and env runs are
+interleaved ``--repeat`` times and medians reported. A separate pass per mode times every libsumo
+call (``sumo_us_per_step``: what SUMO itself costs the env per step, against the bare replay's),
+with the average number of SUMO vehicles per step; its wrappers slow that pass, so its rate is not
+reported.
 """
 
 from __future__ import annotations
@@ -13,8 +19,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import sys
 import time
+import types
 from pathlib import Path
 
 import numpy as np
@@ -118,30 +126,99 @@ def soak(scenario: Path, recording: int, steps: int) -> dict:
             "samples": samples}
 
 
+def sumo_share(scenario: Path, recording: int, steps: int, reactive: bool | None, seed: int = 0) -> dict:
+    """Time spent inside libsumo per step, and SUMO vehicles per step, for the bare replay
+    (``reactive`` None) or the env. Every libsumo call goes through a timing wrapper."""
+    import libsumo
+
+    spent = [0.0]
+    vehicles = [0]
+
+    def timed(f):
+        def g(*a, **k):
+            t0 = time.perf_counter()
+            try:
+                return f(*a, **k)
+            finally:
+                spent[0] += time.perf_counter() - t0
+        return g
+
+    real_vehicle, real_step = libsumo.vehicle, libsumo.simulationStep
+
+    class Vehicle:
+        def __getattr__(self, name):
+            return timed(getattr(real_vehicle, name))
+
+    def step(*a):
+        timed(real_step)(*a)
+        vehicles[0] += real_vehicle.getIDCount()
+
+    proxy = types.SimpleNamespace(vehicle=Vehicle(), simulation=libsumo.simulation, simulationStep=step)
+    if reactive is None:
+        libsumo.simulationStep, libsumo.vehicle = step, proxy.vehicle  # bare_replay calls them there
+        try:
+            bare_replay(scenario, recording, steps)
+        finally:
+            libsumo.simulationStep, libsumo.vehicle = real_step, real_vehicle
+    else:
+        from shail_sumo.envs.shail_env import ShailSumoEnv
+
+        env = ShailSumoEnv(scenario, [recording], reactive=reactive)
+        env.reset(seed=seed)
+        env.sim.t = proxy
+        rng = np.random.default_rng(seed)
+        actions = rng.uniform(-1, 1, (steps, 1)).astype(np.float32)
+        for i in range(steps):
+            _, _, te, tr, _ = env.step(actions[i])
+            if te or tr:
+                env.reset()
+                env.sim.t = proxy
+        env.close()
+    return {"sumo_us_per_step": 1e6 * spent[0] / steps, "vehicles_per_step": vehicles[0] / steps}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenario", type=Path, required=True)
     ap.add_argument("--recording", type=int, default=0)
     ap.add_argument("--steps", type=int, default=20_000)
+    ap.add_argument("--repeat", type=int, default=3, help="interleaved runs per mode (medians reported)")
     ap.add_argument("--soak", type=int, default=0, help="steps of the memory soak (0: skip)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
-    res: dict = {"scenario": str(args.scenario), "recording": args.recording, "steps": args.steps}
-    res["bare_steps_per_s"] = bare_replay(args.scenario, args.recording, args.steps)
-    for reactive in (False, True):
-        key = "reactive_on" if reactive else "reactive_off"
-        res[key] = env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=False)
-        res[key + "_gym_make"] = env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=True)
+    res: dict = {"scenario": str(args.scenario), "recording": args.recording, "steps": args.steps,
+                 "repeat": args.repeat}
+    runs: dict[str, list[dict]] = {k: [] for k in ("reactive_off", "reactive_off_gym_make", "reactive_on",
+                                                    "reactive_on_gym_make")}
+    bare = []
+    for _ in range(args.repeat):  # interleaved, so that drift hits every mode alike
+        bare.append(bare_replay(args.scenario, args.recording, args.steps))
+        for reactive in (False, True):
+            key = "reactive_on" if reactive else "reactive_off"
+            runs[key].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=False))
+            runs[key + "_gym_make"].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=True))
+    res["bare_steps_per_s"] = statistics.median(bare)
+    res["bare_runs"] = bare
+    for key, rs in runs.items():
+        res[key] = {**rs[0], "steps_per_s": statistics.median(r["steps_per_s"] for r in rs),
+                    "runs": [r["steps_per_s"] for r in rs]}
     bare_us = 1e6 / res["bare_steps_per_s"]
     for key in ("reactive_off", "reactive_on"):
         res[key]["time_per_step_vs_bare"] = (1e6 / res[key]["steps_per_s"]) / bare_us
+    res["sumo_share"] = {"bare": sumo_share(args.scenario, args.recording, args.steps, None),
+                         "reactive_off": sumo_share(args.scenario, args.recording, args.steps, False),
+                         "reactive_on": sumo_share(args.scenario, args.recording, args.steps, True)}
     if args.soak:
         res["soak"] = soak(args.scenario, args.recording, args.soak)
-    print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step)")
+    share = res["sumo_share"]
+    print(f"medians of {args.repeat} interleaved runs of {args.steps} steps")
+    print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step; "
+          f"libsumo {share['bare']['sumo_us_per_step']:.0f} us, {share['bare']['vehicles_per_step']:.2f} vehicles)")
     for key in ("reactive_off", "reactive_on"):
-        r, g = res[key], res[key + "_gym_make"]
+        r, g, sh = res[key], res[key + "_gym_make"], share[key]
         print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare; "
-              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers)")
+              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers; "
+              f"libsumo {sh['sumo_us_per_step']:.0f} us, {sh['vehicles_per_step']:.2f} vehicles)")
     if args.soak:
         s = res["soak"]
         print(f"soak {s['steps']} steps: RSS {s['rss_after_warmup_mb']:.1f} -> {s['rss_end_mb']:.1f} MB "

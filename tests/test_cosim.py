@@ -446,3 +446,27 @@ def test_handover_prediction_of_a_sumo_driven_ego_starts_where_sumo_has_it() -> 
         assert worst_path_gap > 0.1  # the SUMO ego did leave its recorded path, so the test means something
     finally:
         env.close()
+
+
+@pytest.mark.parametrize("reactive", [False, True])
+def test_collision_fast_path_equals_the_full_report(reactive: bool) -> None:
+    """The simulator's per-step shortcut (cached replayed pairs, box tests near the ego only) gives
+    exactly :func:`collision_report` of the step's snapshot."""
+    from shail_sumo.features.safety import collision_report
+
+    env = ShailSumoEnv(SCN, [0], reactive=reactive)
+    try:
+        env.reset(seed=4)
+        rng = np.random.default_rng(4)
+        ego_hits = handovers = 0
+        for _ in range(3000):
+            _, _, te, tr, info = env.step(rng.uniform(-1, 1, 1))
+            res = env.sim.last
+            assert res.collision == collision_report(res.snapshot)
+            ego_hits += res.collision.ego_collided
+            handovers += res.handovers
+            if te or tr:
+                env.reset()
+    finally:
+        env.close()
+    assert ego_hits > 0 and (handovers > 0) == reactive  # both paths exercised

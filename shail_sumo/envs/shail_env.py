@@ -96,7 +96,10 @@ class ShailSumoEnv(gym.Env):
     def step(self, action):
         if self._last is None:
             raise InputError("step() called before reset(); call env.reset() first")
-        a = float(np.asarray(action, dtype=np.float64).reshape(-1)[0])
+        if type(action) is np.ndarray and action.shape == (1,):  # what SB3 and the benchmarks pass
+            a = float(action[0])
+        else:
+            a = float(np.asarray(action, dtype=np.float64).reshape(-1)[0])
         if not math.isfinite(a):
             raise InputError(f"action {action!r} is not finite; give a number in [-1, 1]")
         s_before = self.sim.ego_s

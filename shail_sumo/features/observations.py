@@ -468,6 +468,8 @@ def shail_observation_fast(snapshot: Snapshot) -> np.ndarray:
         f = dx * c + dy * s
         lft = -dx * s + dy * c
         d = math.hypot(f, lft)
+        if d > LIDAR_RANGE:  # out of range: never shown, whatever else is in its sector
+            continue
         b = math.atan2(lft, f)
         k = 0 if b < e0 else 1 if b < e1 else 2 if b < e2 else 3 if b < e3 else 4
         if d < best_d[k]:

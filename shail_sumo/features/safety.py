@@ -42,6 +42,7 @@ __all__ = [
     "box_corners",
     "classify_fault",
     "collision_report",
+    "ego_collision_report",
     "front_depths",
     "overlaps_one_to_many",
     "overlaps_pairs",
@@ -396,9 +397,14 @@ def collision_report(
     if n_ego == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
     k = i[with_ego]  # ascending, i.e. snapshot order
-    d_ego, d_other = _front_depths(z[n], e[n], half[n], z[k], e[k], half[k])
+    return _ego_report(z[n], e[n], half[n], z[k], e[k], half[k], np.asarray(snapshot.ids)[k], other_pairs, tie_tol)
+
+
+def _ego_report(ze: complex, ee: complex, ego_half: np.ndarray, z: np.ndarray, e: np.ndarray, half: np.ndarray,
+                ids: np.ndarray, other_pairs: int, tie_tol: float) -> CollisionReport:
+    """The report of an ego overlapping the others ``z``/``e``/``half`` (at least one)."""
+    d_ego, d_other = _front_depths(ze, ee, ego_half, z, e, half)
     fault = _fault_from_depths(d_ego, d_other, tie_tol)
-    ids = np.asarray(snapshot.ids)[k]
     return CollisionReport(
         ego_collided=True,
         with_ids=tuple(ids.tolist()),
@@ -407,3 +413,43 @@ def collision_report(
         not_at_fault_ids=tuple(ids[~fault].tolist()),
         other_pairs=other_pairs,
     )
+
+
+def ego_collision_report(
+    snapshot: Snapshot, candidates: ArrayLike, other_pairs: int = 0, *, tol: float = PENETRATION_TOL,
+    tie_tol: float = FAULT_TIE_TOL,
+) -> CollisionReport:
+    """:func:`collision_report`'s ego part, tested against the others ``candidates`` only (indices
+    into the snapshot, ascending), with the count of non-ego overlaps given as ``other_pairs``.
+
+    For a simulator that knows which others can be near the ego and how many non-ego pairs
+    overlap (a replay fixes them per frame): with every other whose circumscribed circle meets
+    the ego's among ``candidates`` and the snapshot's true ``other_pairs``, the report equals
+    :func:`collision_report` (same arithmetic; tested).
+    """
+    k = np.asarray(candidates, dtype=np.intp)
+    if k.size == 0:
+        return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
+    m = k.size
+    z = _as_complex(np.asarray(snapshot.xy)[k])
+    ze = complex(float(snapshot.ego_xy[0]), float(snapshot.ego_xy[1]))
+    half = np.empty((m + 1, 2))
+    half[:m, 0] = np.asarray(snapshot.length)[k]
+    half[:m, 1] = np.asarray(snapshot.width)[k]
+    half[m] = (snapshot.ego_length, snapshot.ego_width)
+    half *= 0.5
+    radius = np.hypot(half[:, 0], half[:, 1])
+    heading = np.empty(m + 1)
+    heading[:m] = np.asarray(snapshot.heading)[k]
+    heading[m] = snapshot.ego_heading
+    e = np.exp(1j * heading)
+    d = ze - z
+    near = np.abs(d) <= radius[:m] + radius[m]  # collision_report's circle test
+    if near.any():
+        sel = np.flatnonzero(near)
+        hit = _min_penetration(d[sel], e[sel], e[m], half[sel], half[m]) > tol
+        sel = sel[hit]
+        if sel.size:
+            return _ego_report(ze, e[m], half[m], z[sel], e[sel], half[sel], np.asarray(snapshot.ids)[k[sel]],
+                               other_pairs, tie_tol)
+    return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)

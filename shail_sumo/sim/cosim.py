@@ -32,6 +32,7 @@ from shail_sumo.features.safety import (
     CollisionReport,
     classify_fault,
     collision_report,
+    ego_collision_report,
     overlaps_pairs,
 )
 from shail_sumo.features.snapshot import Snapshot
@@ -76,6 +77,15 @@ class _Reactive:
     s: float
     v: float
     a: float = 0.0
+    vid: str = ""
+    length: float = 0.0
+    width: float = 0.0
+    min_gap: float = 2.5  # the vType's minGap (IDM's s0)
+    pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # path.pose(s), kept with s
+
+    def move(self, s: float, v: float, a: float) -> None:
+        self.s, self.v, self.a = s, v, a
+        self.pose = self.path.pose(s)
 
 
 @dataclass(frozen=True, eq=False)
@@ -196,7 +206,7 @@ class CoSimulation:
         self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
         self._ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
         # tracks never replayed this episode: the ego, unmatched tracks (no route), handed-over ones
-        self._skip = {k} | {int(j) for j, tid in enumerate(rec.track_ids) if int(tid) not in rec.vehicles}
+        self._skip = {k} | rec.unrouted
         self._skip_mask = np.zeros(len(rec.track_ids), bool)  # same as _skip, for numpy
         self._skip_mask[list(self._skip)] = True
         self._hidden = np.zeros(len(rec.track_ids), bool)  # not drawn from the recording: ego, reactive, gone
@@ -312,8 +322,7 @@ class CoSimulation:
                 self._skip.add(k)
                 continue
             present.add(k)
-            x, y, h = r.path.pose(r.s)
-            self._move(vids_of(rec, k), x, y, h, float(rec.length[k]))
+            self._move(r.vid, *r.pose, r.length)
         present.add(self.ego_k)
         if self.ego_k not in in_sumo:
             self._add_ego() if self._sumo_ego else self._add(self.ego_k)
@@ -332,58 +341,68 @@ class CoSimulation:
         tr = rec.row_track[sl]
         keep = ~self._hidden[tr]
         tk = tr[keep]
-        xy = rec.row_xy[sl][keep]
-        heading = rec.row_heading[sl][keep]
-        speed = rec.row_speed[sl][keep]
+        table = rec.row_table[sl][keep]  # x, y, heading, speed, length, width, half diagonal
+        ids = rec.row_ids[sl][keep]
         react = np.zeros(len(tk), bool)
         if self.reactive:
+            rows = [(*r.pose, r.v) for r in self.reactive.values()]
             ks = np.fromiter(self.reactive, dtype=np.int64, count=len(self.reactive))
-            poses = np.array([r.path.pose(r.s) for r in self.reactive.values()])
-            xy = np.vstack([xy, poses[:, :2]])
-            heading = np.concatenate([heading, poses[:, 2]])
-            speed = np.concatenate([speed, [r.v for r in self.reactive.values()]])
+            extra = np.empty((len(ks), 7))
+            extra[:, :4] = rows
+            extra[:, 4] = rec.length[ks]
+            extra[:, 5] = rec.width[ks]
+            extra[:, 6] = self._half_diag[ks]
+            table = np.vstack([table, extra])
+            ids = np.concatenate([ids, rec.track_ids[ks]])
             tk = np.concatenate([tk, ks])
             react = np.concatenate([react, np.ones(len(ks), bool)])
-        x, y, h = self._ego_pose()
+        x, y, h = self._pose
         snap = Snapshot(
             t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
             ego_yaw_rate=self.ego_yaw_rate, ego_accel=self.ego_a, ego_length=self._ego_len,
-            ego_width=self._ego_wid, ids=rec.track_ids[tk], xy=xy, heading=heading, speed=speed,
-            length=rec.length[tk], width=rec.width[tk], reactive=react,
+            ego_width=self._ego_wid, ids=ids, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3],
+            length=table[:, 4], width=table[:, 5], reactive=react,
         )
-        report = self._collisions(snap, tk)
+        report = self._collisions(snap, table[:, 6])
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
                                tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
         return self.last
 
-    def _collisions(self, snap: Snapshot, tk: np.ndarray) -> CollisionReport:
+    def _collisions(self, snap: Snapshot, r_all: np.ndarray) -> CollisionReport:
         """:func:`collision_report` of the snapshot, with a fast path for the usual step: no vehicle
         near the ego and no handed-over vehicle, where the only possible overlaps are between two
-        replayed vehicles, which the recording fixes per frame (computed once per frame, cached)."""
-        rec = self.rec
+        replayed vehicles, which the recording fixes per frame (computed once per frame, cached).
+        ``r_all``: the circumscribed-circle radius of every other vehicle of the snapshot."""
         d = snap.xy - snap.ego_xy
-        r_all = self._half_diag[tk]
         reach = self._ego_radius + r_all
-        if np.any(np.einsum("ij,ij->i", d, d) < reach * reach):
-            return collision_report(snap)
+        near_ego = np.einsum("ij,ij->i", d, d) < reach * reach
         if self.reactive:  # handed-over vehicles may touch anyone: test their circles against all
+            if near_ego.any():
+                return collision_report(snap)
             rv = np.flatnonzero(snap.reactive)
             dd = snap.xy[rv, None, :] - snap.xy[None, :, :]
             near = np.einsum("ijk,ijk->ij", dd, dd) < (r_all[rv, None] + r_all[None, :]) ** 2
             near[np.arange(len(rv)), rv] = False
             if near.any():
                 return collision_report(snap)
+        elif near_ego.any():  # only the ego's neighbours need the box test; replayed pairs are known
+            return ego_collision_report(snap, np.flatnonzero(near_ego), self._replayed_pairs())
+        n = self._replayed_pairs()
+        return CollisionReport(other_pairs=n) if n else _NO_COLLISION
+
+    def _replayed_pairs(self) -> int:
+        """How many pairs of vehicles drawn from the recording overlap at this frame (the recording
+        fixes them: computed once per frame, cached), not counting hidden ones (ego, handed over)."""
         pairs = self._frame_pairs.get(self.frame)
         if pairs is None:
+            rec = self.rec
             sl = rec.rows_at(self.frame)
             kk = rec.row_track[sl]
             i, j = overlaps_pairs(rec.row_xy[sl], rec.row_heading[sl], rec.length[kk], rec.width[kk])
             pairs = self._frame_pairs[self.frame] = np.column_stack([kk[i], kk[j]])
         if len(pairs) == 0:
-            return _NO_COLLISION
-        n = int(np.count_nonzero(~(self._hidden[pairs[:, 0]] | self._hidden[pairs[:, 1]]
-                                   | self._skip_mask[pairs[:, 0]] | self._skip_mask[pairs[:, 1]])))
-        return CollisionReport(other_pairs=n) if n else _NO_COLLISION
+            return 0
+        return int(np.count_nonzero(~(self._hidden[pairs[:, 0]] | self._hidden[pairs[:, 1]])))
 
     # ------------------------------------------------------------------------------------------
     def _check_handover(self, f: int) -> int:
@@ -445,10 +464,6 @@ class CoSimulation:
             return x + v * t * math.cos(h), y + v * t * math.sin(h), ph
         return x + v / w * (np.sin(ph) - math.sin(h)), y - v / w * (np.cos(ph) - math.cos(h)), ph
 
-    def _min_gap(self, k: int) -> float:
-        info = self.rec.vehicles.get(int(self.rec.track_ids[k]))
-        return float(info.vtype.get("minGap", 2.5)) if info else 2.5
-
     def _enters_behind_ego(self, k: int, f: int) -> bool:
         """A vehicle appearing where the ego stands (the recording has no free-space check) is handed
         over at once, entering no faster than it can still stop behind the ego."""
@@ -467,7 +482,11 @@ class CoSimulation:
 
     def _hand_over(self, k: int, path: RecordedPath, s: float, v: float) -> None:
         """From now on vehicle ``k`` moves by its (s, v) state along its path, not by the recording."""
-        self.reactive[k] = _Reactive(k, path, s, v)
+        rec = self.rec
+        info = rec.vehicles.get(int(rec.track_ids[k]))
+        min_gap = float(info.vtype.get("minGap", 2.5)) if info else 2.5
+        self.reactive[k] = _Reactive(k, path, s, v, vid=vids_of(rec, k), length=float(rec.length[k]),
+                                     width=float(rec.width[k]), min_gap=min_gap, pose=path.pose(s))
         self._skip.add(k)
         self._skip_mask[k] = True
         self._hidden[k] = True
@@ -486,11 +505,11 @@ class CoSimulation:
             return
         rec = self.rec
         ex, ey, eh = self._ego_pose()
-        poses = [(ex, ey, eh)] + [r.path.pose(r.s) for r in self.reactive.values()]
-        o = np.array(poses)  # (m, 3) of the possible leaders: the ego and every handed-over vehicle
-        ov = np.array([self.ego_v] + [r.v for r in self.reactive.values()])
-        ol = np.array([self._ego_len] + [float(rec.length[k]) for k in self.reactive])
-        ow = np.array([self._ego_wid] + [float(rec.width[k]) for k in self.reactive])
+        group = self.reactive.values()
+        o = np.array([(ex, ey, eh)] + [r.pose for r in group])  # (m, 3): the ego and every handed-over vehicle
+        ov = np.array([self.ego_v] + [r.v for r in group])
+        ol = np.array([self._ego_len] + [r.length for r in group])
+        ow = np.array([self._ego_wid] + [r.width for r in group])
         cos_o, sin_o = np.cos(o[:, 2]), np.sin(o[:, 2])
         ahead = self._ahead
         # only vehicles with a possible leader within reach need the path test
@@ -500,7 +519,7 @@ class CoSimulation:
         has_near = (d2 < reach * reach).any(axis=1)
         new = {}
         for n, (k, r) in enumerate(self.reactive.items(), start=1):
-            lk, wk = float(rec.length[k]), float(rec.width[k])
+            lk, wk = r.length, r.width
             v_free = max(r.path.recorded_speed_at(r.s), 0.5)
             # free road: approach the recorded speed of this place at +3 / -2.5 m/s^2
             v_road = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
@@ -516,10 +535,10 @@ class CoSimulation:
                 m, i = hit
                 best_gap = float(ahead[i]) - 0.5 * lk
                 lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - float(qh[i])))
-            vid = str(int(rec.track_ids[k]))
+            vid = r.vid
             if math.isfinite(best_gap):
                 # SUMO's car-following models take the gap net of minGap (IDM's s0)
-                net_gap = max(best_gap - self._min_gap(k), 0.0)
+                net_gap = max(best_gap - r.min_gap, 0.0)
                 if self.t.vehicle.getLaneID(vid):
                     v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
                 else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
@@ -533,7 +552,7 @@ class CoSimulation:
             new[k] = v_next
         for k, v_next in new.items():
             r = self.reactive[k]
-            r.s, r.v, r.a = step_dynamics(r.s, r.v, (v_next - r.v) / DT)
+            r.move(*step_dynamics(r.s, r.v, (v_next - r.v) / DT))
 
 
 def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, aw: float,

@@ -7,6 +7,7 @@ frame by slicing, and into one :class:`RecordedPath` per vehicle.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 from dataclasses import dataclass, field
@@ -56,6 +57,9 @@ class RecordingData:
     frame0: int = 0
     frame_start: np.ndarray = field(default=None, repr=False)  # (frames + 1,)
     row_xy: np.ndarray = field(default=None, repr=False)  # (N, 2) centres
+    #: (N, 7) per row: x, y, heading, speed, length, width, half diagonal (one fancy index per step)
+    row_table: np.ndarray = field(default=None, repr=False)
+    row_ids: np.ndarray = field(default=None, repr=False)  # (N,) track id of every row
     # per row, as Python lists for the per-step SUMO calls: front bumper x, y, SUMO angle (deg), id
     row_front: tuple[list, list, list, list, list] = field(default=None, repr=False)
     # per track samples in track order: rows trk_start[k] .. trk_start[k] + trk_n[k]
@@ -75,6 +79,11 @@ class RecordingData:
     def half_diagonal(self) -> np.ndarray:
         """Circumscribed-circle radius of every track's rectangle."""
         return 0.5 * np.hypot(self.length, self.width)
+
+    @functools.cached_property
+    def unrouted(self) -> frozenset[int]:
+        """Indices of the tracks without a route (map matching failed): never replayed in SUMO."""
+        return frozenset(k for k, tid in enumerate(self.track_ids.tolist()) if tid not in self.vehicles)
 
     @property
     def frame_end(self) -> int:
@@ -160,6 +169,8 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
     fy = ry + 0.5 * rl * np.sin(rh)
     ang = np.mod(90.0 - np.degrees(rh), 360.0)
     rk = row_track_all[order]
+    rw = tracks["width"].astype(float)[rk]
+    row_table = np.column_stack([rx, ry, rh, tracks["speed"][order], rl, rw, 0.5 * np.hypot(rl, rw)])
     row_front = (fx.tolist(), fy.tolist(), ang.tolist(), [str(int(ids[k])) for k in rk], rk.tolist())
     samples = {}
     for k, tid in enumerate(ids):
@@ -171,7 +182,7 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
         first_frame=frames[off[:-1]], last_frame=frames[off[1:] - 1], vehicles=vehicles,
         row_track=row_track_all[order], row_x=tracks["x"][order], row_y=tracks["y"][order],
         row_heading=tracks["heading"][order], row_speed=tracks["speed"][order],
-        frame0=frame0, frame_start=frame_start, row_xy=np.column_stack([rx, ry]), row_front=row_front,
+        frame0=frame0, frame_start=frame_start, row_xy=np.column_stack([rx, ry]), row_table=row_table, row_ids=ids[rk], row_front=row_front,
         trk_start=off[:-1].astype(np.int64), trk_n=counts.astype(np.int64), trk_x=tracks["x"], trk_y=tracks["y"],
         trk_h=tracks["heading"], _samples=samples,
     )

@@ -7,7 +7,7 @@ centre line): their state is (s, v), their pose is read off the recorded polylin
 from __future__ import annotations
 
 import math
-from bisect import bisect_right
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,6 +33,8 @@ class RecordedPath:
     s_at_frame: np.ndarray = field(repr=False)  # (frames,)
     speed_at_frame: np.ndarray = field(repr=False)
     _s_list: list = field(repr=False, default_factory=list)
+    _s_frame_list: list = field(repr=False, default_factory=list)
+    _speed_list: list = field(repr=False, default_factory=list)
 
     @staticmethod
     def from_samples(track_id: int, x: np.ndarray, y: np.ndarray, psi: np.ndarray, speed: np.ndarray) -> "RecordedPath":
@@ -43,6 +45,8 @@ class RecordedPath:
         p = RecordedPath(track_id, s_frame[keep], np.asarray(x, float)[keep], np.asarray(y, float)[keep], h[keep],
                          s_frame, np.asarray(speed, float))
         object.__setattr__(p, "_s_list", p.s.tolist())
+        object.__setattr__(p, "_s_frame_list", p.s_at_frame.tolist())
+        object.__setattr__(p, "_speed_list", p.speed_at_frame.tolist())
         return p
 
     @property
@@ -69,8 +73,9 @@ class RecordedPath:
 
     def recorded_speed_at(self, s: float) -> float:
         """The recorded speed where the vehicle was at arc length ``s`` (first passage)."""
-        k = int(np.searchsorted(self.s_at_frame, s, side="left"))
-        return float(self.speed_at_frame[min(k, len(self.speed_at_frame) - 1)])
+        sf = self._s_frame_list
+        k = bisect_left(sf, s)  # np.searchsorted(s_at_frame, s, side="left")
+        return self._speed_list[min(k, len(sf) - 1)]
 
 
 def step_dynamics(s: float, v: float, a: float, dt: float = DT) -> tuple[float, float, float]:
