@@ -56,6 +56,9 @@ class NetworkConfig:
     min_width_piece: float = 3.0
     overlap_margin: float = 0.3
     successor_tolerance: float = 0.3
+    #: a passage through a junction into a multi-lane road also reaches the neighbouring lanes across
+    #: dashed lines (vehicles change lanes while crossing)
+    junction_lane_changes: bool = True
 
     def __post_init__(self) -> None:
         for name in ("sample_spacing", "min_road_piece", "width_tolerance", "min_width_piece"):
@@ -461,7 +464,7 @@ def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> N
             break
         pieces = _make_pieces(units, cfg)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-    return _emit(m, units, where, pieces, uf, succ)
+    return _emit(m, units, where, pieces, uf, succ, cfg.junction_lane_changes)
 
 
 def _road_ends(units: list[Unit], pieces: list[list[Piece]], m: LaneletMap, uf: _UnionFind, ui: int) -> list[tuple[Piece, object]]:
@@ -575,7 +578,7 @@ def _grow_towards_meeting(
 
 def _emit(
     m: LaneletMap, units: list[Unit], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
-    uf: _UnionFind, succ: dict[int, list[int]],
+    uf: _UnionFind, succ: dict[int, list[int]], junction_lane_changes: bool = True,
 ) -> NetworkBuild:
     # node ids
     node_of: dict[object, str] = {}
@@ -640,6 +643,8 @@ def _emit(
                     connections.append({"from": p.edge_id, "fromLane": k_lane, "to": to_piece.edge_id,
                                         "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": bool(pts),
                                         "from_lanelet": lid, "via": via, "node": edges[p.edge_id]["to"]})
+    if junction_lane_changes:
+        connections += _lane_change_passages(m, edges, connections)
     row_out = _assign_right_of_way(m, edges, connections)
     nodes: dict[str, dict] = {}
     for nid, pts_list in node_pts.items():
@@ -647,6 +652,47 @@ def _emit(
         centre = pts.mean(axis=0)
         nodes[nid] = {"x": float(centre[0]), "y": float(centre[1]), "kind": node_kind[nid], "points": pts}
     return NetworkBuild(units, where, pieces, node_of, edges, connections, nodes, row_out, succ)
+
+
+def _lane_change_passages(m: LaneletMap, edges: dict[str, dict], connections: list[dict]) -> list[dict]:
+    """Lane changes inside junctions: where a junction passage into lane k of a road runs beside a
+    lanelet across a passable line (virtual or dashed), and that lanelet's own passage ends in lane
+    k +- 1 of the same road, the passage also reaches lane k +- 1 (unless a connection exists). Its
+    shape is the passage's, moved sideways onto that lane with a smooth blend along its length;
+    right of way follows the original (same incoming edge and lanelets passed)."""
+    by_bound: dict[int, list[int]] = defaultdict(list)  # boundary way -> lanelets it bounds
+    for lid, ll in m.lanelets.items():
+        for way in (ll.left, ll.right):
+            if way.virtual or way.dashed:
+                by_bound[way.id].append(lid)
+    beside: dict[int, set[int]] = defaultdict(set)  # lanelet -> lanelets across a passable line
+    for lids in by_bound.values():
+        for a in lids:
+            beside[a].update(b for b in lids if b != a)
+    ends_in: dict[tuple[str, int], set[int]] = defaultdict(set)  # (road, lane) -> lanelets of passages into it
+    for c in connections:
+        if c["internal"]:
+            ends_in[(c["to"], c["toLane"])].update(c["via"])
+    have = {(c["from"], c["fromLane"], c["to"], c["toLane"]) for c in connections}
+    extra = []
+    for c in connections:
+        if not c["internal"]:
+            continue
+        lanes = edges[c["to"]]["lanes"]
+        k = c["toLane"]
+        near = set().union(*(beside[v] for v in c["via"]))
+        for k2 in (k - 1, k + 1):
+            key = (c["from"], c["fromLane"], c["to"], k2)
+            if not 0 <= k2 < len(lanes) or key in have or not near & ends_in[(c["to"], k2)]:
+                continue
+            have.add(key)
+            shape = np.asarray(c["shape"], float)
+            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+            u = s / s[-1] if s[-1] > 0 else np.ones_like(s)
+            w = u * u * (3.0 - 2.0 * u)  # smoothstep: leaves along the passage, arrives on the new lane
+            shift = np.asarray(lanes[k2]["shape"][0], float) - np.asarray(lanes[k]["shape"][0], float)
+            extra.append({**c, "toLane": k2, "shape": simplify_keep(shape + w[:, None] * shift, 0.02)})
+    return extra
 
 
 def _trace(
@@ -852,16 +898,17 @@ def run_netconvert(paths: dict[str, Path], net_path: Path) -> list[str]:
 
 def _annotate_connections(build: NetworkBuild, net_path: Path) -> None:
     """Add ``<param key="via">`` (lanelets a connection passes inside its junction) to the net.xml;
-    netconvert drops connection params from plain XML."""
+    netconvert drops connection params from plain XML. Also drops netconvert's leading comment (its
+    run time and the temporary input paths), so that a conversion is reproducible byte for byte and
+    names no folder of the machine that ran it."""
     via = {(c["from"], c["to"], str(c["fromLane"]), str(c["toLane"])): c["via"] for c in build.connections if c["via"]}
-    if not via:
-        return
-    tree = etree.parse(str(net_path))
-    for el in tree.getroot().iterfind("connection"):
+    root = etree.parse(str(net_path)).getroot()
+    for el in root.iterfind("connection"):
         key = (el.get("from"), el.get("to"), el.get("fromLane"), el.get("toLane"))
         if key in via:
             etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in via[key])})
-    tree.write(str(net_path), xml_declaration=True, encoding="UTF-8")
+    # the root alone: the comment before it is left out
+    net_path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8") + b"\n")
 
 
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False) -> tuple[NetworkBuild, list[str]]:

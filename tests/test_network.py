@@ -492,3 +492,45 @@ def test_cli_failure_keeps_an_existing_good_scenario(tmp_path: Path) -> None:
     _assert_one_line_error(proc, "missing way 19999")
     assert _snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["maps", "scen"]
+
+
+def _passage_inputs(line: str) -> tuple[object, dict, list[dict]]:
+    """Two passages side by side through a junction (lanelets 3 and 4, sharing way 20 of the kind
+    ``line``) from edges A and C into lanes 1 and 0 of a two-lane road B."""
+    from types import SimpleNamespace as NS
+
+    def way(i: int, kind: str = "solid") -> object:
+        return NS(id=i, virtual=kind == "virtual", dashed=kind == "dashed")
+
+    lanelets = {3: NS(left=way(21), right=way(20, line)), 4: NS(left=way(20, line), right=way(22))}
+    edges = {"B": {"lanes": [{"shape": np.array([[20.0, 0.0], [40.0, 0.0]])},
+                             {"shape": np.array([[20.0, 3.5], [40.0, 3.5]])}]}}
+    conns = [
+        {"from": "A", "fromLane": 0, "to": "B", "toLane": 1, "internal": True, "via": [3],
+         "shape": np.array([[0.0, 3.5], [10.0, 3.5], [20.0, 3.5]])},
+        {"from": "C", "fromLane": 0, "to": "B", "toLane": 0, "internal": True, "via": [4],
+         "shape": np.array([[0.0, 0.0], [10.0, 0.0], [20.0, 0.0]])},
+    ]
+    return NS(lanelets=lanelets), edges, conns
+
+
+@pytest.mark.parametrize("line", ["virtual", "dashed"])
+def test_lane_change_passages_across_a_passable_line_inside_a_junction(line: str) -> None:
+    from converters.network import _lane_change_passages
+
+    m, edges, conns = _passage_inputs(line)
+    extra = {(c["from"], c["toLane"]): c for c in _lane_change_passages(m, edges, conns)}
+    assert set(extra) == {("A", 0), ("C", 1)}
+    a = np.asarray(extra[("A", 0)]["shape"])
+    assert np.allclose(a[0], [0.0, 3.5]) and np.allclose(a[-1], [20.0, 0.0])  # leaves A's lane, ends on B_0
+    assert np.all(np.diff(a[:, 1]) <= 1e-9)  # moves over monotonically
+    assert extra[("A", 0)]["via"] == [3] and extra[("A", 0)]["from"] == "A"  # right of way as the original
+    # a connection that exists already is not doubled
+    conns.append({**conns[0], "toLane": 0, "internal": True})
+    assert {(c["from"], c["toLane"]) for c in _lane_change_passages(m, edges, conns)} == {("C", 1)}
+
+
+def test_no_lane_change_passage_across_a_solid_line() -> None:
+    from converters.network import _lane_change_passages
+
+    assert _lane_change_passages(*_passage_inputs("solid")) == []

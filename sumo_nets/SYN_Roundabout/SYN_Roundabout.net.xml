@@ -1,40 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<!-- generated on 2026-12-14T20:42:08.539189+00:00 by Eclipse SUMO netconvert 1.28.0
-<netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
-
-    <input>
-        <node-files value="/work/main/sumo_nets/.SYN_Roundabout.tmp-kp90h5wc/SYN_Roundabout.nod.xml"/>
-        <edge-files value="/work/main/sumo_nets/.SYN_Roundabout.tmp-kp90h5wc/SYN_Roundabout.edg.xml"/>
-        <connection-files value="/work/main/sumo_nets/.SYN_Roundabout.tmp-kp90h5wc/SYN_Roundabout.con.xml"/>
-    </input>
-
-    <output>
-        <output-file value="/work/main/sumo_nets/.SYN_Roundabout.tmp-kp90h5wc/SYN_Roundabout.net.xml"/>
-    </output>
-
-    <processing>
-        <geometry.avoid-overlap value="false"/>
-        <offset.disable-normalization value="true"/>
-    </processing>
-
-    <building_defaults>
-        <default.junctions.radius value="0.1"/>
-    </building_defaults>
-
-    <junctions>
-        <no-turnarounds value="true"/>
-        <junctions.corner-detail value="5"/>
-        <junctions.internal-link-detail value="20"/>
-        <junctions.limit-turn-speed value="-1"/>
-        <check-lane-foes.all value="true"/>
-    </junctions>
-
-    <report>
-        <no-warnings value="false"/>
-    </report>
-
-</netconvertConfiguration>
---><net xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" checkLaneFoesAll="1" avoidOverlap="0" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" checkLaneFoesAll="1" avoidOverlap="0" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="886.00,885.96,1113.93,1114.00" origBoundary="885.70,885.66,1114.23,1114.30" projParameter="!"/>
 
