@@ -10,8 +10,8 @@ adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are
 Timings on a shared machine drift by several per cent between runs, so bare and env runs are
 interleaved ``--repeat`` times and medians reported. A separate pass per mode times every libsumo
 call (``sumo_us_per_step``: what SUMO itself costs the env per step, against the bare replay's),
-with the average number of SUMO vehicles per step; its wrappers slow that pass, so its rate is not
-reported.
+with the average number of SUMO vehicles per step (medians of ``--repeat`` passes); its wrappers
+slow that pass, so its rate is not reported.
 """
 
 from __future__ import annotations
@@ -205,9 +205,12 @@ def main() -> int:
     bare_us = 1e6 / res["bare_steps_per_s"]
     for key in ("reactive_off", "reactive_on"):
         res[key]["time_per_step_vs_bare"] = (1e6 / res[key]["steps_per_s"]) / bare_us
-    res["sumo_share"] = {"bare": sumo_share(args.scenario, args.recording, args.steps, None),
-                         "reactive_off": sumo_share(args.scenario, args.recording, args.steps, False),
-                         "reactive_on": sumo_share(args.scenario, args.recording, args.steps, True)}
+    shares: dict[str, list[dict]] = {"bare": [], "reactive_off": [], "reactive_on": []}
+    for _ in range(args.repeat):
+        for key, reactive in (("bare", None), ("reactive_off", False), ("reactive_on", True)):
+            shares[key].append(sumo_share(args.scenario, args.recording, args.steps, reactive))
+    res["sumo_share"] = {key: {name: statistics.median(r[name] for r in rs) for name in rs[0]}
+                         for key, rs in shares.items()}
     if args.soak:
         res["soak"] = soak(args.scenario, args.recording, args.soak)
     share = res["sumo_share"]

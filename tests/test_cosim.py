@@ -435,7 +435,7 @@ def test_handover_prediction_of_a_sumo_driven_ego_starts_where_sumo_has_it() -> 
         for _ in range(60):
             env.step(np.array([0.0], np.float32))
             sim = env.sim
-            x, y, h = sim._ego_pose()  # where SUMO has the ego (front bumper -> centre)
+            x, y, h = sim._pose  # where SUMO has the ego (front bumper -> centre)
             t = np.array([0.0, 1.0, 2.0])
             px, py, ph = sim._ego_prediction(t)
             assert math.hypot(px[0] - x, py[0] - y) < 1e-9 and abs(ph[0] - h) < 1e-9

@@ -591,11 +591,11 @@ def test_time_per_call_with_15_vehicles() -> None:
 
 
 def test_fast_path_equals_the_numpy_implementation() -> None:
-    from shail_sumo.features.observations import FAST_PATH_MAX, shail_observation, shail_observation_fast
+    from shail_sumo.features.observations import shail_observation, shail_observation_fast
 
     rng = np.random.default_rng(42)
     for _ in range(2000):
-        n = int(rng.integers(0, FAST_PATH_MAX + 6))
+        n = int(rng.integers(0, 30))
         snap = Snapshot(0.0, 1, rng.uniform(-5, 5, 2), float(rng.uniform(-4, 4)), float(rng.uniform(0, 25)),
                         float(rng.uniform(-2, 2)), 0.0, 4.5, 1.8, ids=np.arange(n), xy=rng.uniform(-70, 70, (n, 2)),
                         heading=rng.uniform(-4, 4, n), speed=rng.uniform(0, 25, n), length=np.full(n, 4.5),

@@ -107,6 +107,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from shail_sumo.errors import ConfigError
+from shail_sumo.features.kernels import shail_sectors
 from shail_sumo.features.snapshot import Snapshot
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -438,66 +439,23 @@ def _reference12_fn(reference_curvature: bool, clip: bool) -> Callable[[Snapshot
     return fn
 
 
-# --- small-scene fast path ---------------------------------------------------------------------
-_EDGES_LIST = [float(e) for e in _INNER_EDGES]
-_CENTRES_LIST = [float(c) for c in SECTOR_CENTRES]
-_CENTRE_COS = [math.cos(c) for c in _CENTRES_LIST]
-_CENTRE_SIN = [math.sin(c) for c in _CENTRES_LIST]
-#: Up to this many other vehicles, plain Python floats beat numpy's per-call overhead.
-FAST_PATH_MAX = 24
+# --- compiled fast path ------------------------------------------------------------------------
+_CENTRE_COS = np.cos(SECTOR_CENTRES)
+_CENTRE_SIN = np.sin(SECTOR_CENTRES)
 
 
 def shail_observation_fast(snapshot: Snapshot) -> np.ndarray:
-    """:func:`shail_observation` computed with Python floats; identical results (tested), about
-    twice as fast for the 5-20 vehicles of a typical INTERACTION scene. Falls back to the numpy
-    version above :data:`FAST_PATH_MAX` vehicles."""
-    n = len(snapshot.ids)
-    if n > FAST_PATH_MAX:
-        return shail_observation(snapshot)
-    h = snapshot.ego_heading
-    c, s = math.cos(h), math.sin(h)
-    ex, ey = float(snapshot.ego_xy[0]), float(snapshot.ego_xy[1])
-    best_d = [math.inf] * 5
-    best_i = [-1] * 5
-    best_b = [0.0] * 5
-    xs = snapshot.xy.tolist()
-    e0, e1, e2, e3 = _EDGES_LIST
-    for i in range(n):
-        dx = xs[i][0] - ex
-        dy = xs[i][1] - ey
-        f = dx * c + dy * s
-        lft = -dx * s + dy * c
-        d = math.hypot(f, lft)
-        if d > LIDAR_RANGE:  # out of range: never shown, whatever else is in its sector
-            continue
-        b = math.atan2(lft, f)
-        k = 0 if b < e0 else 1 if b < e1 else 2 if b < e2 else 3 if b < e3 else 4
-        if d < best_d[k]:
-            best_d[k], best_i[k], best_b[k] = d, i, b
-    out = [0.0] * SHAIL_SIZE
-    v = snapshot.ego_speed
-    out[0] = _clip(v * _INV_SPEED, 0.0, 1.0)
-    out[1] = _clip(snapshot.ego_yaw_rate * _INV_YAW, -1.0, 1.0)
-    hs = snapshot.heading
-    sp = snapshot.speed
-    for k in range(5):
-        o = 2 + 5 * k
-        d = best_d[k]
-        if d <= LIDAR_RANGE:
-            i = best_i[k]
-            b = best_b[k]
-            dh = float(hs[i]) - h
-            spd = float(sp[i])
-            out[o] = d * _INV_D
-            out[o + 1] = math.cos(b)
-            out[o + 2] = math.sin(b)
-            out[o + 3] = _clip((spd * math.cos(dh) - v) * _INV_DV, -1.0, 1.0)
-            out[o + 4] = _clip(spd * math.sin(dh) * _INV_DV, -1.0, 1.0)
-        else:
-            out[o] = 1.0
-            out[o + 1] = _CENTRE_COS[k]
-            out[o + 2] = _CENTRE_SIN[k]
-    return np.array(out, dtype=np.float32)
+    """:func:`shail_observation` computed in one compiled loop
+    (:func:`shail_sumo.features.kernels.shail_sectors`); identical results (tested), several
+    times faster for the 5-20 vehicles of an INTERACTION scene."""
+    out = np.empty(SHAIL_SIZE, np.float32)
+    xy = snapshot.xy
+    shail_sectors(float(snapshot.ego_xy[0]), float(snapshot.ego_xy[1]), float(snapshot.ego_heading),
+                  float(snapshot.ego_speed), float(snapshot.ego_yaw_rate),
+                  xy if xy.dtype == np.float64 else xy.astype(np.float64),
+                  np.asarray(snapshot.heading, np.float64), np.asarray(snapshot.speed, np.float64),
+                  _INNER_EDGES, _CENTRE_COS, _CENTRE_SIN, LIDAR_RANGE, _INV_SPEED, _INV_YAW, _INV_D, _INV_DV, out)
+    return out
 
 
 def _register_builtins() -> None:
@@ -507,7 +465,7 @@ def _register_builtins() -> None:
             size=SHAIL_SIZE,
             low=SHAIL_LOW,
             high=SHAIL_HIGH,
-            fn=shail_observation_fast,  # the same values as shail_observation, with Python floats
+            fn=shail_observation_fast,  # the same values as shail_observation, compiled
             description=(
                 "[v_n, yaw_rate_n] + 5 sectors x [d_n, cos, sin, dv_fwd_n, dv_lat_n]; "
                 "real bearing (B3 fixed), true yaw rate (B4 fixed), clipped"

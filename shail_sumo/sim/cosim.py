@@ -35,6 +35,15 @@ from shail_sumo.features.safety import (
     ego_collision_report,
     overlaps_pairs,
 )
+from shail_sumo.features.kernels import (
+    SCREEN_MARGIN,
+    gather_rows,
+    has_neighbour,
+    may_touch,
+    path_first_touch,
+    path_xy,
+    predicted_contact,
+)
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
@@ -42,6 +51,7 @@ from shail_sumo.sim.session import SumoSession
 
 _DEG = 180.0 / math.pi
 _NO_COLLISION = CollisionReport()
+_NO_ROWS = np.zeros(0, np.int64)
 
 
 @dataclass(frozen=True)
@@ -81,6 +91,8 @@ class _Reactive:
     length: float = 0.0
     width: float = 0.0
     min_gap: float = 2.5  # the vType's minGap (IDM's s0)
+    radius: float = 0.0  # circumscribed-circle radius
+    track_id: int = 0
     pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # path.pose(s), kept with s
 
     def move(self, s: float, v: float, a: float) -> None:
@@ -254,10 +266,6 @@ class CoSimulation:
         self.t.vehicle.moveToXY(vid, "", -1, x + 0.5 * length * c, y + 0.5 * length * s_,
                                 (90.0 - h * _DEG) % 360.0, 2, self.config.match_threshold)
 
-    def _ego_pose(self) -> tuple[float, float, float]:
-        """The ego's centre and heading: on its path, or where SUMO drives it."""
-        return self._pose
-
     def _add_ego(self) -> None:
         """Insert the ego as a SUMO-driven vehicle at its matched departure lane and position."""
         info = self.rec.vehicles[self.ego_id]
@@ -338,24 +346,15 @@ class CoSimulation:
     def _observe(self, handovers: int) -> StepResult:
         rec = self.rec
         sl = rec.rows_at(self.frame)
-        tr = rec.row_track[sl]
-        keep = ~self._hidden[tr]
-        tk = tr[keep]
-        table = rec.row_table[sl][keep]  # x, y, heading, speed, length, width, half diagonal
-        ids = rec.row_ids[sl][keep]
-        react = np.zeros(len(tk), bool)
-        if self.reactive:
-            rows = [(*r.pose, r.v) for r in self.reactive.values()]
-            ks = np.fromiter(self.reactive, dtype=np.int64, count=len(self.reactive))
-            extra = np.empty((len(ks), 7))
-            extra[:, :4] = rows
-            extra[:, 4] = rec.length[ks]
-            extra[:, 5] = rec.width[ks]
-            extra[:, 6] = self._half_diag[ks]
-            table = np.vstack([table, extra])
-            ids = np.concatenate([ids, rec.track_ids[ks]])
-            tk = np.concatenate([tk, ks])
-            react = np.concatenate([react, np.ones(len(ks), bool)])
+        # x, y, heading, speed, length, width, half diagonal of every vehicle drawn from the recording
+        table, ids = gather_rows(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids)
+        n = len(table)
+        if self.reactive:  # handed-over vehicles by their state, after the replayed ones
+            group = self.reactive.values()
+            table = np.concatenate((table, np.array([(*r.pose, r.v, r.length, r.width, r.radius) for r in group])))
+            ids = np.concatenate((ids, np.array([r.track_id for r in group], np.int64)))
+        react = np.zeros(len(table), bool)
+        react[n:] = True
         x, y, h = self._pose
         snap = Snapshot(
             t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
@@ -365,28 +364,26 @@ class CoSimulation:
         )
         report = self._collisions(snap, table[:, 6])
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
-                               tuple(int(rec.track_ids[k]) for k in self.reactive) if self.reactive else ())
+                               tuple(r.track_id for r in self.reactive.values()) if self.reactive else ())
         return self.last
 
     def _collisions(self, snap: Snapshot, r_all: np.ndarray) -> CollisionReport:
-        """:func:`collision_report` of the snapshot, with a fast path for the usual step: no vehicle
-        near the ego and no handed-over vehicle, where the only possible overlaps are between two
-        replayed vehicles, which the recording fixes per frame (computed once per frame, cached).
-        ``r_all``: the circumscribed-circle radius of every other vehicle of the snapshot."""
-        d = snap.xy - snap.ego_xy
-        reach = self._ego_radius + r_all
-        near_ego = np.einsum("ij,ij->i", d, d) < reach * reach
-        if self.reactive:  # handed-over vehicles may touch anyone: test their circles against all
-            if near_ego.any():
+        """:func:`collision_report` of the snapshot, with a fast path for the usual step. A compiled
+        screen (:func:`~shail_sumo.features.kernels.may_touch`) rules out every overlap of the ego
+        and of handed-over vehicles; then the only possible overlaps are between two replayed
+        vehicles, which the recording fixes per frame (computed once per frame, cached). Otherwise
+        the exact test runs: on the ego's neighbours only when no vehicle is handed over, else on
+        the whole snapshot. ``r_all``: the circumscribed-circle radius of every other vehicle."""
+        rows = np.flatnonzero(snap.reactive) if self.reactive else _NO_ROWS
+        x, y, h = self._pose
+        if may_touch(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length, snap.width,
+                     SCREEN_MARGIN):
+            if self.reactive:
                 return collision_report(snap)
-            rv = np.flatnonzero(snap.reactive)
-            dd = snap.xy[rv, None, :] - snap.xy[None, :, :]
-            near = np.einsum("ijk,ijk->ij", dd, dd) < (r_all[rv, None] + r_all[None, :]) ** 2
-            near[np.arange(len(rv)), rv] = False
-            if near.any():
-                return collision_report(snap)
-        elif near_ego.any():  # only the ego's neighbours need the box test; replayed pairs are known
-            return ego_collision_report(snap, np.flatnonzero(near_ego), self._replayed_pairs())
+            d = snap.xy - snap.ego_xy
+            reach = self._ego_radius + r_all
+            near_ego = np.flatnonzero(np.einsum("ij,ij->i", d, d) < reach * reach)
+            return ego_collision_report(snap, near_ego, self._replayed_pairs())
         n = self._replayed_pairs()
         return CollisionReport(other_pairs=n) if n else _NO_COLLISION
 
@@ -415,9 +412,19 @@ class CoSimulation:
         rec = self.rec
         sl = rec.rows_at(f)
         tr = rec.row_track[sl]
-        ex, ey, _ = self._ego_pose()
-        d = rec.row_xy[sl] - (ex, ey)
+        ex, ey, _ = self._pose
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
+        # compiled screen first: in most checks no replayed vehicle can come near the ego
+        if self._sumo_ego:
+            qx, qy, _ = self._ego_prediction(self._ks * DT)
+        else:
+            p = self.ego_path
+            qx, qy = path_xy(p.s, p.x, p.y, self.ego_s, self.ego_v, self._ks * DT)
+        if not predicted_contact(ex, ey, reach, qx, qy, self._ego_radius, rec.row_xy[sl], tr, self._skip_mask, f,
+                                 rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, self._half_diag,
+                                 self._ks, 1e-3):
+            return 0
+        d = rec.row_xy[sl] - (ex, ey)
         near = (np.einsum("ij,ij->i", d, d) < reach * reach) & ~self._skip_mask[tr]
         if not near.any():
             return 0
@@ -486,37 +493,36 @@ class CoSimulation:
         info = rec.vehicles.get(int(rec.track_ids[k]))
         min_gap = float(info.vtype.get("minGap", 2.5)) if info else 2.5
         self.reactive[k] = _Reactive(k, path, s, v, vid=vids_of(rec, k), length=float(rec.length[k]),
-                                     width=float(rec.width[k]), min_gap=min_gap, pose=path.pose(s))
+                                     width=float(rec.width[k]), min_gap=min_gap, radius=float(self._half_diag[k]),
+                                     track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._skip.add(k)
         self._skip_mask[k] = True
         self._hidden[k] = True
 
     def _gap_to_ego(self, path: RecordedPath, s: float, k: int) -> float | None:
         """Bumper gap along ``path`` from arc length ``s`` to the ego, if the ego is on it ahead."""
-        ex, ey, eh = self._ego_pose()
-        qx, qy, _ = path.poses(s + self._ahead)
-        hit = _first_touch(qx, qy, float(self.rec.width[k]), np.array([[ex, ey, eh]]), np.array([math.cos(eh)]),
-                           np.array([math.sin(eh)]), np.array([self._ego_len]), np.array([self._ego_wid]))
-        return None if hit is None else float(self._ahead[hit[1]]) - 0.5 * float(self.rec.length[k])
+        ex, ey, eh = self._pose
+        m, i, _ = path_first_touch(path.s, path.x, path.y, path.heading, s, self._ahead, float(self.rec.width[k]),
+                                   np.array([[ex, ey, eh]]), np.array([math.cos(eh)]), np.array([math.sin(eh)]),
+                                   np.array([self._ego_len]), np.array([self._ego_wid]), -1, 0.3)
+        return None if m < 0 else float(self._ahead[i]) - 0.5 * float(self.rec.length[k])
 
     def _advance_reactive(self) -> None:
         """Car-following speed for every handed-over vehicle, then move it along its path."""
         if not self.reactive:
             return
         rec = self.rec
-        ex, ey, eh = self._ego_pose()
         group = self.reactive.values()
-        o = np.array([(ex, ey, eh)] + [r.pose for r in group])  # (m, 3): the ego and every handed-over vehicle
-        ov = np.array([self.ego_v] + [r.v for r in group])
-        ol = np.array([self._ego_len] + [r.length for r in group])
-        ow = np.array([self._ego_wid] + [r.width for r in group])
+        # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
+        table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)]
+                         + [(*r.pose, r.v, r.length, r.width) for r in group])
+        o, ov, ol, ow = table[:, :3], table[:, 3], table[:, 4], table[:, 5]
         cos_o, sin_o = np.cos(o[:, 2]), np.sin(o[:, 2])
         ahead = self._ahead
         # only vehicles with a possible leader within reach need the path test
-        d2 = (o[:, None, 0] - o[None, :, 0]) ** 2 + (o[:, None, 1] - o[None, :, 1]) ** 2
-        reach = min(self.config.lookahead_m, float(ov.max()) ** 2 / (2 * 2.5) + 15.0) + 10.0
-        np.fill_diagonal(d2, np.inf)
-        has_near = (d2 < reach * reach).any(axis=1)
+        v_max = max(self.ego_v, *(r.v for r in group))
+        reach = min(self.config.lookahead_m, v_max ** 2 / (2 * 2.5) + 15.0) + 10.0
+        has_near = has_neighbour(o, reach).tolist()
         new = {}
         for n, (k, r) in enumerate(self.reactive.items(), start=1):
             lk, wk = r.length, r.width
@@ -526,15 +532,12 @@ class CoSimulation:
             if not has_near[n]:
                 new[k] = v_road
                 continue
-            qx, qy, qh = r.path.poses(r.s + ahead)
-            own, ow[n] = ow[n], -1e9  # never its own leader
-            hit = _first_touch(qx, qy, wk, o, cos_o, sin_o, ol, ow)
-            ow[n] = own
+            p = r.path
+            m, i, qh = path_first_touch(p.s, p.x, p.y, p.heading, r.s, ahead, wk, o, cos_o, sin_o, ol, ow, n, 0.3)
             best_gap, lead_v = math.inf, 0.0
-            if hit is not None:
-                m, i = hit
+            if m >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
                 best_gap = float(ahead[i]) - 0.5 * lk
-                lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - float(qh[i])))
+                lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - qh))
             vid = r.vid
             if math.isfinite(best_gap):
                 # SUMO's car-following models take the gap net of minGap (IDM's s0)
@@ -581,20 +584,3 @@ def idm_speed(v: float, gap: float, v_lead: float, vtype: dict[str, str], dt: fl
     s_star = s0 + max(0.0, v * tau + v * (v - v_lead) / (2.0 * math.sqrt(a * b)))
     acc = a * (1.0 - (v / v0) ** delta - (s_star / max(gap, 0.01)) ** 2)
     return max(0.0, v + max(acc, -float(vtype.get("emergencyDecel", 9.0))) * dt)
-
-
-def _first_touch(qx: np.ndarray, qy: np.ndarray, width: float, o: np.ndarray, cos_o: np.ndarray,
-                 sin_o: np.ndarray, ol: np.ndarray, ow: np.ndarray, margin: float = 0.3) -> tuple[int, int] | None:
-    """The first look-ahead point (qx, qy) of a vehicle of ``width`` that comes within ``margin`` of
-    one of m rectangles (centres/headings ``o`` (m, 3), sizes ``ol``, ``ow``): (rectangle, point),
-    or None. Finds leaders and cars standing in a merge or crossing alike."""
-    dx = qx[None, :] - o[:, 0:1]
-    dy = qy[None, :] - o[:, 1:2]
-    u = np.abs(dx * cos_o[:, None] + dy * sin_o[:, None]) - 0.5 * ol[:, None]
-    w = np.abs(-dx * sin_o[:, None] + dy * cos_o[:, None]) - 0.5 * ow[:, None]
-    touch = np.hypot(np.maximum(u, 0.0), np.maximum(w, 0.0)) < 0.5 * width + margin  # (m, points)
-    if not touch.any():
-        return None
-    first = np.where(touch.any(axis=1), touch.argmax(axis=1), touch.shape[1])
-    m = int(np.argmin(first))
-    return m, int(first[m])

@@ -1,0 +1,260 @@
+"""Compiled (numba) per-step kernels for the few-vehicle loops of every simulation step.
+
+Every step of the env loops over the ~10 vehicles of the scene twice: for the observation sectors
+and for the collision test. With numpy each array operation costs about a microsecond whatever its
+size, and plain Python costs about as much per vehicle; these kernels do the same arithmetic in one
+compiled loop (about 1 µs per call). They are pure functions of arrays, like the rest of
+``shail_sumo.features``; what they compute is tested against the numpy implementations:
+
+* :func:`shail_sectors` fills the ``"shail"`` observation (same values as
+  :func:`shail_sumo.features.observations.shail_observation`);
+* :func:`may_touch` is a *conservative screen* for the separating-axis test of
+  :mod:`shail_sumo.features.safety`: it says False only where the exact test finds no overlap, so
+  a caller that runs the exact test whenever it says True gets exactly the exact result.
+
+Compiled on first use and cached on disk next to this module (``cache=True``), so later processes
+(SubprocVecEnv workers, test runs) load them in milliseconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+#: Overlap (m) below which :func:`may_touch` rules a pair out; the exact test needs > 1e-6 m of
+#: overlap, and the two computations differ by float rounding (~1e-12 m), far less than this.
+SCREEN_MARGIN = 1e-3
+
+
+@njit(cache=True, nogil=True)
+def _clip(x: float, lo: float, hi: float) -> float:
+    return lo if x < lo else (hi if x > hi else x)
+
+
+@njit(cache=True, nogil=True)
+def shail_sectors(ex: float, ey: float, h: float, v: float, yaw_rate: float, xy: np.ndarray,
+                  heading: np.ndarray, speed: np.ndarray, edges: np.ndarray, centres_cos: np.ndarray,
+                  centres_sin: np.ndarray, lidar_range: float, inv_speed: float, inv_yaw: float,
+                  inv_d: float, inv_dv: float, out: np.ndarray) -> None:
+    """The ``"shail"`` layout into ``out`` (float32, 2 + 5 * 5): see
+    :mod:`shail_sumo.features.observations`. ``edges``: the 4 inner sector edges (rad)."""
+    c, s = math.cos(h), math.sin(h)
+    best_d = np.full(5, np.inf)
+    best_i = np.full(5, -1, np.int64)
+    best_b = np.zeros(5)
+    for i in range(xy.shape[0]):
+        dx = xy[i, 0] - ex
+        dy = xy[i, 1] - ey
+        f = dx * c + dy * s
+        lft = -dx * s + dy * c
+        d = math.hypot(f, lft)
+        if d > lidar_range:  # out of range: never shown, whatever else is in its sector
+            continue
+        b = math.atan2(lft, f)
+        k = 4
+        for j in range(4):
+            if b < edges[j]:
+                k = j
+                break
+        if d < best_d[k]:
+            best_d[k] = d
+            best_i[k] = i
+            best_b[k] = b
+    out[0] = _clip(v * inv_speed, 0.0, 1.0)
+    out[1] = _clip(yaw_rate * inv_yaw, -1.0, 1.0)
+    for k in range(5):
+        o = 2 + 5 * k
+        if best_i[k] >= 0:
+            i = best_i[k]
+            b = best_b[k]
+            dh = heading[i] - h
+            spd = speed[i]
+            out[o] = best_d[k] * inv_d
+            out[o + 1] = math.cos(b)
+            out[o + 2] = math.sin(b)
+            out[o + 3] = _clip((spd * math.cos(dh) - v) * inv_dv, -1.0, 1.0)
+            out[o + 4] = _clip(spd * math.sin(dh) * inv_dv, -1.0, 1.0)
+        else:
+            out[o] = 1.0
+            out[o + 1] = centres_cos[k]
+            out[o + 2] = centres_sin[k]
+            out[o + 3] = 0.0
+            out[o + 4] = 0.0
+
+
+@njit(cache=True, nogil=True)
+def _penetration(ax: float, ay: float, ah: float, al: float, aw: float,
+                 bx: float, by: float, bh: float, bl: float, bw: float) -> float:
+    """Smallest overlap (m) of two rectangles over the four separating axes (> 0: interiors meet)."""
+    ca, sa, cb, sb = math.cos(ah), math.sin(ah), math.cos(bh), math.sin(bh)
+    dx, dy = bx - ax, by - ay
+    cr = abs(ca * cb + sa * sb)  # |cos| and |sin| of the relative angle
+    sr = abs(ca * sb - sa * cb)
+    best = np.inf
+    # axes of a: its heading and its left normal
+    pen = 0.5 * al + 0.5 * bl * cr + 0.5 * bw * sr - abs(dx * ca + dy * sa)
+    best = min(best, pen)
+    pen = 0.5 * aw + 0.5 * bl * sr + 0.5 * bw * cr - abs(-dx * sa + dy * ca)
+    best = min(best, pen)
+    # axes of b
+    pen = 0.5 * bl + 0.5 * al * cr + 0.5 * aw * sr - abs(dx * cb + dy * sb)
+    best = min(best, pen)
+    pen = 0.5 * bw + 0.5 * al * sr + 0.5 * aw * cr - abs(-dx * sb + dy * cb)
+    return min(best, pen)
+
+
+@njit(cache=True, nogil=True)
+def may_touch(rows: np.ndarray, ex: float, ey: float, eh: float, el: float, ew: float, xy: np.ndarray,
+              heading: np.ndarray, length: np.ndarray, width: np.ndarray, margin: float) -> bool:
+    """Whether the ego (``ex``, ``ey``, ``eh``, ``el``, ``ew``) may overlap any of the n others
+    (``xy``/``heading``/``length``/``width``), or any of the others ``rows`` (int64 indices) may
+    overlap another of the n. False means no such overlap (every such pair overlaps by less than
+    ``-margin``, i.e. stays ``margin`` apart on some separating axis); True: run the exact test."""
+    n = xy.shape[0]
+    re = 0.5 * math.hypot(el, ew)
+    for j in range(n):
+        dx, dy = xy[j, 0] - ex, xy[j, 1] - ey
+        r = re + 0.5 * math.hypot(length[j], width[j]) + margin
+        if dx * dx + dy * dy < r * r and _penetration(
+                ex, ey, eh, el, ew, xy[j, 0], xy[j, 1], heading[j], length[j], width[j]) > -margin:
+            return True
+    for a in rows:
+        ax, ay, ah, al, aw = xy[a, 0], xy[a, 1], heading[a], length[a], width[a]
+        ra = 0.5 * math.hypot(al, aw)
+        for j in range(n):
+            if j == a:
+                continue
+            dx, dy = xy[j, 0] - ax, xy[j, 1] - ay
+            r = ra + 0.5 * math.hypot(length[j], width[j]) + margin
+            if dx * dx + dy * dy < r * r and _penetration(
+                    ax, ay, ah, al, aw, xy[j, 0], xy[j, 1], heading[j], length[j], width[j]) > -margin:
+                return True
+    return False
+
+
+@njit(cache=True, nogil=True)
+def _interp(x: float, xp: np.ndarray, fp: np.ndarray) -> float:
+    """``np.interp(x, xp, fp)`` for one x inside [xp[0], xp[-1]], with numpy's exact arithmetic."""
+    n = xp.shape[0]
+    lo, hi = 0, n  # first index with xp[index] > x
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if xp[mid] > x:
+            hi = mid
+        else:
+            lo = mid + 1
+    j = lo - 1
+    if j <= 0 and x < xp[0]:
+        return fp[0]
+    if j >= n - 1:
+        return fp[n - 1]
+    if xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]
+
+
+@njit(cache=True, nogil=True)
+def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, ahead: np.ndarray,
+                     width: float, o: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ol: np.ndarray,
+                     ow: np.ndarray, skip: int, margin: float) -> tuple[int, int, float]:
+    """The first look-ahead point of a vehicle of ``width`` driving its recorded path (arc lengths
+    ``ps``, points ``px``/``py``, headings ``ph``) from arc length ``s0`` that comes within
+    ``margin`` of one of m rectangles (centres/headings ``o`` (m, 3), ``cos_o``/``sin_o`` of the
+    headings, sizes ``ol``, ``ow``; rectangle ``skip`` ignored): (rectangle, point index, path
+    heading there), or (-1, -1, 0). Look-ahead points are at ``s0 + ahead`` clipped to the path.
+    At the first touching point the lowest rectangle index wins."""
+    s_end = ps[ps.shape[0] - 1]
+    lim = 0.5 * width + margin
+    for i in range(ahead.shape[0]):
+        x = min(max(s0 + ahead[i], 0.0), s_end)
+        qx = _interp(x, ps, px)
+        qy = _interp(x, ps, py)
+        for m in range(o.shape[0]):
+            if m == skip:
+                continue
+            dx = qx - o[m, 0]
+            dy = qy - o[m, 1]
+            u = abs(dx * cos_o[m] + dy * sin_o[m]) - 0.5 * ol[m]
+            w = abs(-dx * sin_o[m] + dy * cos_o[m]) - 0.5 * ow[m]
+            if math.hypot(max(u, 0.0), max(w, 0.0)) < lim:
+                return m, i, _interp(x, ps, ph)
+    return -1, -1, 0.0
+
+
+@njit(cache=True, nogil=True)
+def path_xy(ps: np.ndarray, px: np.ndarray, py: np.ndarray, s0: float, v: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points of a path (arc lengths ``ps``, points ``px``/``py``) at ``s0 + v * t`` clipped to it."""
+    s_end = ps[ps.shape[0] - 1]
+    x = np.empty(t.shape[0])
+    y = np.empty(t.shape[0])
+    for h in range(t.shape[0]):
+        s = min(max(s0 + v * t[h], 0.0), s_end)
+        x[h] = _interp(s, ps, px)
+        y[h] = _interp(s, ps, py)
+    return x, y
+
+
+@njit(cache=True, nogil=True)
+def predicted_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ego_radius: float,
+                      rows_xy: np.ndarray, rows_k: np.ndarray, skip: np.ndarray, frame: int,
+                      first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
+                      trk_y: np.ndarray, radius: np.ndarray, ks: np.ndarray, margin: float) -> bool:
+    """Screen of the handover check: whether a replayed vehicle (rows ``rows_xy``/``rows_k`` of the
+    frame, track ``skip`` excluded) within ``reach`` of the ego comes, along its recording over the
+    next ``ks`` frames, closer to the ego's predicted centres ``px``/``py`` than the two
+    circumscribed radii plus ``margin``. False: no contact is possible."""
+    r2 = (reach + margin) * (reach + margin)
+    for i in range(rows_k.shape[0]):
+        k = rows_k[i]
+        if skip[k]:
+            continue
+        dx, dy = rows_xy[i, 0] - ex, rows_xy[i, 1] - ey
+        if dx * dx + dy * dy >= r2:
+            continue
+        j0 = frame - first_frame[k]
+        lim = ego_radius + radius[k] + margin
+        last = trk_start[k] + trk_n[k] - 1
+        for h in range(ks.shape[0]):
+            j = min(trk_start[k] + j0 + ks[h], last)
+            if math.hypot(trk_x[j] - px[h], trk_y[j] - py[h]) < lim:
+                return True
+    return False
+
+
+@njit(cache=True, nogil=True)
+def gather_rows(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
+                ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``."""
+    n = 0
+    for i in range(start, stop):
+        if not hidden[row_track[i]]:
+            n += 1
+    out = np.empty((n, table.shape[1]))
+    out_ids = np.empty(n, ids.dtype)
+    n = 0
+    for i in range(start, stop):
+        if not hidden[row_track[i]]:
+            out[n] = table[i]
+            out_ids[n] = ids[i]
+            n += 1
+    return out, out_ids
+
+
+@njit(cache=True, nogil=True)
+def has_neighbour(o: np.ndarray, reach: float) -> np.ndarray:
+    """Per row of ``o`` (centres in columns 0, 1): whether another row lies closer than ``reach``."""
+    m = o.shape[0]
+    out = np.zeros(m, np.bool_)
+    r2 = reach * reach
+    for i in range(m):
+        for j in range(m):
+            if i != j:
+                dx = o[i, 0] - o[j, 0]
+                dy = o[i, 1] - o[j, 1]
+                if dx * dx + dy * dy < r2:
+                    out[i] = True
+                    break
+    return out
