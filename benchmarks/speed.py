@@ -1,14 +1,15 @@
 """Simulation speed: bare libsumo replay vs the Gymnasium env (reactive traffic off and on), and a soak.
 
-    python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--repeat 3] [--soak 200000] [--json OUT]
+    python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--repeat 3] [--warmup 2000]
+                               [--soak 200000] [--json OUT]
 
 Single process, random actions (seeded). ``bare`` is the floor: the same recording replayed in the
 same SUMO session settings (vehicles added, placed with moveToXY every step, removed) with no
 features, collision checks or ego. ``env`` is ``ShailSumoEnv`` stepped directly; ``env (gym.make)``
 adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are included.
 
-Timings on a shared machine drift by several per cent between runs, so bare and env runs are
-interleaved ``--repeat`` times and medians reported. A separate pass per mode times every libsumo
+Timings on a shared machine drift by several per cent between runs, so after a discarded warm-up
+run per mode, bare and env runs are interleaved ``--repeat`` times and medians reported. A separate pass per mode times every libsumo
 call (``sumo_us_per_step``: what SUMO itself costs the env per step, against the bare replay's),
 with the average number of SUMO vehicles per step (medians of ``--repeat`` passes); its wrappers
 slow that pass, so its rate is not reported.
@@ -183,14 +184,19 @@ def main() -> int:
     ap.add_argument("--recording", type=int, default=0)
     ap.add_argument("--steps", type=int, default=20_000)
     ap.add_argument("--repeat", type=int, default=3, help="interleaved runs per mode (medians reported)")
+    ap.add_argument("--warmup", type=int, default=2000, help="steps of a discarded first run per mode")
     ap.add_argument("--soak", type=int, default=0, help="steps of the memory soak (0: skip)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     res: dict = {"scenario": str(args.scenario), "recording": args.recording, "steps": args.steps,
-                 "repeat": args.repeat}
+                 "repeat": args.repeat, "warmup": args.warmup}
     runs: dict[str, list[dict]] = {k: [] for k in ("reactive_off", "reactive_off_gym_make", "reactive_on",
                                                     "reactive_on_gym_make")}
     bare = []
+    if args.warmup:  # the first SUMO run of a process is slow (cold caches): discarded
+        bare_replay(args.scenario, args.recording, args.warmup)
+        for reactive in (False, True):
+            env_rate(args.scenario, args.recording, reactive, args.warmup, wrapped=False)
     for _ in range(args.repeat):  # interleaved, so that drift hits every mode alike
         bare.append(bare_replay(args.scenario, args.recording, args.steps))
         for reactive in (False, True):

@@ -75,33 +75,36 @@ def _boxes(rng: np.random.Generator, n: int, spread: float) -> tuple[np.ndarray,
 
 
 @pytest.mark.parametrize("seed", range(4))
-def test_may_touch_never_misses_an_overlap(seed: int) -> None:
+def test_touch_pairs_never_misses_an_overlap(seed: int) -> None:
     rng = np.random.default_rng(10 + seed)
-    says = {True: 0, False: 0}
+    counts = {"returned": 0, "overlapping": 0}
     for _ in range(400):
         n = int(rng.integers(0, 12))
-        xy, h, length, width = _boxes(rng, n, 15.0)
+        xy, h, length, width = _boxes(rng, n, 12.0)
         ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
         rows = np.flatnonzero(rng.random(n) < 0.3).astype(np.int64)
-        hit_ego = overlaps_one_to_many(ego[:2], ego[2], ego[3], ego[4], xy, h, length, width).any()
+        ci, cj = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
+        got = set(zip(ci.tolist(), cj.tolist()))
+        assert len(got) == len(ci) and all(a < b for a, b in got)  # no pair twice, i < j
+        assert ci[cj == n].tolist() == sorted(ci[cj == n].tolist())  # ego pairs by ascending i
+        assert all(b == n or a in rows or b in rows for a, b in got)  # only the ego's and rows' pairs
+        hit = overlaps_one_to_many(ego[:2], ego[2], ego[3], ego[4], xy, h, length, width)
+        want = {(int(k), n) for k in np.flatnonzero(hit)}
         i, j = overlaps_pairs(xy, h, length, width)
-        hit_rows = bool(np.isin(i, rows).any() or np.isin(j, rows).any())
-        screen = K.may_touch(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
-        if hit_ego or hit_rows:
-            assert screen
-        says[bool(screen)] += 1
-        # without rows, only the ego counts
-        assert K.may_touch(np.zeros(0, np.int64), *ego, xy, h, length, width, K.SCREEN_MARGIN) or not hit_ego
-    assert says[True] and says[False]
+        want |= {(int(a), int(b)) for a, b in zip(i, j) if a in rows or b in rows}
+        assert want <= got
+        counts["returned"] += len(got)
+        counts["overlapping"] += len(want)
+    assert counts["overlapping"] > 20 and counts["returned"] >= counts["overlapping"]
 
 
-def test_may_touch_sees_boxes_that_only_nearly_touch() -> None:
+def test_touch_pairs_sees_boxes_that_only_nearly_touch() -> None:
     ego = (0.0, 0.0, 0.0, 4.0, 2.0)
-    for gap, expect in ((1e-4, True), (5e-3, False)):  # SCREEN_MARGIN is 1e-3 m
+    one = np.ones(1)
+    for gap, expect in ((1e-4, 1), (5e-3, 0)):  # SCREEN_MARGIN is 1e-3 m
         xy = np.array([[4.0 + gap, 0.0]])
-        one = np.ones(1)
-        assert K.may_touch(np.zeros(0, np.int64), *ego, xy, np.zeros(1), 4.0 * one, 2.0 * one,
-                           K.SCREEN_MARGIN) is expect
+        i, _ = K.touch_pairs(np.zeros(0, np.int64), *ego, xy, np.zeros(1), 4.0 * one, 2.0 * one, K.SCREEN_MARGIN)
+        assert len(i) == expect
 
 
 def test_gather_rows_and_has_neighbour_equal_numpy() -> None:
@@ -160,3 +163,16 @@ def test_path_xy_equals_numpy_poses() -> None:
         x, y = K.path_xy(p.s, p.x, p.y, s0, v, t)
         ex, ey, _ = p.poses(s0 + v * t)
         assert np.array_equal(x, ex) and np.array_equal(y, ey)
+
+
+def test_any_pair_may_touch_never_misses_an_overlap() -> None:
+    rng = np.random.default_rng(6)
+    seen = set()
+    for _ in range(500):
+        n = int(rng.integers(0, 10))
+        xy, h, length, width = _boxes(rng, n, 15.0)
+        overlap = len(overlaps_pairs(xy, h, length, width)[0]) > 0
+        screen = K.any_pair_may_touch(xy, h, length, width, K.SCREEN_MARGIN)
+        assert screen or not overlap
+        seen.add((overlap, screen))
+    assert (True, True) in seen and (False, False) in seen

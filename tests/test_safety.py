@@ -24,7 +24,7 @@ from shail_sumo.features.safety import (
     box_corners,
     classify_fault,
     collision_report,
-    ego_collision_report,
+    collision_report_on_pairs,
     front_depths,
     overlaps_one_to_many,
     overlaps_pairs,
@@ -582,25 +582,28 @@ def test_report_agrees_with_the_public_functions(seed: int) -> None:
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_ego_report_on_candidates_equals_the_full_report(seed: int) -> None:
+def test_report_on_candidate_pairs_equals_the_full_report(seed: int) -> None:
     rng = np.random.default_rng(2000 + seed)
     ego = random_pose(rng, 2.0)
     others = [random_pose(rng, 9.0) for _ in range(int(rng.integers(10, 35)))]
     ids = rng.permutation(1000)[: len(others)]
     snap = make_snapshot(ego, others, ids=ids.tolist())
     full = collision_report(snap)
-    assert full.ego_collided  # seeds chosen so that the ego is hit
-    xy = np.array(others)[:, :2]
-    reach = np.hypot(ego[3], ego[4]) / 2 + np.hypot(np.array(others)[:, 3], np.array(others)[:, 4]) / 2
-    near = np.flatnonzero(np.hypot(*(xy - ego[:2]).T) <= reach + 1.0)  # a superset of the circle test
-    assert ego_collision_report(snap, near, full.other_pairs) == full
-    assert ego_collision_report(snap, np.arange(len(others)), full.other_pairs) == full
-    # only the given candidates are tested; other_pairs is passed through
-    hit = [k for k in range(len(others)) if ids[k] in full.with_ids]
-    rest = ego_collision_report(snap, [k for k in near if k not in hit[:1]], 7)
+    assert full.ego_collided and full.other_pairs > 0  # seeds chosen so that both kinds occur
+    n = len(others)
+    every_i, every_j = np.triu_indices(n + 1, 1)
+    assert collision_report_on_pairs(snap, every_i, every_j) == full
+    # the ego's pairs as candidates, the others' overlaps counted by the caller
+    ego_i = np.arange(n)
+    assert collision_report_on_pairs(snap, ego_i, np.full(n, n), full.other_pairs) == full
+    # candidates in any order; only candidates are tested
+    perm = rng.permutation(n)
+    assert collision_report_on_pairs(snap, perm, np.full(n, n), full.other_pairs) == full
+    first_hit = int(np.flatnonzero(np.isin(ids, full.with_ids))[0])
+    rest = collision_report_on_pairs(snap, np.delete(ego_i, first_hit), np.full(n - 1, n), 7)
     assert rest.with_ids == full.with_ids[1:] and rest.other_pairs == 7
-    assert ego_collision_report(snap, [], 0) == CollisionReport()
-    assert ego_collision_report(snap, [], 3) == CollisionReport(other_pairs=3)
+    assert collision_report_on_pairs(snap, [], [], 0) == CollisionReport()
+    assert collision_report_on_pairs(snap, [], [], 3) == CollisionReport(other_pairs=3)
 
 
 # --------------------------------------------------------------------------- cost

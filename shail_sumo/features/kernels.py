@@ -8,9 +8,12 @@ compiled loop (about 1 µs per call). They are pure functions of arrays, like th
 
 * :func:`shail_sectors` fills the ``"shail"`` observation (same values as
   :func:`shail_sumo.features.observations.shail_observation`);
-* :func:`may_touch` is a *conservative screen* for the separating-axis test of
-  :mod:`shail_sumo.features.safety`: it says False only where the exact test finds no overlap, so
-  a caller that runs the exact test whenever it says True gets exactly the exact result.
+* :func:`touch_pairs` is a *conservative screen* for the separating-axis test of
+  :mod:`shail_sumo.features.safety`: the pairs it leaves out do not overlap, so running the exact
+  test on the pairs it returns gives exactly the exact result;
+* :func:`path_first_touch`, :func:`path_xy` and :func:`predicted_contact` are the reactive-traffic
+  look-ahead and the handover screen of :mod:`shail_sumo.sim.cosim`, with numpy's ``interp``
+  arithmetic; :func:`gather_rows` and :func:`has_neighbour` small helpers of the same.
 
 Compiled on first use and cached on disk next to this module (``cache=True``), so later processes
 (SubprocVecEnv workers, test runs) load them in milliseconds.
@@ -23,7 +26,7 @@ import math
 import numpy as np
 from numba import njit
 
-#: Overlap (m) below which :func:`may_touch` rules a pair out; the exact test needs > 1e-6 m of
+#: Overlap (m) below which :func:`touch_pairs` rules a pair out; the exact test needs > 1e-6 m of
 #: overlap, and the two computations differ by float rounding (~1e-12 m), far less than this.
 SCREEN_MARGIN = 1e-3
 
@@ -106,32 +109,42 @@ def _penetration(ax: float, ay: float, ah: float, al: float, aw: float,
 
 
 @njit(cache=True, nogil=True)
-def may_touch(rows: np.ndarray, ex: float, ey: float, eh: float, el: float, ew: float, xy: np.ndarray,
-              heading: np.ndarray, length: np.ndarray, width: np.ndarray, margin: float) -> bool:
-    """Whether the ego (``ex``, ``ey``, ``eh``, ``el``, ``ew``) may overlap any of the n others
-    (``xy``/``heading``/``length``/``width``), or any of the others ``rows`` (int64 indices) may
-    overlap another of the n. False means no such overlap (every such pair overlaps by less than
-    ``-margin``, i.e. stays ``margin`` apart on some separating axis); True: run the exact test."""
+def _screen(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float, bl: float,
+            bw: float, margin: float) -> bool:
+    """Whether two rectangles may overlap: circles within reach and SAT overlap above ``-margin``."""
+    dx, dy = bx - ax, by - ay
+    r = 0.5 * math.hypot(al, aw) + 0.5 * math.hypot(bl, bw) + margin
+    return dx * dx + dy * dy < r * r and _penetration(ax, ay, ah, al, aw, bx, by, bh, bl, bw) > -margin
+
+
+@njit(cache=True, nogil=True)
+def touch_pairs(rows: np.ndarray, ex: float, ey: float, eh: float, el: float, ew: float, xy: np.ndarray,
+                heading: np.ndarray, length: np.ndarray, width: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate overlapping pairs ``(i, j)``, ``i < j``, among the n others (``xy``/``heading``/
+    ``length``/``width``) and the ego (index n: ``ex``, ``ey``, ``eh``, ``el``, ``ew``): every pair
+    of the ego with another, and of one of the others ``rows`` (int64, ascending) with any other,
+    that may overlap. Pairs not returned overlap by less than ``-margin`` (they stay ``margin``
+    apart on some separating axis): a conservative screen for the exact test. Ego pairs come first,
+    by ascending i."""
     n = xy.shape[0]
-    re = 0.5 * math.hypot(el, ew)
+    out_i = []
+    out_j = []
     for j in range(n):
-        dx, dy = xy[j, 0] - ex, xy[j, 1] - ey
-        r = re + 0.5 * math.hypot(length[j], width[j]) + margin
-        if dx * dx + dy * dy < r * r and _penetration(
-                ex, ey, eh, el, ew, xy[j, 0], xy[j, 1], heading[j], length[j], width[j]) > -margin:
-            return True
+        if _screen(xy[j, 0], xy[j, 1], heading[j], length[j], width[j], ex, ey, eh, el, ew, margin):
+            out_i.append(j)
+            out_j.append(n)
+    is_row = np.zeros(n, np.bool_)
     for a in rows:
-        ax, ay, ah, al, aw = xy[a, 0], xy[a, 1], heading[a], length[a], width[a]
-        ra = 0.5 * math.hypot(al, aw)
+        is_row[a] = True
+    for a in rows:
         for j in range(n):
-            if j == a:
+            if j == a or (is_row[j] and j < a):  # a pair of two rows: taken once, from the lower
                 continue
-            dx, dy = xy[j, 0] - ax, xy[j, 1] - ay
-            r = ra + 0.5 * math.hypot(length[j], width[j]) + margin
-            if dx * dx + dy * dy < r * r and _penetration(
-                    ax, ay, ah, al, aw, xy[j, 0], xy[j, 1], heading[j], length[j], width[j]) > -margin:
-                return True
-    return False
+            if _screen(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[j, 0], xy[j, 1], heading[j],
+                       length[j], width[j], margin):
+                out_i.append(min(a, j))
+                out_j.append(max(a, j))
+    return np.array(out_i, np.int64), np.array(out_j, np.int64)
 
 
 @njit(cache=True, nogil=True)
@@ -258,3 +271,16 @@ def has_neighbour(o: np.ndarray, reach: float) -> np.ndarray:
                     out[i] = True
                     break
     return out
+
+
+@njit(cache=True, nogil=True)
+def any_pair_may_touch(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray,
+                       margin: float) -> bool:
+    """Whether any two of the n rectangles may overlap (the screen of :func:`touch_pairs`)."""
+    n = xy.shape[0]
+    for a in range(n):
+        for b in range(a + 1, n):
+            if _screen(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[b, 0], xy[b, 1], heading[b],
+                       length[b], width[b], margin):
+                return True
+    return False

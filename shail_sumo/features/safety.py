@@ -42,7 +42,7 @@ __all__ = [
     "box_corners",
     "classify_fault",
     "collision_report",
-    "ego_collision_report",
+    "collision_report_on_pairs",
     "front_depths",
     "overlaps_one_to_many",
     "overlaps_pairs",
@@ -415,41 +415,43 @@ def _ego_report(ze: complex, ee: complex, ego_half: np.ndarray, z: np.ndarray, e
     )
 
 
-def ego_collision_report(
-    snapshot: Snapshot, candidates: ArrayLike, other_pairs: int = 0, *, tol: float = PENETRATION_TOL,
+def collision_report_on_pairs(
+    snapshot: Snapshot, i: ArrayLike, j: ArrayLike, other_pairs: int = 0, *, tol: float = PENETRATION_TOL,
     tie_tol: float = FAULT_TIE_TOL,
 ) -> CollisionReport:
-    """:func:`collision_report`'s ego part, tested against the others ``candidates`` only (indices
-    into the snapshot, ascending), with the count of non-ego overlaps given as ``other_pairs``.
+    """:func:`collision_report` with the separating-axis test run on the candidate pairs ``(i, j)``
+    only (``i < j``; index n is the ego), plus ``other_pairs`` overlapping non-ego pairs that the
+    caller counted itself (a replay fixes those between recorded vehicles).
 
-    For a simulator that knows which others can be near the ego and how many non-ego pairs
-    overlap (a replay fixes them per frame): with every other whose circumscribed circle meets
-    the ego's among ``candidates`` and the snapshot's true ``other_pairs``, the report equals
-    :func:`collision_report` (same arithmetic; tested).
+    Equals :func:`collision_report` (same arithmetic; tested) when every overlapping pair is either
+    a candidate or among the ``other_pairs``, and no pair is both: for a simulator with a cheap
+    screen (:func:`shail_sumo.features.kernels.touch_pairs`) and a per-frame count.
     """
-    k = np.asarray(candidates, dtype=np.intp)
-    if k.size == 0:
+    i = np.asarray(i, dtype=np.intp)
+    j = np.asarray(j, dtype=np.intp)
+    n = snapshot.n
+    if i.size == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-    m = k.size
-    z = _as_complex(np.asarray(snapshot.xy)[k])
-    ze = complex(float(snapshot.ego_xy[0]), float(snapshot.ego_xy[1]))
-    half = np.empty((m + 1, 2))
-    half[:m, 0] = np.asarray(snapshot.length)[k]
-    half[:m, 1] = np.asarray(snapshot.width)[k]
-    half[m] = (snapshot.ego_length, snapshot.ego_width)
+    m = n + 1
+    z = np.empty(m, dtype=np.complex128)
+    zf = z.view(np.float64).reshape(m, 2)
+    zf[:n] = snapshot.xy
+    zf[n] = snapshot.ego_xy
+    half = np.empty((m, 2))
+    half[:n, 0] = snapshot.length
+    half[:n, 1] = snapshot.width
+    half[n] = (snapshot.ego_length, snapshot.ego_width)
     half *= 0.5
-    radius = np.hypot(half[:, 0], half[:, 1])
-    heading = np.empty(m + 1)
-    heading[:m] = np.asarray(snapshot.heading)[k]
-    heading[m] = snapshot.ego_heading
+    heading = np.empty(m)
+    heading[:n] = snapshot.heading
+    heading[n] = snapshot.ego_heading
     e = np.exp(1j * heading)
-    d = ze - z
-    near = np.abs(d) <= radius[:m] + radius[m]  # collision_report's circle test
-    if near.any():
-        sel = np.flatnonzero(near)
-        hit = _min_penetration(d[sel], e[sel], e[m], half[sel], half[m]) > tol
-        sel = sel[hit]
-        if sel.size:
-            return _ego_report(ze, e[m], half[m], z[sel], e[sel], half[sel], np.asarray(snapshot.ids)[k[sel]],
-                               other_pairs, tie_tol)
-    return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
+    keep = _min_penetration(z[j] - z[i], e[i], e[j], half[i], half[j]) > tol
+    i, j = i[keep], j[keep]
+    with_ego = j == n
+    n_ego = int(np.count_nonzero(with_ego))
+    other_pairs += int(i.size) - n_ego
+    if n_ego == 0:
+        return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
+    k = np.sort(i[with_ego])  # snapshot order
+    return _ego_report(z[n], e[n], half[n], z[k], e[k], half[k], np.asarray(snapshot.ids)[k], other_pairs, tie_tol)

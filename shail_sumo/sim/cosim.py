@@ -31,18 +31,18 @@ from shail_sumo.errors import ConfigError, InputError
 from shail_sumo.features.safety import (
     CollisionReport,
     classify_fault,
-    collision_report,
-    ego_collision_report,
+    collision_report_on_pairs,
     overlaps_pairs,
 )
 from shail_sumo.features.kernels import (
     SCREEN_MARGIN,
+    any_pair_may_touch,
     gather_rows,
     has_neighbour,
-    may_touch,
     path_first_touch,
     path_xy,
     predicted_contact,
+    touch_pairs,
 )
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
@@ -52,6 +52,7 @@ from shail_sumo.sim.session import SumoSession
 _DEG = 180.0 / math.pi
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
+_NO_PAIRS = np.zeros((0, 2), np.int64)
 
 
 @dataclass(frozen=True)
@@ -91,7 +92,6 @@ class _Reactive:
     length: float = 0.0
     width: float = 0.0
     min_gap: float = 2.5  # the vType's minGap (IDM's s0)
-    radius: float = 0.0  # circumscribed-circle radius
     track_id: int = 0
     pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # path.pose(s), kept with s
 
@@ -346,12 +346,12 @@ class CoSimulation:
     def _observe(self, handovers: int) -> StepResult:
         rec = self.rec
         sl = rec.rows_at(self.frame)
-        # x, y, heading, speed, length, width, half diagonal of every vehicle drawn from the recording
+        # x, y, heading, speed, length, width of every vehicle drawn from the recording
         table, ids = gather_rows(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids)
         n = len(table)
         if self.reactive:  # handed-over vehicles by their state, after the replayed ones
             group = self.reactive.values()
-            table = np.concatenate((table, np.array([(*r.pose, r.v, r.length, r.width, r.radius) for r in group])))
+            table = np.concatenate((table, np.array([(*r.pose, r.v, r.length, r.width) for r in group])))
             ids = np.concatenate((ids, np.array([r.track_id for r in group], np.int64)))
         react = np.zeros(len(table), bool)
         react[n:] = True
@@ -362,29 +362,24 @@ class CoSimulation:
             ego_width=self._ego_wid, ids=ids, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3],
             length=table[:, 4], width=table[:, 5], reactive=react,
         )
-        report = self._collisions(snap, table[:, 6])
+        report = self._collisions(snap)
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
                                tuple(r.track_id for r in self.reactive.values()) if self.reactive else ())
         return self.last
 
-    def _collisions(self, snap: Snapshot, r_all: np.ndarray) -> CollisionReport:
-        """:func:`collision_report` of the snapshot, with a fast path for the usual step. A compiled
-        screen (:func:`~shail_sumo.features.kernels.may_touch`) rules out every overlap of the ego
-        and of handed-over vehicles; then the only possible overlaps are between two replayed
-        vehicles, which the recording fixes per frame (computed once per frame, cached). Otherwise
-        the exact test runs: on the ego's neighbours only when no vehicle is handed over, else on
-        the whole snapshot. ``r_all``: the circumscribed-circle radius of every other vehicle."""
+    def _collisions(self, snap: Snapshot) -> CollisionReport:
+        """:func:`collision_report` of the snapshot, fast: a compiled screen
+        (:func:`~shail_sumo.features.kernels.touch_pairs`) finds the pairs of the ego or of a
+        handed-over vehicle with anyone that may overlap, the exact test runs on those only, and
+        overlaps between two vehicles drawn from the recording, which the recording fixes per
+        frame, come from a per-frame cache."""
         rows = np.flatnonzero(snap.reactive) if self.reactive else _NO_ROWS
         x, y, h = self._pose
-        if may_touch(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length, snap.width,
-                     SCREEN_MARGIN):
-            if self.reactive:
-                return collision_report(snap)
-            d = snap.xy - snap.ego_xy
-            reach = self._ego_radius + r_all
-            near_ego = np.flatnonzero(np.einsum("ij,ij->i", d, d) < reach * reach)
-            return ego_collision_report(snap, near_ego, self._replayed_pairs())
+        i, j = touch_pairs(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length,
+                           snap.width, SCREEN_MARGIN)
         n = self._replayed_pairs()
+        if len(i):
+            return collision_report_on_pairs(snap, i, j, n)
         return CollisionReport(other_pairs=n) if n else _NO_COLLISION
 
     def _replayed_pairs(self) -> int:
@@ -395,8 +390,13 @@ class CoSimulation:
             rec = self.rec
             sl = rec.rows_at(self.frame)
             kk = rec.row_track[sl]
-            i, j = overlaps_pairs(rec.row_xy[sl], rec.row_heading[sl], rec.length[kk], rec.width[kk])
-            pairs = self._frame_pairs[self.frame] = np.column_stack([kk[i], kk[j]])
+            xy, hd, ln, wd = rec.row_xy[sl], rec.row_heading[sl], rec.length[kk], rec.width[kk]
+            if any_pair_may_touch(xy, hd, ln, wd, SCREEN_MARGIN):  # rare: recorded boxes seldom overlap
+                i, j = overlaps_pairs(xy, hd, ln, wd)
+                pairs = np.column_stack([kk[i], kk[j]])
+            else:
+                pairs = _NO_PAIRS
+            self._frame_pairs[self.frame] = pairs
         if len(pairs) == 0:
             return 0
         return int(np.count_nonzero(~(self._hidden[pairs[:, 0]] | self._hidden[pairs[:, 1]])))
@@ -493,7 +493,7 @@ class CoSimulation:
         info = rec.vehicles.get(int(rec.track_ids[k]))
         min_gap = float(info.vtype.get("minGap", 2.5)) if info else 2.5
         self.reactive[k] = _Reactive(k, path, s, v, vid=vids_of(rec, k), length=float(rec.length[k]),
-                                     width=float(rec.width[k]), min_gap=min_gap, radius=float(self._half_diag[k]),
+                                     width=float(rec.width[k]), min_gap=min_gap,
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._skip.add(k)
         self._skip_mask[k] = True

@@ -57,7 +57,7 @@ class RecordingData:
     frame0: int = 0
     frame_start: np.ndarray = field(default=None, repr=False)  # (frames + 1,)
     row_xy: np.ndarray = field(default=None, repr=False)  # (N, 2) centres
-    #: (N, 7) per row: x, y, heading, speed, length, width, half diagonal (one fancy index per step)
+    #: (N, 6) per row: x, y, heading, speed, length, width (the snapshot's columns, gathered per step)
     row_table: np.ndarray = field(default=None, repr=False)
     row_ids: np.ndarray = field(default=None, repr=False)  # (N,) track id of every row
     # per row, as Python lists for the per-step SUMO calls: front bumper x, y, SUMO angle (deg), id
@@ -170,7 +170,7 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
     ang = np.mod(90.0 - np.degrees(rh), 360.0)
     rk = row_track_all[order]
     rw = tracks["width"].astype(float)[rk]
-    row_table = np.column_stack([rx, ry, rh, tracks["speed"][order], rl, rw, 0.5 * np.hypot(rl, rw)])
+    row_table = np.column_stack([rx, ry, rh, tracks["speed"][order], rl, rw])
     row_front = (fx.tolist(), fy.tolist(), ang.tolist(), [str(int(ids[k])) for k in rk], rk.tolist())
     samples = {}
     for k, tid in enumerate(ids):
