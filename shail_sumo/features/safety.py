@@ -357,6 +357,30 @@ class CollisionReport:
 _NO_COLLISION = CollisionReport()
 
 
+def _with_ego(snapshot: Snapshot) -> tuple[np.ndarray, np.ndarray]:
+    """Centres (complex) and half sizes ``(n + 1, 2)`` of the others with the ego appended (index n)."""
+    n = snapshot.n
+    m = n + 1
+    z = np.empty(m, dtype=np.complex128)
+    zf = z.view(np.float64).reshape(m, 2)
+    zf[:n] = snapshot.xy
+    zf[n] = snapshot.ego_xy
+    half = np.empty((m, 2))
+    half[:n, 0] = snapshot.length
+    half[:n, 1] = snapshot.width
+    half[n] = (snapshot.ego_length, snapshot.ego_width)
+    half *= 0.5
+    return z, half
+
+
+def _headings_with_ego(snapshot: Snapshot) -> np.ndarray:
+    """Unit headings (complex) of the others with the ego appended."""
+    heading = np.empty(snapshot.n + 1)
+    heading[:-1] = snapshot.heading
+    heading[-1] = snapshot.ego_heading
+    return np.exp(1j * heading)
+
+
 def collision_report(
     snapshot: Snapshot, *, tol: float = PENETRATION_TOL, tie_tol: float = FAULT_TIE_TOL
 ) -> CollisionReport:
@@ -371,25 +395,13 @@ def collision_report(
     n = snapshot.n
     if n == 0:
         return _NO_COLLISION
-    m = n + 1
-    z = np.empty(m, dtype=np.complex128)
-    zf = z.view(np.float64).reshape(m, 2)
-    zf[:n] = snapshot.xy
-    zf[n] = snapshot.ego_xy
-    half = np.empty((m, 2))
-    half[:n, 0] = snapshot.length
-    half[:n, 1] = snapshot.width
-    half[n] = (snapshot.ego_length, snapshot.ego_width)
-    half *= 0.5
+    z, half = _with_ego(snapshot)
     radius = np.hypot(half[:, 0], half[:, 1])
     cand = _circle_candidates(z, radius)
     if not cand.any():
         return _NO_COLLISION
 
-    heading = np.empty(m)
-    heading[:n] = snapshot.heading
-    heading[n] = snapshot.ego_heading
-    e = np.exp(1j * heading)
+    e = _headings_with_ego(snapshot)
     i, j = _pairs_from_candidates(cand, z, e, half, tol)
     with_ego = j == n  # i < j and the ego is the last index
     n_ego = int(np.count_nonzero(with_ego))
@@ -432,20 +444,8 @@ def collision_report_on_pairs(
     n = snapshot.n
     if i.size == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-    m = n + 1
-    z = np.empty(m, dtype=np.complex128)
-    zf = z.view(np.float64).reshape(m, 2)
-    zf[:n] = snapshot.xy
-    zf[n] = snapshot.ego_xy
-    half = np.empty((m, 2))
-    half[:n, 0] = snapshot.length
-    half[:n, 1] = snapshot.width
-    half[n] = (snapshot.ego_length, snapshot.ego_width)
-    half *= 0.5
-    heading = np.empty(m)
-    heading[:n] = snapshot.heading
-    heading[n] = snapshot.ego_heading
-    e = np.exp(1j * heading)
+    z, half = _with_ego(snapshot)
+    e = _headings_with_ego(snapshot)
     keep = _min_penetration(z[j] - z[i], e[i], e[j], half[i], half[j]) > tol
     i, j = i[keep], j[keep]
     with_ego = j == n
