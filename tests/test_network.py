@@ -454,6 +454,17 @@ def test_cli_converts_a_tiny_map(tmp_path: Path) -> None:
     assert {e.getID() for e in net.getEdges()} == {"30000", "30001", "30002"}
 
 
+def test_a_conversion_is_reproducible_byte_for_byte_and_names_no_folder(tmp_path: Path) -> None:
+    nets = []
+    for name in ("a", "b"):
+        out = tmp_path / name
+        proc = _cli("--map", mf.map_path("roundabout"), "--out", out, cwd=tmp_path)
+        assert proc.returncode == 0, proc.stderr
+        nets.append((out / "roundabout.net.xml").read_bytes())
+    assert nets[0] == nets[1]
+    assert str(tmp_path).encode() not in nets[0] and b"<!--" not in nets[0]
+
+
 def _assert_one_line_error(proc: subprocess.CompletedProcess[str], *fragments: str) -> None:
     assert proc.returncode == 2, (proc.stdout, proc.stderr)
     err = proc.stderr.strip()
