@@ -1,22 +1,24 @@
-"""Compiled (numba) per-step kernels for the few-vehicle loops of every simulation step.
+"""Compiled (numba) kernels for the few-vehicle loops of every simulation step.
 
-Every step of the env loops over the ~10 vehicles of the scene twice: for the observation sectors
-and for the collision test. With numpy each array operation costs about a microsecond whatever its
-size, and plain Python costs about as much per vehicle; these kernels do the same arithmetic in one
-compiled loop (about 1 µs per call). They are pure functions of arrays, like the rest of
-``shail_sumo.features``; what they compute is tested against the numpy implementations:
+Every step of the env loops over the ~10 vehicles of the scene: for the observation sectors, the
+collision test, and, with reactive traffic, the handed-over cars' look-ahead along their paths and
+the handover check. With numpy each array operation costs about a microsecond whatever its size,
+and plain Python costs about as much per vehicle; these kernels do the same arithmetic in one
+compiled loop (about a microsecond per call). They are pure functions of arrays, like the rest of
+``shail_sumo.features``, and are tested against the numpy computations they replaced
+(``tests/test_kernels.py``); the simulator's trajectories did not change by a bit:
 
 * :func:`shail_sectors` fills the ``"shail"`` observation (same values as
   :func:`shail_sumo.features.observations.shail_observation`);
-* :func:`touch_pairs` is a *conservative screen* for the separating-axis test of
-  :mod:`shail_sumo.features.safety`: the pairs it leaves out do not overlap, so running the exact
-  test on the pairs it returns gives exactly the exact result;
-* :func:`path_first_touch`, :func:`path_xy` and :func:`predicted_contact` are the reactive-traffic
-  look-ahead and the handover screen of :mod:`shail_sumo.sim.cosim`, with numpy's ``interp``
-  arithmetic; :func:`gather_rows` and :func:`has_neighbour` small helpers of the same.
+* :func:`touch_pairs` and :func:`any_pair_may_touch` are *conservative screens* for the
+  separating-axis test of :mod:`shail_sumo.features.safety`: the pairs they leave out do not
+  overlap, so the exact test run on the pairs they return gives exactly the exact result;
+* :func:`path_first_touch` and :func:`path_xy` walk a recorded path with numpy's ``interp``
+  arithmetic (:func:`_interp`, bit for bit); :func:`predicted_contact` screens the handover check
+  of :mod:`shail_sumo.sim.cosim`; :func:`gather_rows` and :func:`has_neighbour` are small helpers.
 
-Compiled on first use and cached on disk next to this module (``cache=True``), so later processes
-(SubprocVecEnv workers, test runs) load them in milliseconds.
+Compiled on first use (about 5 s for all of them) and cached on disk next to this module
+(``cache=True``), so later processes (SubprocVecEnv workers, test runs) load them in milliseconds.
 """
 
 from __future__ import annotations

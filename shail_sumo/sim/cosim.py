@@ -28,12 +28,6 @@ import numpy as np
 from lxml import etree
 
 from shail_sumo.errors import ConfigError, InputError
-from shail_sumo.features.safety import (
-    CollisionReport,
-    classify_fault,
-    collision_report_on_pairs,
-    overlaps_pairs,
-)
 from shail_sumo.features.kernels import (
     SCREEN_MARGIN,
     any_pair_may_touch,
@@ -43,6 +37,12 @@ from shail_sumo.features.kernels import (
     path_xy,
     predicted_contact,
     touch_pairs,
+)
+from shail_sumo.features.safety import (
+    CollisionReport,
+    classify_fault,
+    collision_report_on_pairs,
+    overlaps_pairs,
 )
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
@@ -216,6 +216,7 @@ class CoSimulation:
         self._half_diag = rec.half_diagonal
         self._ego_end = self.ego_path.length - 1e-6
         self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
+        self._kt = self._ks * DT  # the handover check's prediction times (s)
         self._ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
         # tracks never replayed this episode: the ego, unmatched tracks (no route), handed-over ones
         self._skip = {k} | rec.unrouted
@@ -416,10 +417,10 @@ class CoSimulation:
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
         # compiled screen first: in most checks no replayed vehicle can come near the ego
         if self._sumo_ego:
-            qx, qy, _ = self._ego_prediction(self._ks * DT)
+            qx, qy, _ = self._ego_prediction(self._kt)
         else:
             p = self.ego_path
-            qx, qy = path_xy(p.s, p.x, p.y, self.ego_s, self.ego_v, self._ks * DT)
+            qx, qy = path_xy(p.s, p.x, p.y, self.ego_s, self.ego_v, self._kt)
         if not predicted_contact(ex, ey, reach, qx, qy, self._ego_radius, rec.row_xy[sl], tr, self._skip_mask, f,
                                  rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, self._half_diag,
                                  self._ks, 1e-3):
@@ -430,7 +431,7 @@ class CoSimulation:
             return 0
         K = tr[near]
         ks = self._ks
-        px, py, ph = self._ego_prediction(ks * DT)
+        px, py, ph = self._ego_prediction(self._kt)
         j0 = f - rec.first_frame[K]
         idx = rec.trk_start[K, None] + np.minimum(j0[:, None] + ks[None, :], rec.trk_n[K, None] - 1)
         jx, jy = rec.trk_x[idx], rec.trk_y[idx]
