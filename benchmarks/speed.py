@@ -9,10 +9,10 @@ features, collision checks or ego. ``env`` is ``ShailSumoEnv`` stepped directly;
 adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are included.
 
 Timings on a shared machine drift by several per cent between runs, so after a discarded warm-up
-run per mode, bare and env runs are interleaved ``--repeat`` times and medians reported. A separate pass per mode times every libsumo
-call (``sumo_us_per_step``: what SUMO itself costs the env per step, against the bare replay's),
-with the average number of SUMO vehicles per step (medians of ``--repeat`` passes); its wrappers
-slow that pass, so its rate is not reported.
+run per mode, bare and env runs are interleaved ``--repeat`` times and medians reported.
+``sumo_calls_alone``: every libsumo call of one env run per mode is recorded, then replayed alone in
+a fresh session (``--repeat`` times, each after a bare run): what SUMO itself costs the env per
+step without the env's Python work, next to the bare replay, with the mean SUMO vehicles per step.
 """
 
 from __future__ import annotations
@@ -127,55 +127,66 @@ def soak(scenario: Path, recording: int, steps: int) -> dict:
             "samples": samples}
 
 
-def sumo_share(scenario: Path, recording: int, steps: int, reactive: bool | None, seed: int = 0) -> dict:
-    """Time spent inside libsumo per step, and SUMO vehicles per step, for the bare replay
-    (``reactive`` None) or the env. Every libsumo call goes through a timing wrapper."""
+def record_sumo_calls(scenario: Path, recording: int, steps: int, reactive: bool, seed: int = 0) -> tuple[list, float]:
+    """Every libsumo call the env makes over ``steps`` random-action steps (as in :func:`env_rate`),
+    in order, and the mean number of SUMO vehicles per step."""
     import libsumo
 
-    spent = [0.0]
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    calls: list[tuple[str, tuple, dict]] = []
     vehicles = [0]
-
-    def timed(f):
-        def g(*a, **k):
-            t0 = time.perf_counter()
-            try:
-                return f(*a, **k)
-            finally:
-                spent[0] += time.perf_counter() - t0
-        return g
-
-    real_vehicle, real_step = libsumo.vehicle, libsumo.simulationStep
+    real = libsumo.vehicle
 
     class Vehicle:
         def __getattr__(self, name):
-            return timed(getattr(real_vehicle, name))
+            f = getattr(real, name)
+
+            def g(*a, **k):
+                calls.append((name, a, k))
+                return f(*a, **k)
+            return g
 
     def step(*a):
-        timed(real_step)(*a)
-        vehicles[0] += real_vehicle.getIDCount()
+        calls.append(("", a, {}))
+        libsumo.simulationStep(*a)
+        vehicles[0] += real.getIDCount()
 
     proxy = types.SimpleNamespace(vehicle=Vehicle(), simulation=libsumo.simulation, simulationStep=step)
-    if reactive is None:
-        libsumo.simulationStep, libsumo.vehicle = step, proxy.vehicle  # bare_replay calls them there
-        try:
-            bare_replay(scenario, recording, steps)
-        finally:
-            libsumo.simulationStep, libsumo.vehicle = real_step, real_vehicle
-    else:
-        from shail_sumo.envs.shail_env import ShailSumoEnv
+    env = ShailSumoEnv(scenario, [recording], reactive=reactive)
+    env.sim._start()
+    env.sim.t = proxy  # from the first reset on
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1, 1, (steps, 1)).astype(np.float32)
+    for i in range(steps):
+        _, _, te, tr, _ = env.step(actions[i])
+        if te or tr:
+            env.reset()
+    env.close()
+    return calls, vehicles[0] / steps
 
-        env = ShailSumoEnv(scenario, [recording], reactive=reactive)
-        env.reset(seed=seed)
-        env.sim.t = proxy
-        rng = np.random.default_rng(seed)
-        actions = rng.uniform(-1, 1, (steps, 1)).astype(np.float32)
-        for i in range(steps):
-            _, _, te, tr, _ = env.step(actions[i])
-            if te or tr:
-                env.reset()
-                env.sim.t = proxy
-        env.close()
-    return {"sumo_us_per_step": 1e6 * spent[0] / steps, "vehicles_per_step": vehicles[0] / steps}
+
+def replay_sumo_calls(scenario: Path, recording: int, calls: list) -> float:
+    """µs per step of recorded libsumo calls replayed alone, in a fresh session with the same
+    settings: what SUMO itself costs the env per step, without the env's Python work."""
+    import libsumo
+
+    sim = CoSimulation(scenario, [recording], CoSimConfig(reactive=False))
+    sim._start()
+    fns = {name: getattr(libsumo.vehicle, name) for name, _, _ in calls if name}
+    step = libsumo.simulationStep
+    n = 0
+    t0 = time.perf_counter()
+    for name, a, k in calls:
+        if name:
+            fns[name](*a, **k)
+        else:
+            step(*a)
+            n += 1
+    dt = time.perf_counter() - t0
+    sim.close()
+    return 1e6 * dt / n
 
 
 def main() -> int:
@@ -211,23 +222,31 @@ def main() -> int:
     bare_us = 1e6 / res["bare_steps_per_s"]
     for key in ("reactive_off", "reactive_on"):
         res[key]["time_per_step_vs_bare"] = (1e6 / res[key]["steps_per_s"]) / bare_us
-    shares: dict[str, list[dict]] = {"bare": [], "reactive_off": [], "reactive_on": []}
-    for _ in range(args.repeat):
-        for key, reactive in (("bare", None), ("reactive_off", False), ("reactive_on", True)):
-            shares[key].append(sumo_share(args.scenario, args.recording, args.steps, reactive))
-    res["sumo_share"] = {key: {name: statistics.median(r[name] for r in rs) for name in rs[0]}
-                         for key, rs in shares.items()}
-    if args.soak:
+    if args.soak:  # before the call recordings below, which hold a lot of memory
         res["soak"] = soak(args.scenario, args.recording, args.soak)
-    share = res["sumo_share"]
+    recorded = {key: record_sumo_calls(args.scenario, args.recording, args.steps, reactive)
+                for key, reactive in (("reactive_off", False), ("reactive_on", True))}
+    replays: dict[str, list[float]] = {key: [] for key in recorded}
+    replay_bare: list[float] = []
+    for _ in range(args.repeat):  # interleaved with a bare run each, as above
+        replay_bare.append(1e6 / bare_replay(args.scenario, args.recording, args.steps))
+        for key, (calls, _) in recorded.items():
+            replays[key].append(replay_sumo_calls(args.scenario, args.recording, calls))
+    res["sumo_calls_alone"] = {
+        "bare_us_per_step": statistics.median(replay_bare), "bare_runs_us": replay_bare,
+        **{key: {"us_per_step": statistics.median(replays[key]), "runs_us": replays[key],
+                 "vehicles_per_step": recorded[key][1]} for key in recorded},
+    }
+    alone = res["sumo_calls_alone"]
     print(f"medians of {args.repeat} interleaved runs of {args.steps} steps")
-    print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step; "
-          f"libsumo {share['bare']['sumo_us_per_step']:.0f} us, {share['bare']['vehicles_per_step']:.2f} vehicles)")
+    print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step)")
     for key in ("reactive_off", "reactive_on"):
-        r, g, sh = res[key], res[key + "_gym_make"], share[key]
+        r, g = res[key], res[key + "_gym_make"]
         print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare; "
-              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers; "
-              f"libsumo {sh['sumo_us_per_step']:.0f} us, {sh['vehicles_per_step']:.2f} vehicles)")
+              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers)")
+    print(f"libsumo calls alone: bare {alone['bare_us_per_step']:.0f} us/step; " + "; ".join(
+        f"{key} {alone[key]['us_per_step']:.0f} us/step ({alone[key]['vehicles_per_step']:.2f} vehicles)"
+        for key in ("reactive_off", "reactive_on")))
     if args.soak:
         s = res["soak"]
         print(f"soak {s['steps']} steps: RSS {s['rss_after_warmup_mb']:.1f} -> {s['rss_end_mb']:.1f} MB "
