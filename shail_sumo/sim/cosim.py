@@ -391,7 +391,8 @@ class CoSimulation:
             rec = self.rec
             sl = rec.rows_at(self.frame)
             kk = rec.row_track[sl]
-            xy, hd, ln, wd = rec.row_xy[sl], rec.row_heading[sl], rec.length[kk], rec.width[kk]
+            rows = rec.row_table[sl]
+            xy, hd, ln, wd = rows[:, :2], rows[:, 2], rows[:, 4], rows[:, 5]
             if any_pair_may_touch(xy, hd, ln, wd, SCREEN_MARGIN):  # rare: recorded boxes seldom overlap
                 i, j = overlaps_pairs(xy, hd, ln, wd)
                 pairs = np.column_stack([kk[i], kk[j]])
@@ -416,9 +417,10 @@ class CoSimulation:
         ex, ey, _ = self._pose
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
         # compiled screen first: in most checks no replayed vehicle can come near the ego
-        if self._sumo_ego:
-            qx, qy, _ = self._ego_prediction(self._kt)
-        else:
+        pred = self._ego_prediction(self._kt) if self._sumo_ego else None
+        if pred is not None:
+            qx, qy, _ = pred
+        else:  # on its path: the predicted centres without numpy, headings only if needed below
             p = self.ego_path
             qx, qy = path_xy(p.s, p.x, p.y, self.ego_s, self.ego_v, self._kt)
         if not predicted_contact(ex, ey, reach, qx, qy, self._ego_radius, rec.row_xy[sl], tr, self._skip_mask, f,
@@ -431,7 +433,7 @@ class CoSimulation:
             return 0
         K = tr[near]
         ks = self._ks
-        px, py, ph = self._ego_prediction(self._kt)
+        px, py, ph = pred if pred is not None else self._ego_prediction(self._kt)
         j0 = f - rec.first_frame[K]
         idx = rec.trk_start[K, None] + np.minimum(j0[:, None] + ks[None, :], rec.trk_n[K, None] - 1)
         jx, jy = rec.trk_x[idx], rec.trk_y[idx]
@@ -512,7 +514,6 @@ class CoSimulation:
         """Car-following speed for every handed-over vehicle, then move it along its path."""
         if not self.reactive:
             return
-        rec = self.rec
         group = self.reactive.values()
         # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
         table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)]
@@ -546,7 +547,7 @@ class CoSimulation:
                 if self.t.vehicle.getLaneID(vid):
                     v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
                 else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
-                    v_next = idm_speed(r.v, best_gap, lead_v, self.rec.vehicles[int(rec.track_ids[k])].vtype)
+                    v_next = idm_speed(r.v, best_gap, lead_v, self.rec.vehicles[r.track_id].vtype)
                 # IDM's one-step speed can still close a gap that is already too short: never drive
                 # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
                 v_stop = math.sqrt(2.0 * self.config.stop_decel * max(best_gap - 0.3, 0.0)) + lead_v

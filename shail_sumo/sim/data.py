@@ -50,14 +50,9 @@ class RecordingData:
     vehicles: dict[int, VehicleInfo] = field(repr=False)  # only tracks with a route
     # row tables (sorted by frame then track)
     row_track: np.ndarray = field(repr=False)  # index into track_ids
-    row_x: np.ndarray = field(repr=False)
-    row_y: np.ndarray = field(repr=False)
-    row_heading: np.ndarray = field(repr=False)
-    row_speed: np.ndarray = field(repr=False)
     frame0: int = 0
     frame_start: np.ndarray = field(default=None, repr=False)  # (frames + 1,)
-    row_xy: np.ndarray = field(default=None, repr=False)  # (N, 2) centres
-    #: (N, 6) per row: x, y, heading, speed, length, width (the snapshot's columns, gathered per step)
+    #: (N, 6) per row: x, y (centre), heading, speed, length, width (the snapshot's columns)
     row_table: np.ndarray = field(default=None, repr=False)
     row_ids: np.ndarray = field(default=None, repr=False)  # (N,) track id of every row
     # per row, as Python lists for the per-step SUMO calls: front bumper x, y, SUMO angle (deg), id
@@ -79,6 +74,11 @@ class RecordingData:
     def half_diagonal(self) -> np.ndarray:
         """Circumscribed-circle radius of every track's rectangle."""
         return 0.5 * np.hypot(self.length, self.width)
+
+    @property
+    def row_xy(self) -> np.ndarray:
+        """(N, 2) centre of every row (a view of :attr:`row_table`)."""
+        return self.row_table[:, :2]
 
     @functools.cached_property
     def unrouted(self) -> frozenset[int]:
@@ -164,11 +164,11 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
     nframes = int(f_sorted[-1]) - frame0 + 1 if len(f_sorted) else 0
     frame_start = np.searchsorted(f_sorted, np.arange(frame0, frame0 + nframes + 1))
     rx, ry, rh = tracks["x"][order], tracks["y"][order], tracks["heading"][order]
-    rl = tracks["length"].astype(float)[row_track_all[order]]
+    rk = row_track_all[order]
+    rl = tracks["length"].astype(float)[rk]
     fx = rx + 0.5 * rl * np.cos(rh)
     fy = ry + 0.5 * rl * np.sin(rh)
     ang = np.mod(90.0 - np.degrees(rh), 360.0)
-    rk = row_track_all[order]
     rw = tracks["width"].astype(float)[rk]
     row_table = np.column_stack([rx, ry, rh, tracks["speed"][order], rl, rw])
     row_front = (fx.tolist(), fy.tolist(), ang.tolist(), [str(int(ids[k])) for k in rk], rk.tolist())
@@ -180,9 +180,7 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
         scenario=d, recording=recording, net_file=net_file, track_ids=ids,
         length=tracks["length"].astype(float), width=tracks["width"].astype(float),
         first_frame=frames[off[:-1]], last_frame=frames[off[1:] - 1], vehicles=vehicles,
-        row_track=row_track_all[order], row_x=tracks["x"][order], row_y=tracks["y"][order],
-        row_heading=tracks["heading"][order], row_speed=tracks["speed"][order],
-        frame0=frame0, frame_start=frame_start, row_xy=np.column_stack([rx, ry]), row_table=row_table, row_ids=ids[rk], row_front=row_front,
+        row_track=rk, frame0=frame0, frame_start=frame_start, row_table=row_table, row_ids=ids[rk], row_front=row_front,
         trk_start=off[:-1].astype(np.int64), trk_n=counts.astype(np.int64), trk_x=tracks["x"], trk_y=tracks["y"],
         trk_h=tracks["heading"], _samples=samples,
     )
