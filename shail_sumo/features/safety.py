@@ -400,23 +400,27 @@ def collision_report(
     cand = _circle_candidates(z, radius)
     if not cand.any():
         return _NO_COLLISION
+    i, j = np.nonzero(cand)
+    return _report_on_pairs(snapshot, z, half, i, j, 0, tol, tie_tol)
 
+
+def _report_on_pairs(snapshot: Snapshot, z: np.ndarray, half: np.ndarray, i: np.ndarray, j: np.ndarray,
+                     other_pairs: int, tol: float, tie_tol: float) -> CollisionReport:
+    """The exact test on candidate pairs ``(i, j)`` (``i < j``, index n the ego) of the others with
+    the ego appended (:func:`_with_ego`), plus ``other_pairs`` counted elsewhere."""
+    n = snapshot.n
     e = _headings_with_ego(snapshot)
-    i, j = _pairs_from_candidates(cand, z, e, half, tol)
-    with_ego = j == n  # i < j and the ego is the last index
+    keep = _min_penetration(z[j] - z[i], e[i], e[j], half[i], half[j]) > tol
+    i, j = i[keep], j[keep]
+    with_ego = j == n
     n_ego = int(np.count_nonzero(with_ego))
-    other_pairs = int(i.size) - n_ego
+    other_pairs += int(i.size) - n_ego
     if n_ego == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-    k = i[with_ego]  # ascending, i.e. snapshot order
-    return _ego_report(z[n], e[n], half[n], z[k], e[k], half[k], np.asarray(snapshot.ids)[k], other_pairs, tie_tol)
-
-
-def _ego_report(ze: complex, ee: complex, ego_half: np.ndarray, z: np.ndarray, e: np.ndarray, half: np.ndarray,
-                ids: np.ndarray, other_pairs: int, tie_tol: float) -> CollisionReport:
-    """The report of an ego overlapping the others ``z``/``e``/``half`` (at least one)."""
-    d_ego, d_other = _front_depths(ze, ee, ego_half, z, e, half)
+    k = np.sort(i[with_ego])  # snapshot order
+    d_ego, d_other = _front_depths(z[n], e[n], half[n], z[k], e[k], half[k])
     fault = _fault_from_depths(d_ego, d_other, tie_tol)
+    ids = np.asarray(snapshot.ids)[k]
     return CollisionReport(
         ego_collided=True,
         with_ids=tuple(ids.tolist()),
@@ -441,17 +445,7 @@ def collision_report_on_pairs(
     """
     i = np.asarray(i, dtype=np.intp)
     j = np.asarray(j, dtype=np.intp)
-    n = snapshot.n
     if i.size == 0:
         return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
     z, half = _with_ego(snapshot)
-    e = _headings_with_ego(snapshot)
-    keep = _min_penetration(z[j] - z[i], e[i], e[j], half[i], half[j]) > tol
-    i, j = i[keep], j[keep]
-    with_ego = j == n
-    n_ego = int(np.count_nonzero(with_ego))
-    other_pairs += int(i.size) - n_ego
-    if n_ego == 0:
-        return _NO_COLLISION if other_pairs == 0 else CollisionReport(other_pairs=other_pairs)
-    k = np.sort(i[with_ego])  # snapshot order
-    return _ego_report(z[n], e[n], half[n], z[k], e[k], half[k], np.asarray(snapshot.ids)[k], other_pairs, tie_tol)
+    return _report_on_pairs(snapshot, z, half, i, j, other_pairs, tol, tie_tol)
