@@ -97,17 +97,12 @@ def _penetration(ax: float, ay: float, ah: float, al: float, aw: float,
     dx, dy = bx - ax, by - ay
     cr = abs(ca * cb + sa * sb)  # |cos| and |sin| of the relative angle
     sr = abs(ca * sb - sa * cb)
-    best = np.inf
-    # axes of a: its heading and its left normal
-    pen = 0.5 * al + 0.5 * bl * cr + 0.5 * bw * sr - abs(dx * ca + dy * sa)
-    best = min(best, pen)
-    pen = 0.5 * aw + 0.5 * bl * sr + 0.5 * bw * cr - abs(-dx * sa + dy * ca)
-    best = min(best, pen)
-    # axes of b
-    pen = 0.5 * bl + 0.5 * al * cr + 0.5 * aw * sr - abs(dx * cb + dy * sb)
-    best = min(best, pen)
-    pen = 0.5 * bw + 0.5 * al * sr + 0.5 * aw * cr - abs(-dx * sb + dy * cb)
-    return min(best, pen)
+    return min(  # on a's heading and left normal, then on b's
+        0.5 * al + 0.5 * bl * cr + 0.5 * bw * sr - abs(dx * ca + dy * sa),
+        0.5 * aw + 0.5 * bl * sr + 0.5 * bw * cr - abs(-dx * sa + dy * ca),
+        0.5 * bl + 0.5 * al * cr + 0.5 * aw * sr - abs(dx * cb + dy * sb),
+        0.5 * bw + 0.5 * al * sr + 0.5 * aw * cr - abs(-dx * sb + dy * cb),
+    )
 
 
 @njit(cache=True, nogil=True)
