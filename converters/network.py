@@ -56,8 +56,8 @@ class NetworkConfig:
     min_width_piece: float = 3.0
     overlap_margin: float = 0.3
     successor_tolerance: float = 0.3
-    #: a passage through a junction into a multi-lane road also reaches the neighbouring lanes across
-    #: dashed lines (vehicles change lanes while crossing)
+    #: lane changes inside junctions: a passage that runs beside a lanelet across a virtual or dashed
+    #: line also reaches the neighbouring lane that lanelet leads to (see _lane_change_passages)
     junction_lane_changes: bool = True
 
     def __post_init__(self) -> None:
@@ -687,7 +687,7 @@ def _lane_change_passages(m: LaneletMap, edges: dict[str, dict], connections: li
                 continue
             have.add(key)
             shape = np.asarray(c["shape"], float)
-            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+            s = cumulative_length(shape)
             u = s / s[-1] if s[-1] > 0 else np.ones_like(s)
             w = u * u * (3.0 - 2.0 * u)  # smoothstep: leaves along the passage, arrives on the new lane
             shift = np.asarray(lanes[k2]["shape"][0], float) - np.asarray(lanes[k]["shape"][0], float)
@@ -896,7 +896,7 @@ def run_netconvert(paths: dict[str, Path], net_path: Path) -> list[str]:
     return [re.sub(r"\s+", " ", ln.strip()) for ln in text.splitlines() if ln.startswith("Warning")]
 
 
-def _annotate_connections(build: NetworkBuild, net_path: Path) -> None:
+def _finish_net_file(build: NetworkBuild, net_path: Path) -> None:
     """Add ``<param key="via">`` (lanelets a connection passes inside its junction) to the net.xml;
     netconvert drops connection params from plain XML. Also drops netconvert's leading comment (its
     run time and the temporary input paths), so that a conversion is reproducible byte for byte and
@@ -918,7 +918,7 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     paths = write_plain_xml(build, prefix)
     try:
         warnings = run_netconvert(paths, net_path)
-        _annotate_connections(build, net_path)
+        _finish_net_file(build, net_path)
     finally:
         if not keep_plain:
             for p in paths.values():
