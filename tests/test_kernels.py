@@ -83,7 +83,7 @@ def test_touch_pairs_never_misses_an_overlap(seed: int) -> None:
         xy, h, length, width = _boxes(rng, n, 12.0)
         ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
         rows = np.flatnonzero(rng.random(n) < 0.3).astype(np.int64)
-        ci, cj = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
+        ci, cj, pen = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
         got = set(zip(ci.tolist(), cj.tolist()))
         assert len(got) == len(ci) and all(a < b for a, b in got)  # no pair twice, i < j
         assert ci[cj == n].tolist() == sorted(ci[cj == n].tolist())  # ego pairs by ascending i
@@ -103,19 +103,23 @@ def test_touch_pairs_sees_boxes_that_only_nearly_touch() -> None:
     one = np.ones(1)
     for gap, expect in ((1e-4, 1), (5e-3, 0)):  # SCREEN_MARGIN is 1e-3 m
         xy = np.array([[4.0 + gap, 0.0]])
-        i, _ = K.touch_pairs(np.zeros(0, np.int64), *ego, xy, np.zeros(1), 4.0 * one, 2.0 * one, K.SCREEN_MARGIN)
+        i, _, _ = K.touch_pairs(np.zeros(0, np.int64), *ego, xy, np.zeros(1), 4.0 * one, 2.0 * one, K.SCREEN_MARGIN)
         assert len(i) == expect
 
 
-def test_gather_rows_and_has_neighbour_equal_numpy() -> None:
+def test_gather_scene_and_has_neighbour_equal_numpy() -> None:
     rng = np.random.default_rng(3)
     table = rng.normal(size=(50, 7))
     ids = rng.integers(0, 1000, 50)
     track = rng.integers(0, 12, 50)
     hidden = rng.random(12) < 0.3
-    out, out_ids = K.gather_rows(10, 40, track, hidden, table, ids)
-    keep = ~hidden[track[10:40]]
-    assert np.array_equal(out, table[10:40][keep]) and np.array_equal(out_ids, ids[10:40][keep])
+    extra, extra_ids = rng.normal(size=(3, 7)), rng.integers(0, 1000, 3)
+    for more, more_ids in ((extra, extra_ids), (np.zeros((0, 7)), np.zeros(0, np.int64))):
+        out, out_ids, mask = K.gather_scene(10, 40, track, hidden, table, ids, more, more_ids)
+        keep = ~hidden[track[10:40]]
+        assert np.array_equal(out, np.concatenate([table[10:40][keep], more]))
+        assert np.array_equal(out_ids, np.concatenate([ids[10:40][keep], more_ids]))
+        assert np.array_equal(mask, np.arange(len(out)) >= keep.sum())
     o = rng.uniform(-30, 30, (6, 3))
     d2 = (o[:, None, 0] - o[None, :, 0]) ** 2 + (o[:, None, 1] - o[None, :, 1]) ** 2
     np.fill_diagonal(d2, np.inf)
@@ -123,46 +127,102 @@ def test_gather_rows_and_has_neighbour_equal_numpy() -> None:
         assert np.array_equal(K.has_neighbour(o, reach), (d2 < reach * reach).any(axis=1))
 
 
-def test_predicted_contact_screens_the_numpy_test() -> None:
-    rng = np.random.default_rng(4)
-    ks = np.arange(1, 21)
-    outcomes = set()
-    for _ in range(300):
-        m = int(rng.integers(1, 6))
-        n_samples = rng.integers(5, 40, m)
-        trk_start = np.concatenate([[0], np.cumsum(n_samples)[:-1]]).astype(np.int64)
-        trk_x = rng.uniform(-40, 40, int(n_samples.sum()))
-        trk_y = rng.uniform(-40, 40, int(n_samples.sum()))
-        first = rng.integers(0, 5, m).astype(np.int64)
-        frame = int(first.max())
-        radius = rng.uniform(2.0, 3.5, m)
-        px, py = rng.uniform(-10, 10, 20), rng.uniform(-10, 10, 20)
-        rows_k = np.arange(m, dtype=np.int64)
-        rows_xy = np.column_stack([trk_x[trk_start + frame - first], trk_y[trk_start + frame - first]])
-        skip = rng.random(m) < 0.2
-        # the numpy test of CoSimulation._check_handover (near prefilter, then centre distances)
-        ex, ey, reach = 0.0, 0.0, 30.0
-        near = (np.hypot(rows_xy[:, 0] - ex, rows_xy[:, 1] - ey) < reach) & ~skip
-        kk = rows_k[near]
-        idx = trk_start[kk, None] + np.minimum((frame - first[kk])[:, None] + ks[None, :], n_samples[kk, None] - 1)
-        close = np.hypot(trk_x[idx] - px, trk_y[idx] - py) < (2.4 + radius[kk])[:, None]
-        screen = K.predicted_contact(ex, ey, reach, px, py, 2.4, rows_xy, rows_k, skip, frame, first, trk_start,
-                                     n_samples.astype(np.int64), trk_x, trk_y, radius, ks, 1e-3)
-        if close.any():
-            assert screen
-        outcomes.add((bool(close.any()), bool(screen)))
-    assert (True, True) in outcomes and (False, False) in outcomes
+def test_touch_pairs_penetrations_and_the_decided_count_equal_the_exact_test() -> None:
+    from shail_sumo.features.safety import PENETRATION_TOL, _min_penetration, _unit
+
+    rng = np.random.default_rng(7)
+    decided = undecided = 0
+    for _ in range(400):
+        n = int(rng.integers(1, 12))
+        xy, h, length, width = _boxes(rng, n, 8.0)
+        ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
+        rows = np.flatnonzero(rng.random(n) < 0.5).astype(np.int64)
+        i, j, pen = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
+        ax = np.vstack([xy, ego[:2]])
+        ah = np.append(h, ego[2])
+        half = 0.5 * np.column_stack([np.append(length, ego[3]), np.append(width, ego[4])])
+        z = ax[:, 0] + 1j * ax[:, 1]
+        exact = _min_penetration(z[j] - z[i], _unit(ah[i]), _unit(ah[j]), half[i], half[j])
+        assert np.allclose(pen, exact, rtol=0.0, atol=1e-12)
+        got = K.decided_other_overlaps(j, pen, n, PENETRATION_TOL, K.DECISION_BAND)
+        if got < 0:  # the exact test decides: an ego pair may overlap (or a tie within rounding)
+            assert (exact[j == n] > PENETRATION_TOL - K.DECISION_BAND).any()
+            undecided += 1
+        else:
+            assert got == int(np.count_nonzero(exact[j < n] > PENETRATION_TOL))
+            decided += got > 0
+    assert decided > 20 and undecided > 20
 
 
-def test_path_xy_equals_numpy_poses() -> None:
+def test_path_poses_equal_numpy_poses() -> None:
     rng = np.random.default_rng(5)
     t = np.arange(1, 21) * 0.1
     for _ in range(100):
         p = _random_path(rng)
         s0, v = float(rng.uniform(0, p.length)), float(rng.uniform(0, 15))
-        x, y = K.path_xy(p.s, p.x, p.y, s0, v, t)
-        ex, ey, _ = p.poses(s0 + v * t)
-        assert np.array_equal(x, ex) and np.array_equal(y, ey)
+        got = K.path_poses(p.s, p.x, p.y, p.heading, s0, v, t)
+        for a, b in zip(got, p.poses(s0 + v * t)):
+            assert np.array_equal(a, b)
+
+
+def test_pair_gap_and_fault_margin_decide_as_the_numpy_tests() -> None:
+    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL, classify_fault
+    from shail_sumo.sim.cosim import _overlap_paired
+
+    rng = np.random.default_rng(8)
+    n = 3000
+    a, b = rng.uniform(-4, 4, (n, 2)), rng.uniform(-4, 4, (n, 2))
+    ah, bh = rng.uniform(-4, 4, n), rng.uniform(-4, 4, n)
+    hit = _overlap_paired(a[:, 0], a[:, 1], ah, 4.6, 1.9, b[:, 0], b[:, 1], bh, 4.0, 1.7)
+    gap = np.array([K.paired_sat_gap(*a[i], ah[i], 4.6, 1.9, *b[i], bh[i], 4.0, 1.7, PENETRATION_TOL)
+                    for i in range(n)])
+    assert hit.any() and (~hit).any()
+    assert np.array_equal(gap > 0, hit)
+    fault = np.array([classify_fault(a[i], ah[i], 4.6, 1.9, b[i:i + 1], bh[i:i + 1], np.array([4.0]),
+                                     np.array([1.7]))[0] for i in range(n)])
+    margin = np.array([K.fault_margin(*a[i], ah[i], 4.6, 1.9, *b[i], bh[i], 4.0, 1.7, FAULT_TIE_TOL)
+                       for i in range(n)])
+    assert fault[hit].any() and (~fault[hit]).any()
+    assert np.array_equal(margin > 0, ~fault)
+
+
+def test_handover_contacts_equal_the_numpy_test() -> None:
+    """The vehicles the kernel hands over (status 1), or defers (3) to the numpy test which then
+    hands them over, are exactly those the numpy test hands over."""
+    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL
+    from shail_sumo.sim.cosim import unprovoked_contact
+
+    rng = np.random.default_rng(4)
+    ks = np.arange(1, 21)
+    handed = seen = 0
+    for _ in range(400):
+        m = int(rng.integers(1, 6))
+        n_samples = rng.integers(5, 40, m)
+        trk_start = np.concatenate([[0], np.cumsum(n_samples)[:-1]]).astype(np.int64)
+        # vehicles drive straight lines through the area around the ego
+        trk_x = np.concatenate([rng.uniform(-20, 20) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
+        trk_y = np.concatenate([rng.uniform(-20, 20) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
+        trk_h = rng.uniform(-np.pi, np.pi, int(n_samples.sum()))
+        first = rng.integers(0, 5, m).astype(np.int64)
+        frame = int(first.max())
+        length, width = rng.uniform(3.5, 5.5, m), rng.uniform(1.6, 2.2, m)
+        px, py = np.linspace(0, rng.uniform(-15, 15), 20), np.linspace(0, rng.uniform(-15, 15), 20)
+        ph = np.full(20, float(rng.uniform(-np.pi, np.pi)))
+        at = trk_start + np.minimum(frame - first, n_samples - 1)
+        rows_xy = np.column_stack([trk_x[at], trk_y[at]])
+        skip = rng.random(m) < 0.2
+        tracks = (first, trk_start, n_samples.astype(np.int64), trk_x, trk_y, trk_h, length, width, ks)
+        kk, status = K.handover_contacts(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy, np.arange(m), skip, frame,
+                                         *tracks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
+
+        def numpy_test(k: int) -> bool:
+            return unprovoked_contact(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy[k], k, frame, *tracks)
+
+        got = [int(k) for k, st in zip(kk, status) if st == 1 or (st == 3 and numpy_test(int(k)))]
+        assert got == [k for k in range(m) if not skip[k] and numpy_test(k)]
+        handed += len(got)
+        seen += m
+    assert 20 < handed < seen // 2
 
 
 def test_any_pair_may_touch_never_misses_an_overlap() -> None:

@@ -13,9 +13,13 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
 * :func:`touch_pairs` and :func:`any_pair_may_touch` are *conservative screens* for the
   separating-axis test of :mod:`shail_sumo.features.safety`: the pairs they leave out do not
   overlap, so the exact test run on the pairs they return gives exactly the exact result;
-* :func:`path_first_touch` and :func:`path_xy` walk a recorded path with numpy's ``interp``
-  arithmetic (:func:`_interp`, bit for bit); :func:`predicted_contact` screens the handover check
-  of :mod:`shail_sumo.sim.cosim`; :func:`gather_rows` and :func:`has_neighbour` are small helpers.
+  :func:`decided_other_overlaps` counts the returned pairs that overlap where no rounding can
+  change the answer, and hands the rest (any ego contact) back to the exact test;
+* :func:`path_first_touch` and :func:`path_poses` walk a recorded path with numpy's ``interp``
+  arithmetic (:func:`_interp`, bit for bit); :func:`handover_contacts` is the handover test of
+  :mod:`shail_sumo.sim.cosim` (its numpy reference: ``unprovoked_contact``), deciding every case
+  but those within :data:`DECISION_BAND` of a threshold, which it leaves to the reference;
+* :func:`gather_scene` and :func:`has_neighbour` are small helpers.
 
 Compiled on first use (about 5 s for all of them) and cached on disk next to this module
 (``cache=True``), so later processes (SubprocVecEnv workers, test runs) load them in milliseconds.
@@ -31,6 +35,10 @@ from numba import njit
 #: Overlap (m) below which :func:`touch_pairs` rules a pair out; the exact test needs > 1e-6 m of
 #: overlap, and the two computations differ by float rounding (~1e-12 m), far less than this.
 SCREEN_MARGIN = 1e-3
+#: Half-width (m) of the band around a threshold inside which a kernel leaves the decision to the
+#: exact numpy test it stands in for: the two computations of one length differ by float rounding
+#: (~1e-13 m on this scale), so outside the band both decide the same.
+DECISION_BAND = 1e-9
 
 
 @njit(cache=True, nogil=True)
@@ -106,30 +114,36 @@ def _penetration(ax: float, ay: float, ah: float, al: float, aw: float,
 
 
 @njit(cache=True, nogil=True)
-def _screen(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float, bl: float,
-            bw: float, margin: float) -> bool:
-    """Whether two rectangles may overlap: circles within reach and SAT overlap above ``-margin``."""
+def _screened_penetration(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float,
+                          bl: float, bw: float, margin: float) -> float:
+    """:func:`_penetration` of two rectangles whose circumscribed circles come within ``margin``, else -inf."""
     dx, dy = bx - ax, by - ay
     r = 0.5 * math.hypot(al, aw) + 0.5 * math.hypot(bl, bw) + margin
-    return dx * dx + dy * dy < r * r and _penetration(ax, ay, ah, al, aw, bx, by, bh, bl, bw) > -margin
+    if dx * dx + dy * dy >= r * r:
+        return -math.inf
+    return _penetration(ax, ay, ah, al, aw, bx, by, bh, bl, bw)
 
 
 @njit(cache=True, nogil=True)
 def touch_pairs(rows: np.ndarray, ex: float, ey: float, eh: float, el: float, ew: float, xy: np.ndarray,
-                heading: np.ndarray, length: np.ndarray, width: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarray]:
+                heading: np.ndarray, length: np.ndarray, width: np.ndarray,
+                margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Candidate overlapping pairs ``(i, j)``, ``i < j``, among the n others (``xy``/``heading``/
     ``length``/``width``) and the ego (index n: ``ex``, ``ey``, ``eh``, ``el``, ``ew``): every pair
     of the ego with another, and of one of the others ``rows`` (int64, ascending) with any other,
-    that may overlap. Pairs not returned overlap by less than ``-margin`` (they stay ``margin``
-    apart on some separating axis): a conservative screen for the exact test. Ego pairs come first,
-    by ascending i."""
+    that may overlap, with the pair's penetration (m, :func:`_penetration`). Pairs not returned
+    overlap by less than ``-margin`` (they stay ``margin`` apart on some separating axis): a
+    conservative screen for the exact test. Ego pairs come first, by ascending i."""
     n = xy.shape[0]
     out_i = []
     out_j = []
+    out_p = []
     for j in range(n):
-        if _screen(xy[j, 0], xy[j, 1], heading[j], length[j], width[j], ex, ey, eh, el, ew, margin):
+        p = _screened_penetration(xy[j, 0], xy[j, 1], heading[j], length[j], width[j], ex, ey, eh, el, ew, margin)
+        if p > -margin:
             out_i.append(j)
             out_j.append(n)
+            out_p.append(p)
     is_row = np.zeros(n, np.bool_)
     for a in rows:
         is_row[a] = True
@@ -137,11 +151,31 @@ def touch_pairs(rows: np.ndarray, ex: float, ey: float, eh: float, el: float, ew
         for j in range(n):
             if j == a or (is_row[j] and j < a):  # a pair of two rows: taken once, from the lower
                 continue
-            if _screen(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[j, 0], xy[j, 1], heading[j],
-                       length[j], width[j], margin):
+            p = _screened_penetration(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[j, 0], xy[j, 1],
+                                      heading[j], length[j], width[j], margin)
+            if p > -margin:
                 out_i.append(min(a, j))
                 out_j.append(max(a, j))
-    return np.array(out_i, np.int64), np.array(out_j, np.int64)
+                out_p.append(p)
+    return np.array(out_i, np.int64), np.array(out_j, np.int64), np.array(out_p, np.float64)
+
+
+@njit(cache=True, nogil=True)
+def decided_other_overlaps(j: np.ndarray, pen: np.ndarray, ego: int, tol: float, band: float) -> int:
+    """How many of the pairs of :func:`touch_pairs` (``j``, ``pen``) that leave out the ego (index
+    ``ego``) overlap by more than ``tol`` (the exact test's rule), or -1 when the exact test must
+    decide: a pair with the ego may overlap, or a penetration lies within ``band`` of ``tol``."""
+    count = 0
+    for a in range(j.shape[0]):
+        p = pen[a]
+        if j[a] == ego:
+            if p > tol - band:
+                return -1
+        elif abs(p - tol) <= band:
+            return -1
+        elif p > tol:
+            count += 1
+    return count
 
 
 @njit(cache=True, nogil=True)
@@ -195,62 +229,157 @@ def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndar
 
 
 @njit(cache=True, nogil=True)
-def path_xy(ps: np.ndarray, px: np.ndarray, py: np.ndarray, s0: float, v: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Points of a path (arc lengths ``ps``, points ``px``/``py``) at ``s0 + v * t`` clipped to it."""
+def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
+               t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Poses of a path (arc lengths ``ps``, points ``px``/``py``, headings ``ph``) at ``s0 + v * t``
+    clipped to it: :meth:`shail_sumo.sim.path.RecordedPath.poses`, bit for bit."""
     s_end = ps[ps.shape[0] - 1]
     x = np.empty(t.shape[0])
     y = np.empty(t.shape[0])
-    for h in range(t.shape[0]):
-        s = min(max(s0 + v * t[h], 0.0), s_end)
-        x[h] = _interp(s, ps, px)
-        y[h] = _interp(s, ps, py)
-    return x, y
+    h = np.empty(t.shape[0])
+    for k in range(t.shape[0]):
+        s = min(max(s0 + v * t[k], 0.0), s_end)
+        x[k] = _interp(s, ps, px)
+        y[k] = _interp(s, ps, py)
+        h[k] = _interp(s, ps, ph)
+    return x, y, h
 
 
 @njit(cache=True, nogil=True)
-def predicted_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ego_radius: float,
-                      rows_xy: np.ndarray, rows_k: np.ndarray, skip: np.ndarray, frame: int,
+def paired_sat_gap(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float,
+                   bl: float, bw: float, tol: float) -> float:
+    """Smallest ``ra + rb - tol - dist`` over the four separating axes of two rectangles, with the
+    arithmetic of ``shail_sumo.sim.cosim._overlap_paired``: > 0 exactly where that test overlaps."""
+    ca, sa, cb, sb = math.cos(ah), math.sin(ah), math.cos(bh), math.sin(bh)
+    dx, dy = bx - ax, by - ay
+    gap = math.inf
+    for axis in range(4):
+        if axis == 0:
+            ux, uy = ca, sa
+        elif axis == 1:
+            ux, uy = -sa, ca
+        elif axis == 2:
+            ux, uy = cb, sb
+        else:
+            ux, uy = -sb, cb
+        dist = abs(dx * ux + dy * uy)
+        ra = 0.5 * al * abs(ca * ux + sa * uy) + 0.5 * aw * abs(-sa * ux + ca * uy)
+        rb = 0.5 * bl * abs(cb * ux + sb * uy) + 0.5 * bw * abs(-sb * ux + cb * uy)
+        gap = min(gap, ra + rb - tol - dist)
+    return gap
+
+
+@njit(cache=True, nogil=True)
+def _signed_depth(qx: float, qy: float, cx: float, cy: float, c: float, s: float, hl: float, hw: float) -> float:
+    """Signed distance of point q to the boundary of a rectangle (centre, heading cos/sin, half
+    sizes): > 0 inside (``shail_sumo.features.safety._signed_depth``)."""
+    dx, dy = qx - cx, qy - cy
+    ox = abs(dx * c + dy * s) - hl
+    oy = abs(dy * c - dx * s) - hw
+    return max(-max(ox, oy), 0.0) - math.hypot(max(ox, 0.0), max(oy, 0.0))
+
+
+@njit(cache=True, nogil=True)
+def fault_margin(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float,
+                 bl: float, bw: float, tie_tol: float) -> float:
+    """``d_b - (d_a + tie_tol)`` of :func:`shail_sumo.features.safety.classify_fault` with a the
+    ego: > 0 where a is *not* at fault (b's front lies deeper in a than a's front in b)."""
+    ca, sa, cb, sb = math.cos(ah), math.sin(ah), math.cos(bh), math.sin(bh)
+    d_a = _signed_depth(ax + 0.5 * al * ca, ay + 0.5 * al * sa, bx, by, cb, sb, 0.5 * bl, 0.5 * bw)
+    d_b = _signed_depth(bx + 0.5 * bl * cb, by + 0.5 * bl * sb, ax, ay, ca, sa, 0.5 * al, 0.5 * aw)
+    return d_b - (d_a + tie_tol)
+
+
+@njit(cache=True, nogil=True)
+def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
+                      el: float, ew: float, rows_xy: np.ndarray, rows_k: np.ndarray, skip: np.ndarray, frame: int,
                       first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
-                      trk_y: np.ndarray, radius: np.ndarray, ks: np.ndarray, margin: float) -> bool:
-    """Screen of the handover check: whether a replayed vehicle (rows ``rows_xy``/``rows_k`` of the
-    frame, track ``skip`` excluded) within ``reach`` of the ego comes, along its recording over the
-    next ``ks`` frames, closer to the ego's predicted centres ``px``/``py`` than the two
-    circumscribed radii plus ``margin``. False: no contact is possible."""
-    r2 = (reach + margin) * (reach + margin)
+                      trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray, width: np.ndarray,
+                      ks: np.ndarray, pen_tol: float, tie_tol: float,
+                      band: float) -> tuple[np.ndarray, np.ndarray]:
+    """The handover test of :class:`shail_sumo.sim.cosim.CoSimulation`, compiled.
+
+    For every replayed vehicle (rows ``rows_xy``/``rows_k`` of the frame, tracks ``skip`` left out)
+    within ``reach`` of the ego at ``(ex, ey)``: along its recording over the next ``ks`` frames,
+    the first predicted overlap (circumscribed circles closer than the two radii, then the
+    separating-axis test of :func:`paired_sat_gap`) with the ego's predicted poses ``px``/``py``/
+    ``ph`` (size ``el`` x ``ew``), and there the fault rule (:func:`fault_margin`). Returns the
+    tracks, in row order, with a status each: 1 the vehicle would hit the ego without the ego
+    being at fault (hand it over), 3 some quantity lies within ``band`` of its threshold (let the
+    exact numpy test decide). Vehicles with no predicted contact, or where the ego is at fault,
+    are left out."""
+    out_k = []
+    out_s = []
+    r2 = reach * reach
+    ego_r = math.hypot(el, ew)
     for i in range(rows_k.shape[0]):
         k = rows_k[i]
         if skip[k]:
             continue
         dx, dy = rows_xy[i, 0] - ex, rows_xy[i, 1] - ey
-        if dx * dx + dy * dy >= r2:
+        d2 = dx * dx + dy * dy
+        if d2 >= r2 + band:
             continue
-        j0 = frame - first_frame[k]
-        lim = ego_radius + radius[k] + margin
-        last = trk_start[k] + trk_n[k] - 1
-        for h in range(ks.shape[0]):
-            j = min(trk_start[k] + j0 + ks[h], last)
-            if math.hypot(trk_x[j] - px[h], trk_y[j] - py[h]) < lim:
-                return True
-    return False
+        status = 0
+        if d2 > r2 - band:
+            status = 3
+        else:
+            j0 = frame - first_frame[k]
+            lim = 0.5 * (ego_r + math.hypot(length[k], width[k]))
+            last = trk_n[k] - 1
+            for h in range(ks.shape[0]):
+                j = trk_start[k] + min(j0 + ks[h], last)
+                dist = math.hypot(trk_x[j] - px[h], trk_y[j] - py[h])
+                if abs(dist - lim) <= band:
+                    status = 3
+                    break
+                if dist > lim:
+                    continue
+                gap = paired_sat_gap(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k],
+                                     width[k], pen_tol)
+                if abs(gap) <= band:
+                    status = 3
+                    break
+                if gap < 0.0:
+                    continue
+                fm = fault_margin(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k], width[k],
+                                  tie_tol)
+                if abs(fm) <= band:
+                    status = 3
+                elif fm > 0.0:
+                    status = 1
+                break  # the first predicted contact decides
+        if status:
+            out_k.append(k)
+            out_s.append(status)
+    return np.array(out_k, np.int64), np.array(out_s, np.int64)
 
 
 @njit(cache=True, nogil=True)
-def gather_rows(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
-                ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``."""
+def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
+                 ids: np.ndarray, extra: np.ndarray,
+                 extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``, then
+    the rows of ``extra``/``extra_ids``; and a mask that is true on the ``extra`` rows."""
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
             n += 1
-    out = np.empty((n, table.shape[1]))
-    out_ids = np.empty(n, ids.dtype)
+    m = extra.shape[0]
+    out = np.empty((n + m, table.shape[1]))
+    out_ids = np.empty(n + m, ids.dtype)
+    mask = np.zeros(n + m, np.bool_)
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
             out[n] = table[i]
             out_ids[n] = ids[i]
             n += 1
-    return out, out_ids
+    for i in range(m):
+        out[n + i] = extra[i]
+        out_ids[n + i] = extra_ids[i]
+        mask[n + i] = True
+    return out, out_ids, mask
 
 
 @njit(cache=True, nogil=True)
@@ -277,7 +406,7 @@ def any_pair_may_touch(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, 
     n = xy.shape[0]
     for a in range(n):
         for b in range(a + 1, n):
-            if _screen(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[b, 0], xy[b, 1], heading[b],
-                       length[b], width[b], margin):
+            if _screened_penetration(xy[a, 0], xy[a, 1], heading[a], length[a], width[a], xy[b, 0], xy[b, 1],
+                                     heading[b], length[b], width[b], margin) > -margin:
                 return True
     return False

@@ -29,16 +29,20 @@ from lxml import etree
 
 from shail_sumo.errors import ConfigError, InputError
 from shail_sumo.features.kernels import (
+    DECISION_BAND,
     SCREEN_MARGIN,
     any_pair_may_touch,
-    gather_rows,
+    decided_other_overlaps,
+    gather_scene,
+    handover_contacts,
     has_neighbour,
     path_first_touch,
-    path_xy,
-    predicted_contact,
+    path_poses,
     touch_pairs,
 )
 from shail_sumo.features.safety import (
+    FAULT_TIE_TOL,
+    PENETRATION_TOL,
     CollisionReport,
     classify_fault,
     collision_report_on_pairs,
@@ -52,6 +56,7 @@ from shail_sumo.sim.session import SumoSession
 _DEG = 180.0 / math.pi
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
+_NO_EXTRA = np.zeros((0, 6))
 _NO_PAIRS = np.zeros((0, 2), np.int64)
 
 
@@ -94,10 +99,15 @@ class _Reactive:
     min_gap: float = 2.5  # the vType's minGap (IDM's s0)
     track_id: int = 0
     pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # path.pose(s), kept with s
+    row: tuple[float, ...] = ()  # (*pose, v, length, width): its row of the snapshot's table
+
+    def __post_init__(self) -> None:
+        self.row = (*self.pose, self.v, self.length, self.width)
 
     def move(self, s: float, v: float, a: float) -> None:
         self.s, self.v, self.a = s, v, a
-        self.pose = self.path.pose(s)
+        self.pose = pose = self.path.pose(s)
+        self.row = (*pose, v, self.length, self.width)
 
 
 @dataclass(frozen=True, eq=False)
@@ -308,7 +318,7 @@ class CoSimulation:
     def _place(self, f: int, first: bool = False) -> None:
         """Put every vehicle where it is at recorded frame ``f`` (the ego and reactive ones by state)."""
         rec = self.rec
-        sl = rec.rows_at(f)
+        sl = self._rows = rec.rows_at(f)  # the frame's rows, for the rest of the step
         fx, fy, ang, vids, rk = rec.row_front
         move = self.t.vehicle.moveToXY
         thr = self.config.match_threshold
@@ -346,16 +356,17 @@ class CoSimulation:
     # ------------------------------------------------------------------------------------------
     def _observe(self, handovers: int) -> StepResult:
         rec = self.rec
-        sl = rec.rows_at(self.frame)
-        # x, y, heading, speed, length, width of every vehicle drawn from the recording
-        table, ids = gather_rows(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids)
-        n = len(table)
-        if self.reactive:  # handed-over vehicles by their state, after the replayed ones
+        sl = self._rows
+        # x, y, heading, speed, length, width of every vehicle drawn from the recording, then of
+        # the handed-over ones by their state
+        if self.reactive:
             group = self.reactive.values()
-            table = np.concatenate((table, np.array([(*r.pose, r.v, r.length, r.width) for r in group])))
-            ids = np.concatenate((ids, np.array([r.track_id for r in group], np.int64)))
-        react = np.zeros(len(table), bool)
-        react[n:] = True
+            extra = np.array([r.row for r in group])
+            extra_ids = np.array([r.track_id for r in group], np.int64)
+        else:
+            extra, extra_ids = _NO_EXTRA, _NO_ROWS
+        table, ids, react = gather_scene(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids,
+                                         extra, extra_ids)
         x, y, h = self._pose
         snap = Snapshot(
             t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
@@ -374,13 +385,18 @@ class CoSimulation:
         handed-over vehicle with anyone that may overlap, the exact test runs on those only, and
         overlaps between two vehicles drawn from the recording, which the recording fixes per
         frame, come from a per-frame cache."""
-        rows = np.flatnonzero(snap.reactive) if self.reactive else _NO_ROWS
+        m = len(self.reactive)  # handed-over vehicles: the last m rows
+        rows = np.arange(len(snap.xy) - m, len(snap.xy)) if m else _NO_ROWS
         x, y, h = self._pose
-        i, j = touch_pairs(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length,
-                           snap.width, SCREEN_MARGIN)
+        i, j, pen = touch_pairs(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length,
+                                snap.width, SCREEN_MARGIN)
         n = self._replayed_pairs()
         if len(i):
-            return collision_report_on_pairs(snap, i, j, n)
+            # usually only handed-over cars touching others: counted by the kernel's penetrations
+            others = decided_other_overlaps(j, pen, len(snap.xy), PENETRATION_TOL, DECISION_BAND)
+            if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
+                return collision_report_on_pairs(snap, i, j, n)
+            n += others
         return CollisionReport(other_pairs=n) if n else _NO_COLLISION
 
     def _replayed_pairs(self) -> int:
@@ -389,7 +405,7 @@ class CoSimulation:
         pairs = self._frame_pairs.get(self.frame)
         if pairs is None:
             rec = self.rec
-            sl = rec.rows_at(self.frame)
+            sl = self._rows
             kk = rec.row_track[sl]
             rows = rec.row_table[sl]
             xy, hd, ln, wd = rows[:, :2], rows[:, 2], rows[:, 4], rows[:, 5]
@@ -409,64 +425,47 @@ class CoSimulation:
 
         Over ``horizon_s`` the ego is extrapolated at constant speed along its path and every nearby
         replayed vehicle along its recording; the first predicted overlap decides by the
-        front-contact rule of :func:`classify_fault`.
+        front-contact rule of :func:`classify_fault`. A compiled kernel
+        (:func:`~shail_sumo.features.kernels.handover_contacts`) decides, and leaves the rare
+        near-threshold cases to the numpy test (:meth:`_hits_ego_unprovoked`).
         """
         rec = self.rec
-        sl = rec.rows_at(f)
-        tr = rec.row_track[sl]
+        sl = self._rows
         ex, ey, _ = self._pose
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
-        # compiled screen first: in most checks no replayed vehicle can come near the ego
-        pred = self._ego_prediction(self._kt) if self._sumo_ego else None
-        if pred is not None:
-            qx, qy, _ = pred
-        else:  # on its path: the predicted centres without numpy, headings only if needed below
-            p = self.ego_path
-            qx, qy = path_xy(p.s, p.x, p.y, self.ego_s, self.ego_v, self._kt)
-        if not predicted_contact(ex, ey, reach, qx, qy, self._ego_radius, rec.row_xy[sl], tr, self._skip_mask, f,
-                                 rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, self._half_diag,
-                                 self._ks, 1e-3):
-            return 0
-        d = rec.row_xy[sl] - (ex, ey)
-        near = (np.einsum("ij,ij->i", d, d) < reach * reach) & ~self._skip_mask[tr]
-        if not near.any():
-            return 0
-        K = tr[near]
-        ks = self._ks
-        px, py, ph = pred if pred is not None else self._ego_prediction(self._kt)
-        j0 = f - rec.first_frame[K]
-        idx = rec.trk_start[K, None] + np.minimum(j0[:, None] + ks[None, :], rec.trk_n[K, None] - 1)
-        jx, jy = rec.trk_x[idx], rec.trk_y[idx]
-        el, ew = self._ego_len, self._ego_wid
-        reach2 = 0.5 * (math.hypot(el, ew) + np.hypot(rec.length[K], rec.width[K]))
-        close = np.hypot(jx - px, jy - py) < reach2[:, None]  # (m, H)
-        if not close.any():
-            return 0
+        px, py, ph = self._ego_prediction(self._kt)
+        ks, status = handover_contacts(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[sl],
+                                       rec.row_track[sl], self._skip_mask, f, rec.first_frame, rec.trk_start,
+                                       rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width, self._ks,
+                                       PENETRATION_TOL, FAULT_TIE_TOL, DECISION_BAND)
         count = 0
-        for row in np.flatnonzero(close.any(axis=1)):
-            k = int(K[row])
-            cols = np.flatnonzero(close[row])
-            jh = rec.trk_h[idx[row, cols]]
-            jl, jw = float(rec.length[k]), float(rec.width[k])
-            hit = _overlap_paired(px[cols], py[cols], ph[cols], el, ew, jx[row, cols], jy[row, cols], jh, jl, jw)
-            if not hit.any():
+        for k, st in zip(ks.tolist(), status.tolist()):
+            if st == 3 and not self._hits_ego_unprovoked(k, f, reach, px, py, ph):
                 continue
-            i = int(cols[np.argmax(hit)])  # the first predicted contact decides
-            other = (np.array([[jx[row, i], jy[row, i]]]), np.array([rec.trk_h[idx[row, i]]]), np.array([jl]), np.array([jw]))
-            if not classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew, *other)[0]:
-                path = rec.path(int(rec.track_ids[k]))
-                jj = min(int(j0[row]), len(path.s_at_frame) - 1)
-                self._hand_over(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
-                count += 1
+            path = rec.path(int(rec.track_ids[k]))
+            jj = min(f - int(rec.first_frame[k]), len(path.s_at_frame) - 1)
+            self._hand_over(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
+            count += 1
         self.handover_total += count
         return count
+
+    def _hits_ego_unprovoked(self, k: int, f: int, reach: float, px: np.ndarray, py: np.ndarray,
+                             ph: np.ndarray) -> bool:
+        """:func:`unprovoked_contact` of replayed vehicle ``k`` at frame ``f``."""
+        rec = self.rec
+        row = self._rows.start + int(np.flatnonzero(rec.row_track[self._rows] == k)[0])
+        ex, ey, _ = self._pose
+        return unprovoked_contact(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[row], k, f,
+                                  rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h,
+                                  rec.length, rec.width, self._ks)
 
     def _ego_prediction(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The ego's predicted centres and headings ``t`` seconds ahead: at constant speed along its
         recorded path, or, when SUMO drives it (it leaves that path: other lane, waiting at a yield
         line), at constant speed and yaw rate from where SUMO has it."""
-        if not self._sumo_ego:
-            return self.ego_path.poses(self.ego_s + self.ego_v * t)
+        if not self._sumo_ego:  # RecordedPath.poses, compiled
+            p = self.ego_path
+            return path_poses(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, t)
         x, y, h = self._pose
         v, w = self.ego_v, min(max(self.ego_yaw_rate, -1.0), 1.0)  # a lane switch's jump is no turn
         ph = h + w * t
@@ -516,8 +515,7 @@ class CoSimulation:
             return
         group = self.reactive.values()
         # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
-        table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)]
-                         + [(*r.pose, r.v, r.length, r.width) for r in group])
+        table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)] + [r.row for r in group])
         o, ov, ol, ow = table[:, :3], table[:, 3], table[:, 4], table[:, 5]
         cos_o, sin_o = np.cos(o[:, 2]), np.sin(o[:, 2])
         ahead = self._ahead
@@ -560,6 +558,32 @@ class CoSimulation:
             r.move(*step_dynamics(r.s, r.v, (v_next - r.v) / DT))
 
 
+def unprovoked_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
+                       el: float, ew: float, xy: np.ndarray, k: int, frame: int, first_frame: np.ndarray,
+                       trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray,
+                       trk_h: np.ndarray, length: np.ndarray, width: np.ndarray, ks: np.ndarray) -> bool:
+    """The handover test of one replayed vehicle, track ``k`` now at ``xy``, in numpy (the reference
+    of :func:`~shail_sumo.features.kernels.handover_contacts`): within ``reach`` of the ego at
+    ``(ex, ey)``, is its first predicted overlap, along its recording over the next ``ks`` frames,
+    with the ego's predicted poses ``px``/``py``/``ph`` (size ``el`` x ``ew``) one where the ego is
+    not at fault?"""
+    d = np.asarray(xy, float).reshape(1, 2) - (ex, ey)
+    if not np.einsum("ij,ij->i", d, d)[0] < reach * reach:
+        return False
+    idx = trk_start[k] + np.minimum(frame - first_frame[k] + ks, trk_n[k] - 1)
+    jx, jy = trk_x[idx], trk_y[idx]
+    jl, jw = float(length[k]), float(width[k])
+    cols = np.flatnonzero(np.hypot(jx - px, jy - py) < 0.5 * (math.hypot(el, ew) + math.hypot(jl, jw)))
+    if len(cols) == 0:
+        return False
+    hit = _overlap_paired(px[cols], py[cols], ph[cols], el, ew, jx[cols], jy[cols], trk_h[idx[cols]], jl, jw)
+    if not hit.any():
+        return False
+    i = int(cols[np.argmax(hit)])  # the first predicted contact decides
+    other = (np.array([[jx[i], jy[i]]]), np.array([trk_h[idx[i]]]), np.array([jl]), np.array([jw]))
+    return not classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew, *other)[0]
+
+
 def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, aw: float,
                     bx: np.ndarray, by: np.ndarray, bh: np.ndarray, bl: float, bw: float) -> np.ndarray:
     """Separating-axis test of rectangle a[i] against rectangle b[i] for every i (same semantics as
@@ -571,7 +595,7 @@ def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, a
         dist = np.abs(dx * ux + dy * uy)
         ra = 0.5 * al * np.abs(ca * ux + sa * uy) + 0.5 * aw * np.abs(-sa * ux + ca * uy)
         rb = 0.5 * bl * np.abs(cb * ux + sb * uy) + 0.5 * bw * np.abs(-sb * ux + cb * uy)
-        overlap &= dist < ra + rb - 1e-6
+        overlap &= dist < ra + rb - PENETRATION_TOL
     return overlap
 
 
