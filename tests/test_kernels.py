@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -236,3 +238,45 @@ def test_any_pair_may_touch_never_misses_an_overlap() -> None:
         assert screen or not overlap
         seen.add((overlap, screen))
     assert (True, True) in seen and (False, False) in seen
+
+
+def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
+    """The handed-over cars' look-ahead on flat path arrays equals the per-path computation
+    (recorded speed at the place, free-road speed, first touch along the path) it replaced."""
+    rng = np.random.default_rng(9)
+    ahead = np.arange(0.0, 40.0, 0.5)
+    leaders = 0
+    for _ in range(200):
+        m = int(rng.integers(1, 5))
+        paths = [_random_path(rng) for _ in range(m)]
+        s = np.array([float(rng.uniform(0, p.length)) for p in paths])
+        poses = [p.pose(si) for p, si in zip(paths, s)]
+        ego = (float(rng.uniform(-5, 40)), float(rng.uniform(-10, 10)), float(rng.uniform(-3, 3)))
+        table = np.array([(*ego, float(rng.uniform(0, 10)), 4.5, 1.8)]
+                         + [(*q, float(rng.uniform(0, 12)), 4.2, 1.8) for q in poses])
+        c, sn = np.cos(table[:, 2]), np.sin(table[:, 2])
+        n_pts = np.array([len(p.s) for p in paths], np.int64)
+        n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
+        starts = (np.concatenate([[0], np.cumsum(n_pts)[:-1]]).astype(np.int64),
+                  np.concatenate([[0], np.cumsum(n_fr)[:-1]]).astype(np.int64))
+        cat = np.concatenate
+        got = K.reactive_leaders(table, c, sn, ahead, 40.0, 0.1, starts[0], n_pts, cat([p.s for p in paths]),
+                                 cat([p.x for p in paths]), cat([p.y for p in paths]), cat([p.heading for p in paths]),
+                                 starts[1], n_fr, cat([p.s_at_frame for p in paths]),
+                                 cat([p.speed_at_frame for p in paths]), s, 0.3)
+        v_max = float(table[:, 3].max())
+        near = K.has_neighbour(table, min(40.0, v_max ** 2 / 5.0 + 15.0) + 10.0)
+        for n, p in enumerate(paths):
+            v = table[n + 1, 3]
+            v_free = max(p.recorded_speed_at(float(s[n])), 0.5)
+            v_road = min(v_free, v + 3.0 * 0.1) if v_free > v else max(v_free, v - 2.5 * 0.1)
+            gap, lead_v = np.inf, 0.0
+            if near[n + 1]:
+                k, i, qh = K.path_first_touch(p.s, p.x, p.y, p.heading, float(s[n]), ahead, 1.8, table, c, sn,
+                                              table[:, 4], table[:, 5], n + 1, 0.3)
+                if k >= 0:
+                    gap = float(ahead[i]) - 0.5 * 4.2
+                    lead_v = max(0.0, float(table[k, 3]) * math.cos(float(table[k, 2]) - qh))
+                    leaders += 1
+            assert (got[0][n], got[1][n], got[2][n], got[3][n]) == (v_free, v_road, gap, lead_v)
+    assert leaders > 20

@@ -19,6 +19,7 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
   arithmetic (:func:`_interp`, bit for bit); :func:`handover_contacts` is the handover test of
   :mod:`shail_sumo.sim.cosim` (its numpy reference: ``unprovoked_contact``), deciding every case
   but those within :data:`DECISION_BAND` of a threshold, which it leaves to the reference;
+* :func:`reactive_leaders` is the car-following look-ahead of the handed-over vehicles;
 * :func:`gather_scene` and :func:`has_neighbour` are small helpers.
 
 Compiled on first use (about 5 s for all of them) and cached on disk next to this module
@@ -243,6 +244,50 @@ def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s
         y[k] = _interp(s, ps, py)
         h[k] = _interp(s, ps, ph)
     return x, y, h
+
+
+@njit(cache=True, nogil=True)
+def reactive_leaders(table: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ahead: np.ndarray, lookahead: float,
+                     dt: float, p_start: np.ndarray, p_n: np.ndarray, ps: np.ndarray, px: np.ndarray, py: np.ndarray,
+                     ph: np.ndarray, f_start: np.ndarray, f_n: np.ndarray, fs: np.ndarray, fv: np.ndarray,
+                     s: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """What the handed-over vehicles' car following needs (``CoSimulation._advance_reactive``).
+
+    ``table`` (1 + m, 6): the ego, then the m handed-over vehicles (x, y, heading, v, length,
+    width), with ``cos_o``/``sin_o`` of the headings. Vehicle n's recorded path is points
+    ``p_start[n]:+p_n[n]`` of ``ps``/``px``/``py``/``ph`` (arc length, centre, heading), its
+    recorded frames ``f_start[n]:+f_n[n]`` of ``fs``/``fv`` (arc length, speed); it is at arc
+    length ``s[n]``. Per vehicle: the recorded speed at its place (at least 0.5 m/s), the speed
+    that approaches it on a free road (+3 / -2.5 m/s^2 over ``dt``), and the bumper gap to the
+    first of the others that its path runs into within ``ahead`` (:func:`path_first_touch`; only
+    for vehicles with another within reach) with that leader's speed along the path there; gap
+    inf if none."""
+    m = table.shape[0] - 1
+    v_max = table[0, 3]
+    for row in range(1, m + 1):
+        v_max = max(v_max, table[row, 3])
+    reach = min(lookahead, v_max ** 2 / (2 * 2.5) + 15.0) + 10.0
+    near = has_neighbour(table, reach)
+    v_free = np.empty(m)
+    v_road = np.empty(m)
+    gap = np.full(m, np.inf)
+    lead_v = np.zeros(m)
+    for n in range(m):
+        row = n + 1
+        v = table[row, 3]
+        a, c = f_start[n], f_n[n]
+        k = np.searchsorted(fs[a:a + c], s[n])  # the first passage of this place
+        vf = max(fv[a + min(k, c - 1)], 0.5)
+        v_free[n] = vf
+        v_road[n] = min(vf, v + 3.0 * dt) if vf > v else max(vf, v - 2.5 * dt)
+        if near[row]:
+            b, e = p_start[n], p_start[n] + p_n[n]
+            lead, i, qh = path_first_touch(ps[b:e], px[b:e], py[b:e], ph[b:e], s[n], ahead, table[row, 5], table,
+                                           cos_o, sin_o, table[:, 4], table[:, 5], row, margin)
+            if lead >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
+                gap[n] = ahead[i] - 0.5 * table[row, 4]
+                lead_v[n] = max(0.0, table[lead, 3] * math.cos(table[lead, 2] - qh))
+    return v_free, v_road, gap, lead_v
 
 
 @njit(cache=True, nogil=True)

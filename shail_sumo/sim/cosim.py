@@ -35,9 +35,9 @@ from shail_sumo.features.kernels import (
     decided_other_overlaps,
     gather_scene,
     handover_contacts,
-    has_neighbour,
     path_first_touch,
     path_poses,
+    reactive_leaders,
     touch_pairs,
 )
 from shail_sumo.features.safety import (
@@ -141,6 +141,8 @@ class CoSimulation:
         self.rec: RecordingData | None = None
         self._in_sumo: set[int] = set()  # track indices with a SUMO vehicle
         self.reactive: dict[int, _Reactive] = {}
+        self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
+        self._rpaths: tuple[np.ndarray, ...] = ()
         self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
@@ -509,53 +511,54 @@ class CoSimulation:
                                    np.array([self._ego_len]), np.array([self._ego_wid]), -1, 0.3)
         return None if m < 0 else float(self._ahead[i]) - 0.5 * float(self.rec.length[k])
 
+    def _reactive_paths(self) -> tuple[np.ndarray, ...]:
+        """The handed-over vehicles' paths as flat arrays for :func:`reactive_leaders` (point and
+        frame offsets and counts, then arc lengths, centres, headings, and per frame arc length and
+        speed), rebuilt when the group changes."""
+        key = tuple(self.reactive)
+        if self._rpaths_key != key:
+            paths = [r.path for r in self.reactive.values()]
+            n_pts = np.array([len(p.s) for p in paths], np.int64)
+            n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
+            cat = np.concatenate
+            self._rpaths = (cat(([0], np.cumsum(n_pts)[:-1])).astype(np.int64), n_pts,
+                            cat(([0], np.cumsum(n_fr)[:-1])).astype(np.int64), n_fr,
+                            cat([p.s for p in paths]), cat([p.x for p in paths]), cat([p.y for p in paths]),
+                            cat([p.heading for p in paths]), cat([p.s_at_frame for p in paths]),
+                            cat([p.speed_at_frame for p in paths]))
+            self._rpaths_key = key
+        return self._rpaths
+
     def _advance_reactive(self) -> None:
-        """Car-following speed for every handed-over vehicle, then move it along its path."""
+        """Car-following speed for every handed-over vehicle, then move it along its path: on a free
+        road it approaches the speed recorded at its place; behind a leader on its path (the ego or
+        another handed-over vehicle) SUMO's car-following model gives the speed, capped by the
+        recorded one and by what lets it stop short of the leader's bumper."""
         if not self.reactive:
             return
-        group = self.reactive.values()
+        group = list(self.reactive.values())
         # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
         table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)] + [r.row for r in group])
-        o, ov, ol, ow = table[:, :3], table[:, 3], table[:, 4], table[:, 5]
-        cos_o, sin_o = np.cos(o[:, 2]), np.sin(o[:, 2])
-        ahead = self._ahead
-        # only vehicles with a possible leader within reach need the path test
-        v_max = max(self.ego_v, *(r.v for r in group))
-        reach = min(self.config.lookahead_m, v_max ** 2 / (2 * 2.5) + 15.0) + 10.0
-        has_near = has_neighbour(o, reach).tolist()
-        new = {}
-        for n, (k, r) in enumerate(self.reactive.items(), start=1):
-            lk, wk = r.length, r.width
-            v_free = max(r.path.recorded_speed_at(r.s), 0.5)
-            # free road: approach the recorded speed of this place at +3 / -2.5 m/s^2
-            v_road = min(v_free, r.v + 3.0 * DT) if v_free > r.v else max(v_free, r.v - 2.5 * DT)
-            if not has_near[n]:
-                new[k] = v_road
-                continue
-            p = r.path
-            m, i, qh = path_first_touch(p.s, p.x, p.y, p.heading, r.s, ahead, wk, o, cos_o, sin_o, ol, ow, n, 0.3)
-            best_gap, lead_v = math.inf, 0.0
-            if m >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
-                best_gap = float(ahead[i]) - 0.5 * lk
-                lead_v = max(0.0, float(ov[m]) * math.cos(float(o[m, 2]) - qh))
-            vid = r.vid
-            if math.isfinite(best_gap):
-                # SUMO's car-following models take the gap net of minGap (IDM's s0)
-                net_gap = max(best_gap - r.min_gap, 0.0)
-                if self.t.vehicle.getLaneID(vid):
-                    v_next = self.t.vehicle.getFollowSpeed(vid, r.v, net_gap, lead_v, self.config.leader_decel)
+        h = table[:, 2]
+        p_start, p_n, f_start, f_n, ps, px, py, ph, fs, fv = self._reactive_paths()
+        cfg = self.config
+        v_free, v_road, gap, lead_v = (a.tolist() for a in reactive_leaders(
+            table, np.cos(h), np.sin(h), self._ahead, cfg.lookahead_m, DT, p_start, p_n, ps, px, py, ph, f_start,
+            f_n, fs, fv, np.array([r.s for r in group]), 0.3))
+        vehicle = self.t.vehicle
+        for n, r in enumerate(group):
+            v, v_next, best_gap = r.v, v_road[n], gap[n]
+            if best_gap != math.inf:
+                lead = lead_v[n]
+                if vehicle.getLaneID(r.vid):  # SUMO's car-following models take the gap net of minGap (IDM's s0)
+                    v_next = vehicle.getFollowSpeed(r.vid, v, max(best_gap - r.min_gap, 0.0), lead, cfg.leader_decel)
                 else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
-                    v_next = idm_speed(r.v, best_gap, lead_v, self.rec.vehicles[r.track_id].vtype)
+                    v_next = idm_speed(v, best_gap, lead, self.rec.vehicles[r.track_id].vtype)
                 # IDM's one-step speed can still close a gap that is already too short: never drive
                 # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
-                v_stop = math.sqrt(2.0 * self.config.stop_decel * max(best_gap - 0.3, 0.0)) + lead_v
-                v_next = min(v_next, max(v_free, r.v), v_stop)
-            else:
-                v_next = v_road
-            new[k] = v_next
-        for k, v_next in new.items():
-            r = self.reactive[k]
-            r.move(*step_dynamics(r.s, r.v, (v_next - r.v) / DT))
+                v_stop = math.sqrt(2.0 * cfg.stop_decel * max(best_gap - 0.3, 0.0)) + lead
+                v_next = min(v_next, max(v_free[n], v), v_stop)
+            r.move(*step_dynamics(r.s, v, (v_next - v) / DT))
 
 
 def unprovoked_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,

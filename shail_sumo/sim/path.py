@@ -32,9 +32,17 @@ class RecordedPath:
     heading: np.ndarray = field(repr=False)  # unwrapped
     s_at_frame: np.ndarray = field(repr=False)  # (frames,)
     speed_at_frame: np.ndarray = field(repr=False)
-    _s_list: list = field(repr=False, default_factory=list)
-    _s_frame_list: list = field(repr=False, default_factory=list)
-    _speed_list: list = field(repr=False, default_factory=list)
+    # the same as Python floats, for the scalar lookups of every step (numpy scalars are slower)
+    _s_list: list = field(init=False, repr=False)
+    _points: list = field(init=False, repr=False)  # (x, y, heading) per point
+    _s_frame_list: list = field(init=False, repr=False)
+    _speed_list: list = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_s_list", self.s.tolist())
+        object.__setattr__(self, "_points", list(zip(self.x.tolist(), self.y.tolist(), self.heading.tolist())))
+        object.__setattr__(self, "_s_frame_list", self.s_at_frame.tolist())
+        object.__setattr__(self, "_speed_list", self.speed_at_frame.tolist())
 
     @staticmethod
     def from_samples(track_id: int, x: np.ndarray, y: np.ndarray, psi: np.ndarray, speed: np.ndarray) -> "RecordedPath":
@@ -42,12 +50,8 @@ class RecordedPath:
         s_frame = np.concatenate([[0.0], np.cumsum(ds)])
         keep = np.concatenate([[True], ds > 1e-3])
         h = np.unwrap(psi)
-        p = RecordedPath(track_id, s_frame[keep], np.asarray(x, float)[keep], np.asarray(y, float)[keep], h[keep],
-                         s_frame, np.asarray(speed, float))
-        object.__setattr__(p, "_s_list", p.s.tolist())
-        object.__setattr__(p, "_s_frame_list", p.s_at_frame.tolist())
-        object.__setattr__(p, "_speed_list", p.speed_at_frame.tolist())
-        return p
+        return RecordedPath(track_id, s_frame[keep], np.asarray(x, float)[keep], np.asarray(y, float)[keep], h[keep],
+                            s_frame, np.asarray(speed, float))
 
     @property
     def length(self) -> float:
@@ -57,14 +61,14 @@ class RecordedPath:
         """(x, y, heading) at arc length ``s`` (clamped to the path), scalar and fast."""
         sl = self._s_list
         if s <= 0.0 or len(sl) == 1:
-            return float(self.x[0]), float(self.y[0]), float(self.heading[0])
+            return self._points[0]
         if s >= sl[-1]:
-            return float(self.x[-1]), float(self.y[-1]), float(self.heading[-1])
+            return self._points[-1]
         i = bisect_right(sl, s) - 1
-        u = (s - sl[i]) / (sl[i + 1] - sl[i])
-        x, y, h = self.x, self.y, self.heading
-        return (float(x[i] + u * (x[i + 1] - x[i])), float(y[i] + u * (y[i + 1] - y[i])),
-                float(h[i] + u * (h[i + 1] - h[i])))
+        s0 = sl[i]
+        u = (s - s0) / (sl[i + 1] - s0)
+        (x0, y0, h0), (x1, y1, h1) = self._points[i:i + 2]
+        return x0 + u * (x1 - x0), y0 + u * (y1 - y0), h0 + u * (h1 - h0)
 
     def poses(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Vectorised :meth:`pose`."""
