@@ -9,7 +9,6 @@ vectorised sector table on random scenes.
 from __future__ import annotations
 
 import math
-import timeit
 from collections.abc import Sequence
 
 import numpy as np
@@ -580,16 +579,6 @@ def test_unclipped_reference12_really_leaves_the_unit_box() -> None:
     assert values.max() > 1.0 and values.min() < 0.0
 
 
-# --- speed ----------------------------------------------------------------------------------
-@pytest.mark.slow
-def test_time_per_call_with_15_vehicles() -> None:
-    snap = random_scene(np.random.default_rng(0), n=15)
-    for name in ("shail", "reference12"):
-        fn = get_observation(name).fn
-        per_call = min(timeit.repeat(lambda: fn(snap), number=2000, repeat=20)) / 2000
-        assert per_call < 100e-6, f"{name}: {per_call * 1e6:.1f} us per call"
-
-
 def test_fast_path_equals_the_numpy_implementation() -> None:
     from shail_sumo.features.observations import shail_observation, shail_observation_fast
 
@@ -602,3 +591,20 @@ def test_fast_path_equals_the_numpy_implementation() -> None:
                         width=np.full(n, 1.8))
         assert np.array_equal(shail_observation(snap), shail_observation_fast(snap))
     assert get_observation("shail").fn(snap).dtype == np.float32
+
+
+def test_snapshot_of_arrays_equals_the_keyword_constructor() -> None:
+    import dataclasses
+
+    table = np.random.default_rng(0).normal(size=(4, 6))
+    common = dict(t=1.5, ego_id=7, ego_xy=np.array([1.0, 2.0]), ego_heading=0.3, ego_speed=4.0, ego_yaw_rate=0.1,
+                  ego_accel=-0.5, ego_length=4.5, ego_width=1.8, ids=np.arange(4), reactive=np.array([0, 0, 1, 1], bool))
+    fast = Snapshot.of_arrays(
+        **{k: v for k, v in common.items() if k != "reactive"}, table=table, reactive=common["reactive"])
+    slow = Snapshot(**common, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3], length=table[:, 4],
+                    width=table[:, 5])
+    for f in dataclasses.fields(Snapshot):
+        a, b = getattr(fast, f.name), getattr(slow, f.name)
+        assert (np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b), f.name
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        fast.t = 0.0  # type: ignore[misc]

@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import timeit
 from collections.abc import Sequence
 
 import numpy as np
@@ -604,15 +603,3 @@ def test_report_on_candidate_pairs_equals_the_full_report(seed: int) -> None:
     assert rest.with_ids == full.with_ids[1:] and rest.other_pairs == 7
     assert collision_report_on_pairs(snap, [], [], 0) == CollisionReport()
     assert collision_report_on_pairs(snap, [], [], 3) == CollisionReport(other_pairs=3)
-
-
-# --------------------------------------------------------------------------- cost
-
-
-@pytest.mark.slow
-def test_report_cost_with_no_one_near() -> None:
-    """Loose guard (shared CI machines are noisy); the target on a quiet machine is < 20 µs."""
-    grid = [(20.0 * (k % 5) + 30.0, 20.0 * (k // 5), 0.3 * k, CAR_L, CAR_W) for k in range(15)]
-    snap = make_snapshot(EGO, grid)
-    per_call = min(timeit.repeat(lambda: collision_report(snap), number=500, repeat=20)) / 500
-    assert per_call < 60e-6

@@ -347,9 +347,9 @@ class CollisionReport:
             "collision": bool(self.any_collision),
             "ego_collision": bool(self.ego_collided),
             "ego_at_fault": bool(self.ego_at_fault),
-            "collision_ids": [int(i) for i in self.with_ids],
-            "at_fault_ids": [int(i) for i in self.at_fault_ids],
-            "not_at_fault_ids": [int(i) for i in self.not_at_fault_ids],
+            "collision_ids": list(map(int, self.with_ids)),
+            "at_fault_ids": list(map(int, self.at_fault_ids)),
+            "not_at_fault_ids": list(map(int, self.not_at_fault_ids)),
             "other_collision_pairs": int(self.other_pairs),
         }
 

@@ -36,6 +36,23 @@ class Snapshot:
     width: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (n,)
     reactive: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))  # (n,) handed over to SUMO
 
+    @classmethod
+    def of_arrays(cls, t: float, ego_id: int, ego_xy: np.ndarray, ego_heading: float, ego_speed: float,
+                  ego_yaw_rate: float, ego_accel: float, ego_length: float, ego_width: float, ids: np.ndarray,
+                  table: np.ndarray, reactive: np.ndarray) -> "Snapshot":
+        """The snapshot whose others are the rows of ``table`` (n, 6: x, y, heading, speed, length,
+        width; the columns become views), built without the dataclass ``__init__`` (a simulator makes
+        one per step, and the frozen ``__init__``'s per-field ``object.__setattr__`` was most of the
+        cost). Same fields, same values as the keyword constructor."""
+        snap = object.__new__(cls)
+        snap.__dict__.update(
+            t=t, ego_id=ego_id, ego_xy=ego_xy, ego_heading=ego_heading, ego_speed=ego_speed,
+            ego_yaw_rate=ego_yaw_rate, ego_accel=ego_accel, ego_length=ego_length, ego_width=ego_width, ids=ids,
+            xy=table[:, :2], heading=table[:, 2], speed=table[:, 3], length=table[:, 4], width=table[:, 5],
+            reactive=reactive,
+        )
+        return snap
+
     @property
     def n(self) -> int:
         return len(self.ids)

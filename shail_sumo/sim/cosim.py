@@ -143,6 +143,7 @@ class CoSimulation:
         self.reactive: dict[int, _Reactive] = {}
         self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
         self._rpaths: tuple[np.ndarray, ...] = ()
+        self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
         self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
@@ -203,6 +204,11 @@ class CoSimulation:
         self._gone.clear()
         self.handover_total = 0
         self.rec = rec
+        if recording not in self._row_moves:  # every row's moveToXY arguments, built once
+            fx, fy, ang, vids, _ = rec.row_front
+            thr = self.config.match_threshold
+            self._row_moves[recording] = [(v, "", -1, x, y, a, 2, thr) for v, x, y, a in zip(vids, fx, fy, ang)]
+        self._move_args = self._row_moves[recording]
         self.ego_k = k
         self.ego_id = int(ego_id)
         self.ego_path = rec.path(self.ego_id)
@@ -321,9 +327,9 @@ class CoSimulation:
         """Put every vehicle where it is at recorded frame ``f`` (the ego and reactive ones by state)."""
         rec = self.rec
         sl = self._rows = rec.rows_at(f)  # the frame's rows, for the rest of the step
-        fx, fy, ang, vids, rk = rec.row_front
+        rk = rec.row_front[4]
+        args = self._move_args
         move = self.t.vehicle.moveToXY
-        thr = self.config.match_threshold
         skip = self._skip
         in_sumo = self._in_sumo
         present = set(rk[sl.start:sl.stop]) - skip
@@ -334,7 +340,7 @@ class CoSimulation:
         skip = self._skip
         for i in range(sl.start, sl.stop):
             if rk[i] not in skip:
-                move(vids[i], "", -1, fx[i], fy[i], ang[i], 2, thr)
+                move(*args[i])
         # reactive vehicles and the ego are placed by their state
         for k, r in list(self.reactive.items()):
             if r.s >= r.path.length:
@@ -370,12 +376,8 @@ class CoSimulation:
         table, ids, react = gather_scene(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids,
                                          extra, extra_ids)
         x, y, h = self._pose
-        snap = Snapshot(
-            t=self.frame * DT, ego_id=self.ego_id, ego_xy=np.array((x, y)), ego_heading=h, ego_speed=self.ego_v,
-            ego_yaw_rate=self.ego_yaw_rate, ego_accel=self.ego_a, ego_length=self._ego_len,
-            ego_width=self._ego_wid, ids=ids, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3],
-            length=table[:, 4], width=table[:, 5], reactive=react,
-        )
+        snap = Snapshot.of_arrays(self.frame * DT, self.ego_id, np.array((x, y)), h, self.ego_v, self.ego_yaw_rate,
+                                  self.ego_a, self._ego_len, self._ego_wid, ids, table, react)
         report = self._collisions(snap)
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
                                tuple(r.track_id for r in self.reactive.values()) if self.reactive else ())
