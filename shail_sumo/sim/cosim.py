@@ -144,6 +144,8 @@ class CoSimulation:
         self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
         self._rpaths: tuple[np.ndarray, ...] = ()
         self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
+        # per recording, per frame: its tracks, and (track, moveToXY arguments) per row (filled lazily)
+        self._frames_cache: dict[int, dict[int, tuple[set[int], list[tuple[int, tuple]]]]] = {}
         self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
@@ -209,6 +211,7 @@ class CoSimulation:
             thr = self.config.match_threshold
             self._row_moves[recording] = [(v, "", -1, x, y, a, 2, thr) for v, x, y, a in zip(vids, fx, fy, ang)]
         self._move_args = self._row_moves[recording]
+        self._frame_moves = self._frames_cache.setdefault(recording, {})
         self.ego_k = k
         self.ego_id = int(ego_id)
         self.ego_path = rec.path(self.ego_id)
@@ -327,20 +330,22 @@ class CoSimulation:
         """Put every vehicle where it is at recorded frame ``f`` (the ego and reactive ones by state)."""
         rec = self.rec
         sl = self._rows = rec.rows_at(f)  # the frame's rows, for the rest of the step
-        rk = rec.row_front[4]
-        args = self._move_args
+        at = self._frame_moves.get(f)
+        if at is None:  # the frame's tracks, and per row its track and moveToXY arguments
+            rk, args = rec.row_front[4], self._move_args
+            at = self._frame_moves[f] = (set(rk[sl]), [(rk[i], args[i]) for i in range(sl.start, sl.stop)])
+        tracks, moves = at
         move = self.t.vehicle.moveToXY
         skip = self._skip
         in_sumo = self._in_sumo
-        present = set(rk[sl.start:sl.stop]) - skip
+        present = tracks - skip
         for k in present - in_sumo:
             self._add(k)
             if self.config.reactive and not first and self._enters_behind_ego(k, f):
                 present.discard(k)  # now placed by its state, below
-        skip = self._skip
-        for i in range(sl.start, sl.stop):
-            if rk[i] not in skip:
-                move(*args[i])
+        for k, a in moves:
+            if k not in skip:
+                move(*a)
         # reactive vehicles and the ego are placed by their state
         for k, r in list(self.reactive.items()):
             if r.s >= r.path.length:
