@@ -280,3 +280,27 @@ def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
                     leaders += 1
             assert (got[0][n], got[1][n], got[2][n], got[3][n]) == (v_free, v_road, gap, lead_v)
     assert leaders > 20
+
+
+def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
+    from shail_sumo.features.safety import PENETRATION_TOL
+
+    rng = np.random.default_rng(11)
+    for _ in range(100):
+        n_rows, m = int(rng.integers(1, 12)), int(rng.integers(0, 3))
+        xy, h, length, width = _boxes(rng, n_rows + m, 8.0)
+        table = np.column_stack([xy, h, rng.uniform(0, 10, n_rows + m), length, width])
+        ids = np.arange(n_rows + m, dtype=np.int64)
+        track = np.arange(n_rows, dtype=np.int64)
+        hidden = rng.random(n_rows) < 0.2
+        ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
+        got = K.scene_contacts(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows], table[n_rows:].copy(),
+                               ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND)
+        out, out_ids, mask = K.gather_scene(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows],
+                                            table[n_rows:].copy(), ids[n_rows:].copy())
+        rows = np.arange(len(out) - m, len(out))
+        i, j, pen = K.touch_pairs(rows, *ego, out[:, :2].copy(), out[:, 2].copy(), out[:, 4].copy(),
+                                  out[:, 5].copy(), K.SCREEN_MARGIN)
+        others = K.decided_other_overlaps(j, pen, len(out), PENETRATION_TOL, K.DECISION_BAND) if len(i) else 0
+        for a, b in zip(got, (out, out_ids, mask, i, j, others)):
+            assert np.array_equal(a, b)

@@ -20,7 +20,8 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
   :mod:`shail_sumo.sim.cosim` (its numpy reference: ``unprovoked_contact``), deciding every case
   but those within :data:`DECISION_BAND` of a threshold, which it leaves to the reference;
 * :func:`reactive_leaders` is the car-following look-ahead of the handed-over vehicles;
-* :func:`gather_scene` and :func:`has_neighbour` are small helpers.
+* :func:`gather_scene` and :func:`has_neighbour` are small helpers, :func:`scene_contacts` one
+  step's gather and collision screen in one call.
 
 Compiled on first use (about 5 s for all of them) and cached on disk next to this module
 (``cache=True``), so later processes (SubprocVecEnv workers, test runs) load them in milliseconds.
@@ -425,6 +426,22 @@ def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarra
         out_ids[n + i] = extra_ids[i]
         mask[n + i] = True
     return out, out_ids, mask
+
+
+@njit(cache=True, nogil=True)
+def scene_contacts(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
+                   ids: np.ndarray, extra: np.ndarray, extra_ids: np.ndarray, ex: float, ey: float, eh: float,
+                   el: float, ew: float, margin: float, tol: float, band: float):  # noqa: ANN201
+    """One step's scene and its contacts in one call: :func:`gather_scene` (the rows ``extra`` being
+    the handed-over vehicles), then :func:`touch_pairs` of the ego (``ex``, ``ey``, ``eh``, ``el``,
+    ``ew``) and of the ``extra`` rows with everyone, then :func:`decided_other_overlaps` of those
+    pairs (0 when there are none). Returns (table, ids, mask, i, j, others)."""
+    out, out_ids, mask = gather_scene(start, stop, row_track, hidden, table, ids, extra, extra_ids)
+    n = out.shape[0]
+    rows = np.arange(n - extra.shape[0], n)
+    i, j, pen = touch_pairs(rows, ex, ey, eh, el, ew, out[:, :2], out[:, 2], out[:, 4], out[:, 5], margin)
+    others = decided_other_overlaps(j, pen, n, tol, band) if i.shape[0] else 0
+    return out, out_ids, mask, i, j, others
 
 
 @njit(cache=True, nogil=True)

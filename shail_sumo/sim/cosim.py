@@ -32,13 +32,11 @@ from shail_sumo.features.kernels import (
     DECISION_BAND,
     SCREEN_MARGIN,
     any_pair_may_touch,
-    decided_other_overlaps,
-    gather_scene,
     handover_contacts,
     path_first_touch,
     path_poses,
     reactive_leaders,
-    touch_pairs,
+    scene_contacts,
 )
 from shail_sumo.features.safety import (
     FAULT_TIE_TOL,
@@ -368,6 +366,12 @@ class CoSimulation:
 
     # ------------------------------------------------------------------------------------------
     def _observe(self, handovers: int) -> StepResult:
+        """The step's snapshot and its :func:`collision_report`, fast: one compiled call
+        (:func:`~shail_sumo.features.kernels.scene_contacts`) gathers the scene and screens the
+        pairs of the ego and of the handed-over vehicles with anyone, and counts those that
+        overlap without the ego; the exact test runs only when the ego may be hit. Overlaps between
+        two vehicles drawn from the recording, which the recording fixes, come from a per-frame
+        cache."""
         rec = self.rec
         sl = self._rows
         # x, y, heading, speed, length, width of every vehicle drawn from the recording, then of
@@ -378,35 +382,21 @@ class CoSimulation:
             extra_ids = np.array([r.track_id for r in group], np.int64)
         else:
             extra, extra_ids = _NO_EXTRA, _NO_ROWS
-        table, ids, react = gather_scene(sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids,
-                                         extra, extra_ids)
         x, y, h = self._pose
+        table, ids, react, i, j, others = scene_contacts(
+            sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids, extra, extra_ids, x, y, h,
+            self._ego_len, self._ego_wid, SCREEN_MARGIN, PENETRATION_TOL, DECISION_BAND)
         snap = Snapshot.of_arrays(self.frame * DT, self.ego_id, np.array((x, y)), h, self.ego_v, self.ego_yaw_rate,
                                   self.ego_a, self._ego_len, self._ego_wid, ids, table, react)
-        report = self._collisions(snap)
+        n = self._replayed_pairs()
+        if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
+            report = collision_report_on_pairs(snap, i, j, n)
+        else:
+            n += others
+            report = CollisionReport(other_pairs=n) if n else _NO_COLLISION
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
                                tuple(r.track_id for r in self.reactive.values()) if self.reactive else ())
         return self.last
-
-    def _collisions(self, snap: Snapshot) -> CollisionReport:
-        """:func:`collision_report` of the snapshot, fast: a compiled screen
-        (:func:`~shail_sumo.features.kernels.touch_pairs`) finds the pairs of the ego or of a
-        handed-over vehicle with anyone that may overlap, the exact test runs on those only, and
-        overlaps between two vehicles drawn from the recording, which the recording fixes per
-        frame, come from a per-frame cache."""
-        m = len(self.reactive)  # handed-over vehicles: the last m rows
-        rows = np.arange(len(snap.xy) - m, len(snap.xy)) if m else _NO_ROWS
-        x, y, h = self._pose
-        i, j, pen = touch_pairs(rows, x, y, h, self._ego_len, self._ego_wid, snap.xy, snap.heading, snap.length,
-                                snap.width, SCREEN_MARGIN)
-        n = self._replayed_pairs()
-        if len(i):
-            # usually only handed-over cars touching others: counted by the kernel's penetrations
-            others = decided_other_overlaps(j, pen, len(snap.xy), PENETRATION_TOL, DECISION_BAND)
-            if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
-                return collision_report_on_pairs(snap, i, j, n)
-            n += others
-        return CollisionReport(other_pairs=n) if n else _NO_COLLISION
 
     def _replayed_pairs(self) -> int:
         """How many pairs of vehicles drawn from the recording overlap at this frame (the recording
