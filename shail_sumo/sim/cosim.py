@@ -140,7 +140,7 @@ class CoSimulation:
         self._in_sumo: set[int] = set()  # track indices with a SUMO vehicle
         self.reactive: dict[int, _Reactive] = {}
         self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
-        self._rpaths: tuple[np.ndarray, ...] = ()
+        self._rpaths: tuple = ()
         self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
         # per recording, per frame: its tracks, and (track, moveToXY arguments) per row (filled lazily)
         self._frames_cache: dict[int, dict[int, tuple[set[int], list[tuple[int, tuple]]]]] = {}
@@ -201,6 +201,7 @@ class CoSimulation:
             t.vehicle.remove(vid)
         self._in_sumo.clear()
         self.reactive.clear()
+        self._rpaths_key = None  # track indices of another recording mean other vehicles
         self._gone.clear()
         self.handover_total = 0
         self.rec = rec
@@ -377,11 +378,10 @@ class CoSimulation:
         # x, y, heading, speed, length, width of every vehicle drawn from the recording, then of
         # the handed-over ones by their state
         if self.reactive:
-            group = self.reactive.values()
-            extra = np.array([r.row for r in group])
-            extra_ids = np.array([r.track_id for r in group], np.int64)
+            extra = np.array([r.row for r in self.reactive.values()])
+            extra_ids, reactive_ids = self._reactive_group()[:2]
         else:
-            extra, extra_ids = _NO_EXTRA, _NO_ROWS
+            extra, extra_ids, reactive_ids = _NO_EXTRA, _NO_ROWS, ()
         x, y, h = self._pose
         table, ids, react, i, j, others = scene_contacts(
             sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids, extra, extra_ids, x, y, h,
@@ -395,7 +395,7 @@ class CoSimulation:
             n += others
             report = CollisionReport(other_pairs=n) if n else _NO_COLLISION
         self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
-                               tuple(r.track_id for r in self.reactive.values()) if self.reactive else ())
+                               reactive_ids)
         return self.last
 
     def _replayed_pairs(self) -> int:
@@ -508,17 +508,20 @@ class CoSimulation:
                                    np.array([self._ego_len]), np.array([self._ego_wid]), -1, 0.3)
         return None if m < 0 else float(self._ahead[i]) - 0.5 * float(self.rec.length[k])
 
-    def _reactive_paths(self) -> tuple[np.ndarray, ...]:
-        """The handed-over vehicles' paths as flat arrays for :func:`reactive_leaders` (point and
-        frame offsets and counts, then arc lengths, centres, headings, and per frame arc length and
-        speed), rebuilt when the group changes."""
+    def _reactive_group(self) -> tuple:
+        """What stays fixed while the group of handed-over vehicles does, rebuilt when it changes:
+        their track ids (array and tuple), then their paths as flat arrays for
+        :func:`reactive_leaders` (point and frame offsets and counts, then arc lengths, centres,
+        headings, and per frame arc length and speed)."""
         key = tuple(self.reactive)
         if self._rpaths_key != key:
+            tids = tuple(r.track_id for r in self.reactive.values())
             paths = [r.path for r in self.reactive.values()]
             n_pts = np.array([len(p.s) for p in paths], np.int64)
             n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
             cat = np.concatenate
-            self._rpaths = (cat(([0], np.cumsum(n_pts)[:-1])).astype(np.int64), n_pts,
+            self._rpaths = (np.array(tids, np.int64), tids,
+                            cat(([0], np.cumsum(n_pts)[:-1])).astype(np.int64), n_pts,
                             cat(([0], np.cumsum(n_fr)[:-1])).astype(np.int64), n_fr,
                             cat([p.s for p in paths]), cat([p.x for p in paths]), cat([p.y for p in paths]),
                             cat([p.heading for p in paths]), cat([p.s_at_frame for p in paths]),
@@ -537,7 +540,7 @@ class CoSimulation:
         # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
         table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)] + [r.row for r in group])
         h = table[:, 2]
-        p_start, p_n, f_start, f_n, ps, px, py, ph, fs, fv = self._reactive_paths()
+        _, _, p_start, p_n, f_start, f_n, ps, px, py, ph, fs, fv = self._reactive_group()
         cfg = self.config
         v_free, v_road, gap, lead_v = (a.tolist() for a in reactive_leaders(
             table, np.cos(h), np.sin(h), self._ahead, cfg.lookahead_m, DT, p_start, p_n, ps, px, py, ph, f_start,

@@ -37,8 +37,10 @@ class RecordedPath:
     _points: list = field(init=False, repr=False)  # (x, y, heading) per point
     _s_frame_list: list = field(init=False, repr=False)
     _speed_list: list = field(init=False, repr=False)
+    _length: float = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "_length", float(self.s[-1]))
         object.__setattr__(self, "_s_list", self.s.tolist())
         object.__setattr__(self, "_points", list(zip(self.x.tolist(), self.y.tolist(), self.heading.tolist())))
         object.__setattr__(self, "_s_frame_list", self.s_at_frame.tolist())
@@ -55,7 +57,7 @@ class RecordedPath:
 
     @property
     def length(self) -> float:
-        return float(self.s[-1])
+        return self._length
 
     def pose(self, s: float) -> tuple[float, float, float]:
         """(x, y, heading) at arc length ``s`` (clamped to the path), scalar and fast."""
