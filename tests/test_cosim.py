@@ -448,14 +448,16 @@ def test_handover_prediction_of_a_sumo_driven_ego_starts_where_sumo_has_it() -> 
         env.close()
 
 
-@pytest.mark.parametrize("reactive", [False, True])
-def test_collision_fast_path_equals_the_full_report(reactive: bool) -> None:
+@pytest.mark.parametrize("reactive, pair_buffer", [(False, 64), (True, 64), (True, 0)])
+def test_collision_fast_path_equals_the_full_report(reactive: bool, pair_buffer: int) -> None:
     """The simulator's per-step shortcut (cached replayed pairs, box tests near the ego only) gives
-    exactly :func:`collision_report` of the step's snapshot."""
+    exactly :func:`collision_report` of the step's snapshot, also when its buffer of candidate
+    pairs is too short for them."""
     from shail_sumo.features.safety import collision_report
 
     env = ShailSumoEnv(SCN, [0], reactive=reactive)
     try:
+        env.sim._pairs = np.zeros((pair_buffer, 2), np.int64)
         env.reset(seed=4)
         rng = np.random.default_rng(4)
         ego_hits = handovers = 0

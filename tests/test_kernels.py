@@ -214,8 +214,9 @@ def test_handover_contacts_equal_the_numpy_test() -> None:
         rows_xy = np.column_stack([trk_x[at], trk_y[at]])
         skip = rng.random(m) < 0.2
         tracks = (first, trk_start, n_samples.astype(np.int64), trk_x, trk_y, trk_h, length, width, ks)
-        kk, status = K.handover_contacts(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy, np.arange(m), skip, frame,
-                                         *tracks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
+        found = K.handover_contacts(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy, np.arange(m), skip, frame,
+                                    *tracks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
+        kk, status = found[:, 0], found[:, 1]
 
         def numpy_test(k: int) -> bool:
             return unprovoked_contact(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy[k], k, frame, *tracks)
@@ -278,7 +279,7 @@ def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
                     gap = float(ahead[i]) - 0.5 * 4.2
                     lead_v = max(0.0, float(table[k, 3]) * math.cos(float(table[k, 2]) - qh))
                     leaders += 1
-            assert (got[0][n], got[1][n], got[2][n], got[3][n]) == (v_free, v_road, gap, lead_v)
+            assert tuple(got[n]) == (v_free, v_road, gap, lead_v)
     assert leaders > 20
 
 
@@ -294,13 +295,17 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
         track = np.arange(n_rows, dtype=np.int64)
         hidden = rng.random(n_rows) < 0.2
         ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
+        buffer = np.zeros((int(rng.integers(0, 4)), 2), np.int64)  # sometimes too short for every pair
         got = K.scene_contacts(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows], table[n_rows:].copy(),
-                               ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND)
+                               ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND, buffer)
         out, out_ids, mask = K.gather_scene(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows],
                                             table[n_rows:].copy(), ids[n_rows:].copy())
         rows = np.arange(len(out) - m, len(out))
         i, j, pen = K.touch_pairs(rows, *ego, out[:, :2].copy(), out[:, 2].copy(), out[:, 4].copy(),
                                   out[:, 5].copy(), K.SCREEN_MARGIN)
         others = K.decided_other_overlaps(j, pen, len(out), PENETRATION_TOL, K.DECISION_BAND) if len(i) else 0
-        for a, b in zip(got, (out, out_ids, mask, i, j, others)):
+        for a, b in zip(got, (out, out_ids, len(i), others)):
             assert np.array_equal(a, b)
+        kept = min(len(i), len(buffer))
+        assert np.array_equal(buffer[:kept], np.column_stack([i, j])[:kept])
+        assert np.array_equal(mask, np.arange(len(out)) >= len(out) - m)

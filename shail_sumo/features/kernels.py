@@ -50,11 +50,13 @@ def _clip(x: float, lo: float, hi: float) -> float:
 
 @njit(cache=True, nogil=True)
 def shail_sectors(ex: float, ey: float, h: float, v: float, yaw_rate: float, xy: np.ndarray,
-                  heading: np.ndarray, speed: np.ndarray, edges: np.ndarray, centres_cos: np.ndarray,
-                  centres_sin: np.ndarray, lidar_range: float, inv_speed: float, inv_yaw: float,
-                  inv_d: float, inv_dv: float, out: np.ndarray) -> None:
+                  heading: np.ndarray, speed: np.ndarray, consts: np.ndarray, out: np.ndarray) -> None:
     """The ``"shail"`` layout into ``out`` (float32, 2 + 5 * 5): see
-    :mod:`shail_sumo.features.observations`. ``edges``: the 4 inner sector edges (rad)."""
+    :mod:`shail_sumo.features.observations`. ``consts`` (19,): the 4 inner sector edges (rad), the
+    cos and sin of the 5 sector centres, the lidar range, then the inverse normalisation ranges of
+    speed, yaw rate, distance and relative speed (one array: every argument costs the caller)."""
+    edges, centres_cos, centres_sin = consts[0:4], consts[4:9], consts[9:14]
+    lidar_range, inv_speed, inv_yaw, inv_d, inv_dv = consts[14], consts[15], consts[16], consts[17], consts[18]
     c, s = math.cos(h), math.sin(h)
     best_d = np.full(5, np.inf)
     best_i = np.full(5, -1, np.int64)
@@ -232,26 +234,25 @@ def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndar
 
 @njit(cache=True, nogil=True)
 def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
-               t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+               t: np.ndarray) -> np.ndarray:
     """Poses of a path (arc lengths ``ps``, points ``px``/``py``, headings ``ph``) at ``s0 + v * t``
-    clipped to it: :meth:`shail_sumo.sim.path.RecordedPath.poses`, bit for bit."""
+    clipped to it, as rows x, y, heading of one (3, len(t)) array:
+    :meth:`shail_sumo.sim.path.RecordedPath.poses`, bit for bit."""
     s_end = ps[ps.shape[0] - 1]
-    x = np.empty(t.shape[0])
-    y = np.empty(t.shape[0])
-    h = np.empty(t.shape[0])
+    out = np.empty((3, t.shape[0]))
     for k in range(t.shape[0]):
         s = min(max(s0 + v * t[k], 0.0), s_end)
-        x[k] = _interp(s, ps, px)
-        y[k] = _interp(s, ps, py)
-        h[k] = _interp(s, ps, ph)
-    return x, y, h
+        out[0, k] = _interp(s, ps, px)
+        out[1, k] = _interp(s, ps, py)
+        out[2, k] = _interp(s, ps, ph)
+    return out
 
 
 @njit(cache=True, nogil=True)
 def reactive_leaders(table: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ahead: np.ndarray, lookahead: float,
                      dt: float, p_start: np.ndarray, p_n: np.ndarray, ps: np.ndarray, px: np.ndarray, py: np.ndarray,
                      ph: np.ndarray, f_start: np.ndarray, f_n: np.ndarray, fs: np.ndarray, fv: np.ndarray,
-                     s: np.ndarray, margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                     s: np.ndarray, margin: float) -> np.ndarray:
     """What the handed-over vehicles' car following needs (``CoSimulation._advance_reactive``).
 
     ``table`` (1 + m, 6): the ego, then the m handed-over vehicles (x, y, heading, v, length,
@@ -262,33 +263,33 @@ def reactive_leaders(table: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ah
     that approaches it on a free road (+3 / -2.5 m/s^2 over ``dt``), and the bumper gap to the
     first of the others that its path runs into within ``ahead`` (:func:`path_first_touch`; only
     for vehicles with another within reach) with that leader's speed along the path there; gap
-    inf if none."""
+    inf if none. Returns these four per vehicle as one (m, 4) array (one array costs the caller
+    less than four)."""
     m = table.shape[0] - 1
     v_max = table[0, 3]
     for row in range(1, m + 1):
         v_max = max(v_max, table[row, 3])
     reach = min(lookahead, v_max ** 2 / (2 * 2.5) + 15.0) + 10.0
     near = has_neighbour(table, reach)
-    v_free = np.empty(m)
-    v_road = np.empty(m)
-    gap = np.full(m, np.inf)
-    lead_v = np.zeros(m)
+    out = np.empty((m, 4))
     for n in range(m):
         row = n + 1
         v = table[row, 3]
         a, c = f_start[n], f_n[n]
         k = np.searchsorted(fs[a:a + c], s[n])  # the first passage of this place
         vf = max(fv[a + min(k, c - 1)], 0.5)
-        v_free[n] = vf
-        v_road[n] = min(vf, v + 3.0 * dt) if vf > v else max(vf, v - 2.5 * dt)
+        out[n, 0] = vf
+        out[n, 1] = min(vf, v + 3.0 * dt) if vf > v else max(vf, v - 2.5 * dt)
+        out[n, 2] = np.inf
+        out[n, 3] = 0.0
         if near[row]:
             b, e = p_start[n], p_start[n] + p_n[n]
             lead, i, qh = path_first_touch(ps[b:e], px[b:e], py[b:e], ph[b:e], s[n], ahead, table[row, 5], table,
                                            cos_o, sin_o, table[:, 4], table[:, 5], row, margin)
             if lead >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
-                gap[n] = ahead[i] - 0.5 * table[row, 4]
-                lead_v[n] = max(0.0, table[lead, 3] * math.cos(table[lead, 2] - qh))
-    return v_free, v_road, gap, lead_v
+                out[n, 2] = ahead[i] - 0.5 * table[row, 4]
+                out[n, 3] = max(0.0, table[lead, 3] * math.cos(table[lead, 2] - qh))
+    return out
 
 
 @njit(cache=True, nogil=True)
@@ -342,7 +343,7 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
                       first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
                       trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray, width: np.ndarray,
                       ks: np.ndarray, pen_tol: float, tie_tol: float,
-                      band: float) -> tuple[np.ndarray, np.ndarray]:
+                      band: float) -> np.ndarray:
     """The handover test of :class:`shail_sumo.sim.cosim.CoSimulation`, compiled.
 
     For every replayed vehicle (rows ``rows_xy``/``rows_k`` of the frame, tracks ``skip`` left out)
@@ -352,8 +353,8 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
     ``ph`` (size ``el`` x ``ew``), and there the fault rule (:func:`fault_margin`). Returns the
     tracks, in row order, with a status each: 1 the vehicle would hit the ego without the ego
     being at fault (hand it over), 3 some quantity lies within ``band`` of its threshold (let the
-    exact numpy test decide). Vehicles with no predicted contact, or where the ego is at fault,
-    are left out."""
+    exact numpy test decide), as the rows (track, status) of one (k, 2) array. Vehicles with no
+    predicted contact, or where the ego is at fault, are left out."""
     out_k = []
     out_s = []
     r2 = reach * reach
@@ -398,7 +399,11 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
         if status:
             out_k.append(k)
             out_s.append(status)
-    return np.array(out_k, np.int64), np.array(out_s, np.int64)
+    out = np.empty((len(out_k), 2), np.int64)
+    for a in range(len(out_k)):
+        out[a, 0] = out_k[a]
+        out[a, 1] = out_s[a]
+    return out
 
 
 @njit(cache=True, nogil=True)
@@ -431,17 +436,25 @@ def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarra
 @njit(cache=True, nogil=True)
 def scene_contacts(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
                    ids: np.ndarray, extra: np.ndarray, extra_ids: np.ndarray, ex: float, ey: float, eh: float,
-                   el: float, ew: float, margin: float, tol: float, band: float):  # noqa: ANN201
+                   el: float, ew: float, margin: float, tol: float, band: float,
+                   pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, int, int]:
     """One step's scene and its contacts in one call: :func:`gather_scene` (the rows ``extra`` being
-    the handed-over vehicles), then :func:`touch_pairs` of the ego (``ex``, ``ey``, ``eh``, ``el``,
-    ``ew``) and of the ``extra`` rows with everyone, then :func:`decided_other_overlaps` of those
-    pairs (0 when there are none). Returns (table, ids, mask, i, j, others)."""
-    out, out_ids, mask = gather_scene(start, stop, row_track, hidden, table, ids, extra, extra_ids)
+    the handed-over vehicles, after the others), then :func:`touch_pairs` of the ego (``ex``,
+    ``ey``, ``eh``, ``el``, ``ew``) and of the ``extra`` rows with everyone, written to the first
+    rows of ``pairs`` (k, 2) as far as they fit, then :func:`decided_other_overlaps` of those pairs
+    (0 when there are none). Returns (table, ids, number of pairs, others); the number may exceed
+    ``pairs``' rows (then call :func:`touch_pairs` itself). Every returned array costs the caller
+    about half a microsecond, so the mask of the ``extra`` rows and the pairs are not returned."""
+    out, out_ids, _ = gather_scene(start, stop, row_track, hidden, table, ids, extra, extra_ids)
     n = out.shape[0]
     rows = np.arange(n - extra.shape[0], n)
     i, j, pen = touch_pairs(rows, ex, ey, eh, el, ew, out[:, :2], out[:, 2], out[:, 4], out[:, 5], margin)
-    others = decided_other_overlaps(j, pen, n, tol, band) if i.shape[0] else 0
-    return out, out_ids, mask, i, j, others
+    k = i.shape[0]
+    for a in range(min(k, pairs.shape[0])):
+        pairs[a, 0] = i[a]
+        pairs[a, 1] = j[a]
+    others = decided_other_overlaps(j, pen, n, tol, band) if k else 0
+    return out, out_ids, k, others
 
 
 @njit(cache=True, nogil=True)

@@ -18,6 +18,7 @@ frame (only the FCD export starts SUMO at the ego's first frame, so that the two
 
 from __future__ import annotations
 
+import functools
 import math
 import tempfile
 from dataclasses import dataclass, field
@@ -37,6 +38,7 @@ from shail_sumo.features.kernels import (
     path_poses,
     reactive_leaders,
     scene_contacts,
+    touch_pairs,
 )
 from shail_sumo.features.safety import (
     FAULT_TIE_TOL,
@@ -141,6 +143,7 @@ class CoSimulation:
         self.reactive: dict[int, _Reactive] = {}
         self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
         self._rpaths: tuple = ()
+        self._pairs = np.zeros((64, 2), np.int64)  # scene_contacts' candidate pairs (a scratch buffer)
         self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
         # per recording, per frame: its tracks, and (track, moveToXY arguments) per row (filled lazily)
         self._frames_cache: dict[int, dict[int, tuple[set[int], list[tuple[int, tuple]]]]] = {}
@@ -383,13 +386,20 @@ class CoSimulation:
         else:
             extra, extra_ids, reactive_ids = _NO_EXTRA, _NO_ROWS, ()
         x, y, h = self._pose
-        table, ids, react, i, j, others = scene_contacts(
+        table, ids, n_pairs, others = scene_contacts(
             sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids, extra, extra_ids, x, y, h,
-            self._ego_len, self._ego_wid, SCREEN_MARGIN, PENETRATION_TOL, DECISION_BAND)
+            self._ego_len, self._ego_wid, SCREEN_MARGIN, PENETRATION_TOL, DECISION_BAND, self._pairs)
         snap = Snapshot.of_arrays(self.frame * DT, self.ego_id, np.array((x, y)), h, self.ego_v, self.ego_yaw_rate,
-                                  self.ego_a, self._ego_len, self._ego_wid, ids, table, react)
+                                  self.ego_a, self._ego_len, self._ego_wid, ids, table,
+                                  _reactive_mask(len(ids), len(extra_ids)))
         n = self._replayed_pairs()
         if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
+            if n_pairs <= len(self._pairs):
+                i, j = self._pairs[:n_pairs].T.copy()
+            else:  # more candidates than the buffer holds: the screen again, in full
+                m = len(extra_ids)
+                i, j, _ = touch_pairs(np.arange(len(ids) - m, len(ids)), x, y, h, self._ego_len, self._ego_wid,
+                                      snap.xy, snap.heading, snap.length, snap.width, SCREEN_MARGIN)
             report = collision_report_on_pairs(snap, i, j, n)
         else:
             n += others
@@ -433,12 +443,12 @@ class CoSimulation:
         ex, ey, _ = self._pose
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
         px, py, ph = self._ego_prediction(self._kt)
-        ks, status = handover_contacts(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[sl],
-                                       rec.row_track[sl], self._skip_mask, f, rec.first_frame, rec.trk_start,
-                                       rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width, self._ks,
-                                       PENETRATION_TOL, FAULT_TIE_TOL, DECISION_BAND)
+        found = handover_contacts(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[sl],
+                                  rec.row_track[sl], self._skip_mask, f, rec.first_frame, rec.trk_start, rec.trk_n,
+                                  rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width, self._ks, PENETRATION_TOL,
+                                  FAULT_TIE_TOL, DECISION_BAND)
         count = 0
-        for k, st in zip(ks.tolist(), status.tolist()):
+        for k, st in found.tolist():
             if st == 3 and not self._hits_ego_unprovoked(k, f, reach, px, py, ph):
                 continue
             path = rec.path(int(rec.track_ids[k]))
@@ -464,7 +474,8 @@ class CoSimulation:
         line), at constant speed and yaw rate from where SUMO has it."""
         if not self._sumo_ego:  # RecordedPath.poses, compiled
             p = self.ego_path
-            return path_poses(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, t)
+            px, py, ph = path_poses(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, t)
+            return px, py, ph
         x, y, h = self._pose
         v, w = self.ego_v, min(max(self.ego_yaw_rate, -1.0), 1.0)  # a lane switch's jump is no turn
         ph = h + w * t
@@ -542,14 +553,12 @@ class CoSimulation:
         h = table[:, 2]
         _, _, p_start, p_n, f_start, f_n, ps, px, py, ph, fs, fv = self._reactive_group()
         cfg = self.config
-        v_free, v_road, gap, lead_v = (a.tolist() for a in reactive_leaders(
-            table, np.cos(h), np.sin(h), self._ahead, cfg.lookahead_m, DT, p_start, p_n, ps, px, py, ph, f_start,
-            f_n, fs, fv, np.array([r.s for r in group]), 0.3))
+        leaders = reactive_leaders(table, np.cos(h), np.sin(h), self._ahead, cfg.lookahead_m, DT, p_start, p_n, ps, px,
+                                   py, ph, f_start, f_n, fs, fv, np.array([r.s for r in group]), 0.3).tolist()
         vehicle = self.t.vehicle
-        for n, r in enumerate(group):
-            v, v_next, best_gap = r.v, v_road[n], gap[n]
+        for r, (v_free, v_next, best_gap, lead) in zip(group, leaders):
+            v = r.v
             if best_gap != math.inf:
-                lead = lead_v[n]
                 if vehicle.getLaneID(r.vid):  # SUMO's car-following models take the gap net of minGap (IDM's s0)
                     v_next = vehicle.getFollowSpeed(r.vid, v, max(best_gap - r.min_gap, 0.0), lead, cfg.leader_decel)
                 else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
@@ -557,8 +566,17 @@ class CoSimulation:
                 # IDM's one-step speed can still close a gap that is already too short: never drive
                 # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
                 v_stop = math.sqrt(2.0 * cfg.stop_decel * max(best_gap - 0.3, 0.0)) + lead
-                v_next = min(v_next, max(v_free[n], v), v_stop)
+                v_next = min(v_next, max(v_free, v), v_stop)
             r.move(*step_dynamics(r.s, v, (v_next - v) / DT))
+
+
+@functools.lru_cache(maxsize=4096)
+def _reactive_mask(n: int, m: int) -> np.ndarray:
+    """Read-only (n,) mask true on the last m rows (the snapshot's handed-over vehicles), shared."""
+    mask = np.zeros(n, bool)
+    mask[n - m:] = True
+    mask.flags.writeable = False
+    return mask
 
 
 def unprovoked_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
