@@ -472,3 +472,23 @@ def test_collision_fast_path_equals_the_full_report(reactive: bool, pair_buffer:
     finally:
         env.close()
     assert ego_hits > 0 and (handovers > 0) == reactive  # both paths exercised
+
+
+def test_info_carries_the_collision_report_of_every_step() -> None:
+    """The env's info spells out the no-collision entries itself (the usual step): they must be
+    exactly the report's own ``as_info()``, on collision steps and on all others."""
+    env = ShailSumoEnv(SCN, [0], reactive=True)
+    try:
+        env.reset(seed=5)
+        rng = np.random.default_rng(5)
+        kinds = set()
+        for _ in range(1500):
+            _, _, te, tr, info = env.step(rng.uniform(-1, 1, 1))
+            report = env.sim.last.collision.as_info()
+            assert {k: info[k] for k in report} == report
+            kinds.add(bool(report["collision"]))
+            if te or tr:
+                env.reset()
+    finally:
+        env.close()
+    assert kinds == {False, True}

@@ -258,13 +258,12 @@ def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
         c, sn = np.cos(table[:, 2]), np.sin(table[:, 2])
         n_pts = np.array([len(p.s) for p in paths], np.int64)
         n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
-        starts = (np.concatenate([[0], np.cumsum(n_pts)[:-1]]).astype(np.int64),
-                  np.concatenate([[0], np.cumsum(n_fr)[:-1]]).astype(np.int64))
+        offsets = np.stack([np.cumsum(n_pts) - n_pts, n_pts, np.cumsum(n_fr) - n_fr, n_fr]).astype(np.int64)
         cat = np.concatenate
-        got = K.reactive_leaders(table, c, sn, ahead, 40.0, 0.1, starts[0], n_pts, cat([p.s for p in paths]),
-                                 cat([p.x for p in paths]), cat([p.y for p in paths]), cat([p.heading for p in paths]),
-                                 starts[1], n_fr, cat([p.s_at_frame for p in paths]),
-                                 cat([p.speed_at_frame for p in paths]), s, 0.3)
+        points = np.vstack([cat([p.s for p in paths]), cat([p.x for p in paths]), cat([p.y for p in paths]),
+                            cat([p.heading for p in paths])])
+        frames = np.vstack([cat([p.s_at_frame for p in paths]), cat([p.speed_at_frame for p in paths])])
+        got = K.reactive_leaders(table, s, ahead, 40.0, 0.1, offsets, points, frames, 0.3)
         v_max = float(table[:, 3].max())
         near = K.has_neighbour(table, min(40.0, v_max ** 2 / 5.0 + 15.0) + 10.0)
         for n, p in enumerate(paths):

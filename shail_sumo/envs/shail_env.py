@@ -116,24 +116,30 @@ class ShailSumoEnv(gym.Env):
 
     def _info(self, res: StepResult, reward: float, parts: dict[str, float]) -> dict[str, Any]:
         snap = res.snapshot
+        x, y = snap.ego_xy.tolist()
+        collision = res.collision
         info = {
             "recording": self.recording,
             "ego": self.ego,
             "t": snap.t,
-            "x": float(snap.ego_xy[0]),
-            "y": float(snap.ego_xy[1]),
+            "x": x,
+            "y": y,
             "heading": snap.ego_heading,
             "speed": snap.ego_speed,
             "accel": snap.ego_accel,
             "s": self.sim.ego_s,
             "path_length": self.sim.ego_path.length,
-            "success": bool(res.reached_end and not res.collision.ego_collided),
+            "success": bool(res.reached_end and not collision.ego_collided),
             "handovers": res.handovers,
             "handovers_total": self.sim.handover_total,
             "reactive_ids": res.reactive_ids,
             "reward_parts": parts,
         }
-        info.update(res.collision.as_info())
+        if collision.ego_collided or collision.other_pairs:
+            info.update(collision.as_info())
+        else:  # the usual step: CollisionReport().as_info(), spelled out
+            info.update(collision=False, ego_collision=False, ego_at_fault=False, collision_ids=[], at_fault_ids=[],
+                        not_at_fault_ids=[], other_collision_pairs=0)
         return info
 
     def close(self) -> None:

@@ -249,23 +249,26 @@ def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s
 
 
 @njit(cache=True, nogil=True)
-def reactive_leaders(table: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ahead: np.ndarray, lookahead: float,
-                     dt: float, p_start: np.ndarray, p_n: np.ndarray, ps: np.ndarray, px: np.ndarray, py: np.ndarray,
-                     ph: np.ndarray, f_start: np.ndarray, f_n: np.ndarray, fs: np.ndarray, fv: np.ndarray,
-                     s: np.ndarray, margin: float) -> np.ndarray:
+def reactive_leaders(table: np.ndarray, s: np.ndarray, ahead: np.ndarray, lookahead: float, dt: float,
+                     offsets: np.ndarray, points: np.ndarray, frames: np.ndarray, margin: float) -> np.ndarray:
     """What the handed-over vehicles' car following needs (``CoSimulation._advance_reactive``).
 
     ``table`` (1 + m, 6): the ego, then the m handed-over vehicles (x, y, heading, v, length,
-    width), with ``cos_o``/``sin_o`` of the headings. Vehicle n's recorded path is points
-    ``p_start[n]:+p_n[n]`` of ``ps``/``px``/``py``/``ph`` (arc length, centre, heading), its
-    recorded frames ``f_start[n]:+f_n[n]`` of ``fs``/``fv`` (arc length, speed); it is at arc
-    length ``s[n]``. Per vehicle: the recorded speed at its place (at least 0.5 m/s), the speed
+    width); vehicle n is at arc length ``s[n]`` of its recorded path. The paths, flat: vehicle n's
+    points are columns ``offsets[0, n]:+offsets[1, n]`` of ``points`` (rows: arc length, x, y,
+    heading), its recorded frames columns ``offsets[2, n]:+offsets[3, n]`` of ``frames`` (rows:
+    arc length, speed). Per vehicle: the recorded speed at its place (at least 0.5 m/s), the speed
     that approaches it on a free road (+3 / -2.5 m/s^2 over ``dt``), and the bumper gap to the
     first of the others that its path runs into within ``ahead`` (:func:`path_first_touch`; only
     for vehicles with another within reach) with that leader's speed along the path there; gap
-    inf if none. Returns these four per vehicle as one (m, 4) array (one array costs the caller
-    less than four)."""
+    inf if none. Returns these four per vehicle as one (m, 4) array (every argument and every
+    returned array costs the caller; hence the packing)."""
     m = table.shape[0] - 1
+    cos_o = np.empty(m + 1)
+    sin_o = np.empty(m + 1)
+    for row in range(m + 1):
+        cos_o[row] = math.cos(table[row, 2])
+        sin_o[row] = math.sin(table[row, 2])
     v_max = table[0, 3]
     for row in range(1, m + 1):
         v_max = max(v_max, table[row, 3])
@@ -275,17 +278,18 @@ def reactive_leaders(table: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ah
     for n in range(m):
         row = n + 1
         v = table[row, 3]
-        a, c = f_start[n], f_n[n]
-        k = np.searchsorted(fs[a:a + c], s[n])  # the first passage of this place
-        vf = max(fv[a + min(k, c - 1)], 0.5)
+        a, c = offsets[2, n], offsets[3, n]
+        k = np.searchsorted(frames[0, a:a + c], s[n])  # the first passage of this place
+        vf = max(frames[1, a + min(k, c - 1)], 0.5)
         out[n, 0] = vf
         out[n, 1] = min(vf, v + 3.0 * dt) if vf > v else max(vf, v - 2.5 * dt)
         out[n, 2] = np.inf
         out[n, 3] = 0.0
         if near[row]:
-            b, e = p_start[n], p_start[n] + p_n[n]
-            lead, i, qh = path_first_touch(ps[b:e], px[b:e], py[b:e], ph[b:e], s[n], ahead, table[row, 5], table,
-                                           cos_o, sin_o, table[:, 4], table[:, 5], row, margin)
+            b, e = offsets[0, n], offsets[0, n] + offsets[1, n]
+            lead, i, qh = path_first_touch(points[0, b:e], points[1, b:e], points[2, b:e], points[3, b:e], s[n],
+                                           ahead, table[row, 5], table, cos_o, sin_o, table[:, 4], table[:, 5], row,
+                                           margin)
             if lead >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
                 out[n, 2] = ahead[i] - 0.5 * table[row, 4]
                 out[n, 3] = max(0.0, table[lead, 3] * math.cos(table[lead, 2] - qh))

@@ -145,8 +145,8 @@ class CoSimulation:
         self._rpaths: tuple = ()
         self._pairs = np.zeros((64, 2), np.int64)  # scene_contacts' candidate pairs (a scratch buffer)
         self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
-        # per recording, per frame: its tracks, and (track, moveToXY arguments) per row (filled lazily)
-        self._frames_cache: dict[int, dict[int, tuple[set[int], list[tuple[int, tuple]]]]] = {}
+        # per recording, per frame: its rows, tracks, and (track, moveToXY arguments) per row (filled lazily)
+        self._frames_cache: dict[int, dict[int, tuple[slice, set[int], list[tuple[int, tuple]]]]] = {}
         self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
@@ -331,12 +331,12 @@ class CoSimulation:
     def _place(self, f: int, first: bool = False) -> None:
         """Put every vehicle where it is at recorded frame ``f`` (the ego and reactive ones by state)."""
         rec = self.rec
-        sl = self._rows = rec.rows_at(f)  # the frame's rows, for the rest of the step
         at = self._frame_moves.get(f)
-        if at is None:  # the frame's tracks, and per row its track and moveToXY arguments
+        if at is None:  # the frame's rows, its tracks, and per row its track and moveToXY arguments
+            sl = rec.rows_at(f)
             rk, args = rec.row_front[4], self._move_args
-            at = self._frame_moves[f] = (set(rk[sl]), [(rk[i], args[i]) for i in range(sl.start, sl.stop)])
-        tracks, moves = at
+            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], args[i]) for i in range(sl.start, sl.stop)])
+        self._rows, tracks, moves = at  # the frame's rows, for the rest of the step
         move = self.t.vehicle.moveToXY
         skip = self._skip
         in_sumo = self._in_sumo
@@ -522,21 +522,19 @@ class CoSimulation:
     def _reactive_group(self) -> tuple:
         """What stays fixed while the group of handed-over vehicles does, rebuilt when it changes:
         their track ids (array and tuple), then their paths as flat arrays for
-        :func:`reactive_leaders` (point and frame offsets and counts, then arc lengths, centres,
-        headings, and per frame arc length and speed)."""
+        :func:`reactive_leaders` (offsets, points, frames)."""
         key = tuple(self.reactive)
         if self._rpaths_key != key:
-            tids = tuple(r.track_id for r in self.reactive.values())
-            paths = [r.path for r in self.reactive.values()]
+            group = self.reactive.values()
+            tids = tuple(r.track_id for r in group)
+            paths = [r.path for r in group]
             n_pts = np.array([len(p.s) for p in paths], np.int64)
             n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
-            cat = np.concatenate
-            self._rpaths = (np.array(tids, np.int64), tids,
-                            cat(([0], np.cumsum(n_pts)[:-1])).astype(np.int64), n_pts,
-                            cat(([0], np.cumsum(n_fr)[:-1])).astype(np.int64), n_fr,
-                            cat([p.s for p in paths]), cat([p.x for p in paths]), cat([p.y for p in paths]),
-                            cat([p.heading for p in paths]), cat([p.s_at_frame for p in paths]),
-                            cat([p.speed_at_frame for p in paths]))
+            offsets = np.stack([np.cumsum(n_pts) - n_pts, n_pts, np.cumsum(n_fr) - n_fr, n_fr]).astype(np.int64)
+            points = np.vstack([np.concatenate([getattr(p, a) for p in paths]) for a in ("s", "x", "y", "heading")])
+            frames = np.vstack([np.concatenate([p.s_at_frame for p in paths]),
+                                np.concatenate([p.speed_at_frame for p in paths])])
+            self._rpaths = (np.array(tids, np.int64), tids, offsets, points, frames)
             self._rpaths_key = key
         return self._rpaths
 
@@ -550,11 +548,10 @@ class CoSimulation:
         group = list(self.reactive.values())
         # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
         table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)] + [r.row for r in group])
-        h = table[:, 2]
-        _, _, p_start, p_n, f_start, f_n, ps, px, py, ph, fs, fv = self._reactive_group()
+        _, _, offsets, points, frames = self._reactive_group()
         cfg = self.config
-        leaders = reactive_leaders(table, np.cos(h), np.sin(h), self._ahead, cfg.lookahead_m, DT, p_start, p_n, ps, px,
-                                   py, ph, f_start, f_n, fs, fv, np.array([r.s for r in group]), 0.3).tolist()
+        leaders = reactive_leaders(table, np.array([r.s for r in group]), self._ahead, cfg.lookahead_m, DT, offsets,
+                                   points, frames, 0.3).tolist()
         vehicle = self.t.vehicle
         for r, (v_free, v_next, best_gap, lead) in zip(group, leaders):
             v = r.v
