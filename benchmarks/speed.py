@@ -8,8 +8,10 @@ same SUMO session settings (vehicles added, placed with moveToXY every step, rem
 features, collision checks or ego. ``env`` is ``ShailSumoEnv`` stepped directly; ``env (gym.make)``
 adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are included.
 
-Timings on a shared machine drift by several per cent between runs, so after a discarded warm-up
-run per mode, bare and env runs are interleaved ``--repeat`` times and medians reported.
+Timings on a shared machine drift by several per cent between runs (tens of per cent when its
+neighbours are busy), so after a discarded warm-up run per mode, every env run follows a bare run
+of its own, ``--repeat`` times per mode: ``time_per_step_vs_bare`` is the median of these paired
+ratios (env time per step / bare's), steps/s are medians.
 ``sumo_calls_alone``: every libsumo call of one env run per mode is recorded, then replayed alone in
 a fresh session (``--repeat`` times, each after a bare run): what SUMO itself costs the env per
 step without the env's Python work, next to the bare replay, with the mean SUMO vehicles per step.
@@ -208,20 +210,20 @@ def main() -> int:
         bare_replay(args.scenario, args.recording, args.warmup)
         for reactive in (False, True):
             env_rate(args.scenario, args.recording, reactive, args.warmup, wrapped=False)
-    for _ in range(args.repeat):  # interleaved, so that drift hits every mode alike
-        bare.append(bare_replay(args.scenario, args.recording, args.steps))
-        for reactive in (False, True):
-            key = "reactive_on" if reactive else "reactive_off"
-            runs[key].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=False))
-            runs[key + "_gym_make"].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=True))
+    paired: dict[str, list[float]] = {k: [] for k in runs}
+    for _ in range(args.repeat):  # every env run right after a bare run of its own: drift hits both alike
+        for reactive, wrapped in ((False, False), (True, False), (False, True), (True, True)):
+            key = ("reactive_on" if reactive else "reactive_off") + ("_gym_make" if wrapped else "")
+            bare.append(bare_replay(args.scenario, args.recording, args.steps))
+            runs[key].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=wrapped))
+            paired[key].append(bare[-1] / runs[key][-1]["steps_per_s"])  # env time per step / bare's
     res["bare_steps_per_s"] = statistics.median(bare)
     res["bare_runs"] = bare
     for key, rs in runs.items():
         res[key] = {**rs[0], "steps_per_s": statistics.median(r["steps_per_s"] for r in rs),
-                    "runs": [r["steps_per_s"] for r in rs]}
+                    "runs": [r["steps_per_s"] for r in rs],
+                    "time_per_step_vs_bare": statistics.median(paired[key]), "paired_ratios": paired[key]}
     bare_us = 1e6 / res["bare_steps_per_s"]
-    for key in ("reactive_off", "reactive_on"):
-        res[key]["time_per_step_vs_bare"] = (1e6 / res[key]["steps_per_s"]) / bare_us
     if args.soak:  # before the call recordings below, which hold a lot of memory
         res["soak"] = soak(args.scenario, args.recording, args.soak)
     recorded = {key: record_sumo_calls(args.scenario, args.recording, args.steps, reactive)
@@ -238,12 +240,14 @@ def main() -> int:
                  "vehicles_per_step": recorded[key][1]} for key in recorded},
     }
     alone = res["sumo_calls_alone"]
-    print(f"medians of {args.repeat} interleaved runs of {args.steps} steps")
+    print(f"medians of {args.repeat} runs of {args.steps} steps, each env run paired with a bare run just before it")
     print(f"bare libsumo replay      {res['bare_steps_per_s']:8.0f} steps/s  ({bare_us:.0f} us/step)")
     for key in ("reactive_off", "reactive_on"):
         r, g = res[key], res[key + "_gym_make"]
-        print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare; "
-              f"gym.make {g['steps_per_s']:.0f}; {r['episodes']} episodes, {r['handovers']} handovers)")
+        lo, hi = min(r["paired_ratios"]), max(r["paired_ratios"])
+        print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare, runs "
+              f"{lo:.2f}-{hi:.2f}; gym.make {g['steps_per_s']:.0f}, {g['time_per_step_vs_bare']:.2f} x; "
+              f"{r['episodes']} episodes, {r['handovers']} handovers)")
     print(f"libsumo calls alone: bare {alone['bare_us_per_step']:.0f} us/step; " + "; ".join(
         f"{key} {alone[key]['us_per_step']:.0f} us/step ({alone[key]['vehicles_per_step']:.2f} vehicles)"
         for key in ("reactive_off", "reactive_on")))
