@@ -23,7 +23,14 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
 * :func:`gather_scene` and :func:`has_neighbour` are small helpers, :func:`scene_contacts` one
   step's gather and collision screen in one call.
 
-Compiled on first use (about 5 s for all of them) and cached on disk next to this module
+Calling a kernel costs about 0.05 µs per scalar and 0.1 µs per array argument, and about 0.4 µs
+per array it returns (boxing): kernels called every step take packed arrays, return one array
+where they can, and write scratch results (candidate pairs) to a buffer the caller owns.
+Trigonometry inside kernels uses ``math.cos``/``math.sin``, the same libm functions numpy's float64
+``cos``/``sin`` call here (the tests compare against numpy and would catch a platform where they
+differ).
+
+Compiled on first use (about 8 s for all of them) and cached on disk next to this module
 (``cache=True``), so later processes (SubprocVecEnv workers, test runs) load them in milliseconds.
 """
 
