@@ -76,15 +76,24 @@ def _boxes(rng: np.random.Generator, n: int, spread: float) -> tuple[np.ndarray,
             rng.uniform(1.5, 2.5, n))
 
 
+def _ego(rng: np.random.Generator) -> tuple[float, float, float, float, float]:
+    """An ego near the origin: x, y, heading, length, width."""
+    return float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8
+
+
+def _scene(rng: np.random.Generator, n_min: int, spread: float, p_row: float) -> tuple:
+    """Up to 11 boxes, an ego among them and a random subset of them as the screen's extra rows."""
+    n = int(rng.integers(n_min, 12))
+    xy, h, length, width = _boxes(rng, n, spread)
+    return n, xy, h, length, width, _ego(rng), np.flatnonzero(rng.random(n) < p_row).astype(np.int64)
+
+
 @pytest.mark.parametrize("seed", range(4))
 def test_touch_pairs_never_misses_an_overlap(seed: int) -> None:
     rng = np.random.default_rng(10 + seed)
     counts = {"returned": 0, "overlapping": 0}
     for _ in range(400):
-        n = int(rng.integers(0, 12))
-        xy, h, length, width = _boxes(rng, n, 12.0)
-        ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
-        rows = np.flatnonzero(rng.random(n) < 0.3).astype(np.int64)
+        n, xy, h, length, width, ego, rows = _scene(rng, 0, 12.0, 0.3)
         ci, cj, pen = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
         got = set(zip(ci.tolist(), cj.tolist()))
         assert len(got) == len(ci) and all(a < b for a, b in got)  # no pair twice, i < j
@@ -135,10 +144,7 @@ def test_touch_pairs_penetrations_and_the_decided_count_equal_the_exact_test() -
     rng = np.random.default_rng(7)
     decided = undecided = 0
     for _ in range(400):
-        n = int(rng.integers(1, 12))
-        xy, h, length, width = _boxes(rng, n, 8.0)
-        ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
-        rows = np.flatnonzero(rng.random(n) < 0.5).astype(np.int64)
+        n, xy, h, length, width, ego, rows = _scene(rng, 1, 8.0, 0.5)
         i, j, pen = K.touch_pairs(rows, *ego, xy, h, length, width, K.SCREEN_MARGIN)
         ax = np.vstack([xy, ego[:2]])
         ah = np.append(h, ego[2])
@@ -293,7 +299,7 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
         ids = np.arange(n_rows + m, dtype=np.int64)
         track = np.arange(n_rows, dtype=np.int64)
         hidden = rng.random(n_rows) < 0.2
-        ego = (float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 4.5, 1.8)
+        ego = _ego(rng)
         buffer = np.zeros((int(rng.integers(0, 4)), 2), np.int64)  # sometimes too short for every pair
         got = K.scene_contacts(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows], table[n_rows:].copy(),
                                ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND, buffer)
