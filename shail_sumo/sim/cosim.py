@@ -144,10 +144,8 @@ class CoSimulation:
         self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
         self._rpaths: tuple = ()
         self._pairs = np.zeros((64, 2), np.int64)  # scene_contacts' candidate pairs (a scratch buffer)
-        self._row_moves: dict[int, list[tuple]] = {}  # per recording, per row: the moveToXY arguments
         # per recording, per frame: its rows, tracks, and (track, moveToXY arguments) per row (filled lazily)
         self._frames_cache: dict[int, dict[int, tuple[slice, set[int], list[tuple[int, tuple]]]]] = {}
-        self._gone: set[int] = set()  # handed-over vehicles that reached the end of their path
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
 
@@ -205,14 +203,8 @@ class CoSimulation:
         self._in_sumo.clear()
         self.reactive.clear()
         self._rpaths_key = None  # track indices of another recording mean other vehicles
-        self._gone.clear()
         self.handover_total = 0
         self.rec = rec
-        if recording not in self._row_moves:  # every row's moveToXY arguments, built once
-            fx, fy, ang, vids, _ = rec.row_front
-            thr = self.config.match_threshold
-            self._row_moves[recording] = [(v, "", -1, x, y, a, 2, thr) for v, x, y, a in zip(vids, fx, fy, ang)]
-        self._move_args = self._row_moves[recording]
         self._frame_moves = self._frames_cache.setdefault(recording, {})
         self.ego_k = k
         self.ego_id = int(ego_id)
@@ -234,9 +226,7 @@ class CoSimulation:
         self._ego_seen = False
         self._ego_len = float(rec.length[k])
         self._ego_wid = float(rec.width[k])
-        self._ego_radius = 0.5 * math.hypot(self._ego_len, self._ego_wid)
         self._frame_pairs = rec.frame_pairs
-        self._half_diag = rec.half_diagonal
         self._ego_end = self.ego_path.length - 1e-6
         self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
         self._kt = self._ks * DT  # the handover check's prediction times (s)
@@ -334,8 +324,10 @@ class CoSimulation:
         at = self._frame_moves.get(f)
         if at is None:  # the frame's rows, its tracks, and per row its track and moveToXY arguments
             sl = rec.rows_at(f)
-            rk, args = rec.row_front[4], self._move_args
-            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], args[i]) for i in range(sl.start, sl.stop)])
+            fx, fy, ang, vids, rk = rec.row_front
+            thr = self.config.match_threshold
+            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], (vids[i], "", -1, fx[i], fy[i], ang[i], 2, thr))
+                                                           for i in range(sl.start, sl.stop)])
         self._rows, tracks, moves = at  # the frame's rows, for the rest of the step
         move = self.t.vehicle.moveToXY
         skip = self._skip
@@ -352,7 +344,6 @@ class CoSimulation:
         for k, r in list(self.reactive.items()):
             if r.s >= r.path.length:
                 del self.reactive[k]
-                self._gone.add(k)
                 self._skip.add(k)
                 continue
             present.add(k)

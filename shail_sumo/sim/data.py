@@ -70,11 +70,6 @@ class RecordingData:
     frame_pairs: dict[int, np.ndarray] = field(default_factory=dict, repr=False)
     _expert: dict[int, tuple[np.ndarray, float]] = field(default_factory=dict, repr=False)
 
-    @functools.cached_property
-    def half_diagonal(self) -> np.ndarray:
-        """Circumscribed-circle radius of every track's rectangle."""
-        return 0.5 * np.hypot(self.length, self.width)
-
     @property
     def row_xy(self) -> np.ndarray:
         """(N, 2) centre of every row (a view of :attr:`row_table`)."""

@@ -7,7 +7,7 @@ centre line): their state is (s, v), their pose is read off the recorded polylin
 from __future__ import annotations
 
 import math
-from bisect import bisect_left, bisect_right
+from bisect import bisect_right
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -35,16 +35,12 @@ class RecordedPath:
     # the same as Python floats, for the scalar lookups of every step (numpy scalars are slower)
     _s_list: list = field(init=False, repr=False)
     _points: list = field(init=False, repr=False)  # (x, y, heading) per point
-    _s_frame_list: list = field(init=False, repr=False)
-    _speed_list: list = field(init=False, repr=False)
     _length: float = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_length", float(self.s[-1]))
         object.__setattr__(self, "_s_list", self.s.tolist())
         object.__setattr__(self, "_points", list(zip(self.x.tolist(), self.y.tolist(), self.heading.tolist())))
-        object.__setattr__(self, "_s_frame_list", self.s_at_frame.tolist())
-        object.__setattr__(self, "_speed_list", self.speed_at_frame.tolist())
 
     @staticmethod
     def from_samples(track_id: int, x: np.ndarray, y: np.ndarray, psi: np.ndarray, speed: np.ndarray) -> "RecordedPath":
@@ -79,9 +75,8 @@ class RecordedPath:
 
     def recorded_speed_at(self, s: float) -> float:
         """The recorded speed where the vehicle was at arc length ``s`` (first passage)."""
-        sf = self._s_frame_list
-        k = bisect_left(sf, s)  # np.searchsorted(s_at_frame, s, side="left")
-        return self._speed_list[min(k, len(sf) - 1)]
+        k = int(np.searchsorted(self.s_at_frame, s, side="left"))
+        return float(self.speed_at_frame[min(k, len(self.speed_at_frame) - 1)])
 
 
 def step_dynamics(s: float, v: float, a: float, dt: float = DT) -> tuple[float, float, float]:
