@@ -182,7 +182,7 @@ def test_pair_gap_and_fault_margin_decide_as_the_numpy_tests() -> None:
     a, b = rng.uniform(-4, 4, (n, 2)), rng.uniform(-4, 4, (n, 2))
     ah, bh = rng.uniform(-4, 4, n), rng.uniform(-4, 4, n)
     hit = _overlap_paired(a[:, 0], a[:, 1], ah, 4.6, 1.9, b[:, 0], b[:, 1], bh, 4.0, 1.7)
-    gap = np.array([K.paired_sat_gap(*a[i], ah[i], 4.6, 1.9, *b[i], bh[i], 4.0, 1.7, PENETRATION_TOL)
+    gap = np.array([K._penetration(*a[i], ah[i], 4.6, 1.9, *b[i], bh[i], 4.0, 1.7) - PENETRATION_TOL
                     for i in range(n)])
     assert hit.any() and (~hit).any()
     assert np.array_equal(gap > 0, hit)

@@ -304,30 +304,6 @@ def reactive_leaders(table: np.ndarray, s: np.ndarray, ahead: np.ndarray, lookah
 
 
 @njit(cache=True, nogil=True)
-def paired_sat_gap(ax: float, ay: float, ah: float, al: float, aw: float, bx: float, by: float, bh: float,
-                   bl: float, bw: float, tol: float) -> float:
-    """Smallest ``ra + rb - tol - dist`` over the four separating axes of two rectangles, with the
-    arithmetic of ``shail_sumo.sim.cosim._overlap_paired``: > 0 exactly where that test overlaps."""
-    ca, sa, cb, sb = math.cos(ah), math.sin(ah), math.cos(bh), math.sin(bh)
-    dx, dy = bx - ax, by - ay
-    gap = math.inf
-    for axis in range(4):
-        if axis == 0:
-            ux, uy = ca, sa
-        elif axis == 1:
-            ux, uy = -sa, ca
-        elif axis == 2:
-            ux, uy = cb, sb
-        else:
-            ux, uy = -sb, cb
-        dist = abs(dx * ux + dy * uy)
-        ra = 0.5 * al * abs(ca * ux + sa * uy) + 0.5 * aw * abs(-sa * ux + ca * uy)
-        rb = 0.5 * bl * abs(cb * ux + sb * uy) + 0.5 * bw * abs(-sb * ux + cb * uy)
-        gap = min(gap, ra + rb - tol - dist)
-    return gap
-
-
-@njit(cache=True, nogil=True)
 def _signed_depth(qx: float, qy: float, cx: float, cy: float, c: float, s: float, hl: float, hw: float) -> float:
     """Signed distance of point q to the boundary of a rectangle (centre, heading cos/sin, half
     sizes): > 0 inside (``shail_sumo.features.safety._signed_depth``)."""
@@ -360,7 +336,7 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
     For every replayed vehicle (rows ``rows_xy``/``rows_k`` of the frame, tracks ``skip`` left out)
     within ``reach`` of the ego at ``(ex, ey)``: along its recording over the next ``ks`` frames,
     the first predicted overlap (circumscribed circles closer than the two radii, then the
-    separating-axis test of :func:`paired_sat_gap`) with the ego's predicted poses ``px``/``py``/
+    separating-axis overlap of :func:`_penetration` above ``pen_tol``) with the ego's predicted poses ``px``/``py``/
     ``ph`` (size ``el`` x ``ew``), and there the fault rule (:func:`fault_margin`). Returns the
     tracks, in row order, with a status each: 1 the vehicle would hit the ego without the ego
     being at fault (hand it over), 3 some quantity lies within ``band`` of its threshold (let the
@@ -393,8 +369,8 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
                     break
                 if dist > lim:
                     continue
-                gap = paired_sat_gap(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k],
-                                     width[k], pen_tol)
+                gap = _penetration(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k],
+                                   width[k]) - pen_tol
                 if abs(gap) <= band:
                     status = 3
                     break
