@@ -196,7 +196,7 @@ def main() -> int:
     ap.add_argument("--scenario", type=Path, required=True)
     ap.add_argument("--recording", type=int, default=0)
     ap.add_argument("--steps", type=int, default=20_000)
-    ap.add_argument("--repeat", type=int, default=3, help="interleaved runs per mode (medians reported)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per mode, each after a bare run of its own (median of the paired ratios)")
     ap.add_argument("--warmup", type=int, default=2000, help="steps of a discarded first run per mode")
     ap.add_argument("--soak", type=int, default=0, help="steps of the memory soak (0: skip)")
     ap.add_argument("--json", type=Path)
