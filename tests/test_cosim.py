@@ -492,3 +492,30 @@ def test_info_carries_the_collision_report_of_every_step() -> None:
     finally:
         env.close()
     assert kinds == {False, True}
+
+
+def test_the_fused_observation_is_the_registered_one_of_every_step() -> None:
+    """The default layout comes out of the simulation's scene kernel (StepResult.observation): it
+    must equal the registered function on the step's snapshot, bit for bit; another layout is
+    computed by its own function, and the simulation then computes none."""
+    from shail_sumo.features.observations import get_observation, shail_observation
+
+    for layout in ("shail", "reference12"):
+        env = ShailSumoEnv(SCN, [0], reactive=True, observation=layout)
+        try:
+            obs, _ = env.reset(seed=2)
+            rng = np.random.default_rng(2)
+            handed_over = 0
+            for _ in range(800):
+                res = env.sim.last
+                assert (res.observation is not None) == (layout == "shail")
+                assert np.array_equal(obs, get_observation(layout).fn(res.snapshot))
+                if layout == "shail":
+                    assert np.array_equal(obs, shail_observation(res.snapshot))
+                handed_over += bool(res.snapshot.reactive.any())
+                obs, _, te, tr, _ = env.step(rng.uniform(-1, 1, 1))
+                if te or tr:
+                    obs, _ = env.reset()
+        finally:
+            env.close()
+        assert handed_over > 0  # scenes with handed-over vehicles among them

@@ -289,10 +289,13 @@ def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
 
 
 def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
+    from shail_sumo.features.observations import SHAIL_CONSTS, SHAIL_SIZE, shail_observation
     from shail_sumo.features.safety import PENETRATION_TOL
+    from shail_sumo.features.snapshot import Snapshot
 
     rng = np.random.default_rng(11)
-    for _ in range(100):
+    seen = {"undecided": 0, "overlaps": 0, "short buffer": 0}
+    for trial in range(200):
         n_rows, m = int(rng.integers(1, 12)), int(rng.integers(0, 3))
         xy, h, length, width = _boxes(rng, n_rows + m, 8.0)
         table = np.column_stack([xy, h, rng.uniform(0, 10, n_rows + m), length, width])
@@ -300,11 +303,15 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
         track = np.arange(n_rows, dtype=np.int64)
         hidden = rng.random(n_rows) < 0.2
         ego = _ego(rng)
+        v, w = float(rng.uniform(0, 15)), float(rng.uniform(-0.5, 0.5))
         buffer = np.zeros((int(rng.integers(0, 4)), 2), np.int64)  # sometimes too short for every pair
+        obs = np.empty(SHAIL_SIZE if trial % 2 else 0, np.float32)  # with and without the observation
         got = K.scene_contacts(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows], table[n_rows:].copy(),
-                               ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND, buffer)
+                               ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND, buffer,
+                               v, w, SHAIL_CONSTS, obs)
         out, out_ids, mask = K.gather_scene(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows],
                                             table[n_rows:].copy(), ids[n_rows:].copy())
+        assert np.array_equal(mask, np.arange(len(out)) >= len(out) - m)
         rows = np.arange(len(out) - m, len(out))
         i, j, pen = K.touch_pairs(rows, *ego, out[:, :2].copy(), out[:, 2].copy(), out[:, 4].copy(),
                                   out[:, 5].copy(), K.SCREEN_MARGIN)
@@ -313,4 +320,11 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
             assert np.array_equal(a, b)
         kept = min(len(i), len(buffer))
         assert np.array_equal(buffer[:kept], np.column_stack([i, j])[:kept])
-        assert np.array_equal(mask, np.arange(len(out)) >= len(out) - m)
+        if len(obs):
+            snap = Snapshot(0.0, 0, np.array(ego[:2]), ego[2], v, w, 0.0, ego[3], ego[4], ids=out_ids,
+                            xy=out[:, :2], heading=out[:, 2], speed=out[:, 3], length=out[:, 4], width=out[:, 5])
+            assert np.array_equal(obs, shail_observation(snap))
+        seen["undecided"] += others < 0
+        seen["overlaps"] += others > 0
+        seen["short buffer"] += len(i) > len(buffer)
+    assert min(seen.values()) > 5, seen

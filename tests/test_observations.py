@@ -603,8 +603,16 @@ def test_snapshot_of_arrays_equals_the_keyword_constructor() -> None:
         **{k: v for k, v in common.items() if k != "reactive"}, table=table, reactive=common["reactive"])
     slow = Snapshot(**common, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3], length=table[:, 4],
                     width=table[:, 5])
-    for f in dataclasses.fields(Snapshot):
-        a, b = getattr(fast, f.name), getattr(slow, f.name)
-        assert (np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b), f.name
+    counted = Snapshot.of_arrays(  # the mask given as how many of the last rows are handed over
+        **{k: v for k, v in common.items() if k != "reactive"}, table=table, reactive=2)
+    import pickle
+
+    for snap in (fast, counted, pickle.loads(pickle.dumps(counted)), dataclasses.replace(counted, t=1.5)):
+        for f in dataclasses.fields(Snapshot):
+            a, b = getattr(snap, f.name), getattr(slow, f.name)
+            assert (np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b), f.name
+            assert type(a) is type(b) and (a.dtype == b.dtype if isinstance(a, np.ndarray) else True), f.name
     with pytest.raises(dataclasses.FrozenInstanceError):
         fast.t = 0.0  # type: ignore[misc]
+    with pytest.raises(AttributeError, match="no attribute 'speeds'"):
+        counted.speeds  # noqa: B018 (a typo is still an error, not a column)

@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 
 from shail_sumo.errors import ConfigError, InputError
-from shail_sumo.features.observations import get_observation
+from shail_sumo.features.observations import get_observation, shail_observation_fast
 from shail_sumo.sim.cosim import CoSimConfig, CoSimulation, StepResult
 from shail_sumo.sim.path import A_MAX, DT
 
@@ -55,6 +55,8 @@ class ShailSumoEnv(gym.Env):
         if cosim is not None and (cosim.reactive != reactive or cosim.ego_driver != ego_driver):
             cfg = CoSimConfig(**{**cosim.__dict__, "reactive": reactive, "ego_driver": ego_driver})
         self.sim = CoSimulation(scenario, recordings, cfg)
+        # the default layout comes with each step, computed in the simulation's scene kernel
+        self.sim.shail_observation = self.obs_spec.fn is shail_observation_fast
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         self.observation_space = gym.spaces.Box(np.asarray(self.obs_spec.low, np.float32),
                                                 np.asarray(self.obs_spec.high, np.float32), dtype=np.float32)
@@ -91,7 +93,7 @@ class ShailSumoEnv(gym.Env):
         self._last = res
         self._steps = 0
         self._s0 = self.sim.ego_s
-        return self.obs_spec.fn(res.snapshot), self._info(res, 0.0, {"progress": 0.0, "collision": 0.0})
+        return self._observation(res), self._info(res, 0.0, {"progress": 0.0, "collision": 0.0})
 
     def step(self, action):
         if self._last is None:
@@ -112,35 +114,36 @@ class ShailSumoEnv(gym.Env):
         terminated = bool(collided or res.reached_end)
         truncated = bool(not terminated and (self._steps >= self._max_steps
                                              or self.sim.frame + 1 >= self.sim.rec.frame_end))
-        return self.obs_spec.fn(res.snapshot), float(reward), terminated, truncated, self._info(res, reward, parts)
+        return self._observation(res), float(reward), terminated, truncated, self._info(res, reward, parts)
+
+    def _observation(self, res: StepResult) -> np.ndarray:
+        obs = res.observation
+        return self.obs_spec.fn(res.snapshot) if obs is None else obs
 
     def _info(self, res: StepResult, reward: float, parts: dict[str, float]) -> dict[str, Any]:
         snap = res.snapshot
         x, y = snap.ego_xy.tolist()
         collision = res.collision
-        info = {
-            "recording": self.recording,
-            "ego": self.ego,
-            "t": snap.t,
-            "x": x,
-            "y": y,
-            "heading": snap.ego_heading,
-            "speed": snap.ego_speed,
-            "accel": snap.ego_accel,
-            "s": self.sim.ego_s,
-            "path_length": self.sim.ego_path.length,
-            "success": bool(res.reached_end and not collision.ego_collided),
-            "handovers": res.handovers,
-            "handovers_total": self.sim.handover_total,
-            "reactive_ids": res.reactive_ids,
-            "reward_parts": parts,
-        }
         if collision.ego_collided or collision.other_pairs:
+            info = {
+                "recording": self.recording, "ego": self.ego, "t": snap.t, "x": x, "y": y,
+                "heading": snap.ego_heading, "speed": snap.ego_speed, "accel": snap.ego_accel, "s": self.sim.ego_s,
+                "path_length": self.sim.ego_path.length, "success": bool(res.reached_end and not collision.ego_collided),
+                "handovers": res.handovers, "handovers_total": self.sim.handover_total,
+                "reactive_ids": res.reactive_ids, "reward_parts": parts,
+            }
             info.update(collision.as_info())
-        else:  # the usual step: CollisionReport().as_info(), spelled out
-            info.update(collision=False, ego_collision=False, ego_at_fault=False, collision_ids=[], at_fault_ids=[],
-                        not_at_fault_ids=[], other_collision_pairs=0)
-        return info
+            return info
+        # the usual step: the same keys, with CollisionReport().as_info() spelled out (one dict display)
+        return {
+            "recording": self.recording, "ego": self.ego, "t": snap.t, "x": x, "y": y,
+            "heading": snap.ego_heading, "speed": snap.ego_speed, "accel": snap.ego_accel, "s": self.sim.ego_s,
+            "path_length": self.sim.ego_path.length, "success": bool(res.reached_end),
+            "handovers": res.handovers, "handovers_total": self.sim.handover_total,
+            "reactive_ids": res.reactive_ids, "reward_parts": parts,
+            "collision": False, "ego_collision": False, "ego_at_fault": False, "collision_ids": [],
+            "at_fault_ids": [], "not_at_fault_ids": [], "other_collision_pairs": 0,
+        }
 
     def close(self) -> None:
         self.sim.close()

@@ -178,14 +178,10 @@ def decided_other_overlaps(j: np.ndarray, pen: np.ndarray, ego: int, tol: float,
     decide: a pair with the ego may overlap, or a penetration lies within ``band`` of ``tol``."""
     count = 0
     for a in range(j.shape[0]):
-        p = pen[a]
-        if j[a] == ego:
-            if p > tol - band:
-                return -1
-        elif abs(p - tol) <= band:
+        d = _pair_decision(pen[a], j[a] == ego, tol, band)
+        if d < 0:
             return -1
-        elif p > tol:
-            count += 1
+        count += d
     return count
 
 
@@ -394,11 +390,9 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
 
 
 @njit(cache=True, nogil=True)
-def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
-                 ids: np.ndarray, extra: np.ndarray,
-                 extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``, then
-    the rows of ``extra``/``extra_ids``; and a mask that is true on the ``extra`` rows."""
+def _gather(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray, ids: np.ndarray,
+            extra: np.ndarray, extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`gather_scene` without the mask."""
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
@@ -406,7 +400,6 @@ def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarra
     m = extra.shape[0]
     out = np.empty((n + m, table.shape[1]))
     out_ids = np.empty(n + m, ids.dtype)
-    mask = np.zeros(n + m, np.bool_)
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
@@ -416,31 +409,89 @@ def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarra
     for i in range(m):
         out[n + i] = extra[i]
         out_ids[n + i] = extra_ids[i]
-        mask[n + i] = True
+    return out, out_ids
+
+
+@njit(cache=True, nogil=True)
+def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
+                 ids: np.ndarray, extra: np.ndarray,
+                 extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``, then
+    the rows of ``extra``/``extra_ids``; and a mask that is true on the ``extra`` rows."""
+    out, out_ids = _gather(start, stop, row_track, hidden, table, ids, extra, extra_ids)
+    mask = np.zeros(out.shape[0], np.bool_)
+    mask[out.shape[0] - extra.shape[0]:] = True
     return out, out_ids, mask
+
+
+@njit(cache=True, nogil=True)
+def _pair_decision(p: float, with_ego: bool, tol: float, band: float) -> int:
+    """One pair's part in :func:`decided_other_overlaps`: -1 the exact test must decide, 1 an
+    overlap without the ego, 0 none."""
+    if with_ego:
+        return -1 if p > tol - band else 0
+    if abs(p - tol) <= band:
+        return -1
+    return 1 if p > tol else 0
+
+
+@njit(cache=True, nogil=True)
+def _scene_pairs(o: np.ndarray, m: int, ex: float, ey: float, eh: float, el: float, ew: float, margin: float,
+                 tol: float, band: float, pairs: np.ndarray) -> tuple[int, int]:
+    """:func:`touch_pairs` of the ego and of the last ``m`` rows of the scene ``o`` (n, 6), written
+    to ``pairs`` as far as it holds them, then :func:`decided_other_overlaps` of them, in one pass
+    with no allocation: (number of pairs, others). Same pairs in the same order (tested)."""
+    n = o.shape[0]
+    k = 0
+    others = 0
+    for j in range(n):
+        p = _screened_penetration(o[j, 0], o[j, 1], o[j, 2], o[j, 4], o[j, 5], ex, ey, eh, el, ew, margin)
+        if p > -margin:
+            if k < pairs.shape[0]:
+                pairs[k, 0] = j
+                pairs[k, 1] = n
+            k += 1
+            if _pair_decision(p, True, tol, band) < 0:
+                others = -1
+    for a in range(n - m, n):
+        for j in range(n):
+            if j == a or (j >= n - m and j < a):  # a pair of two rows: taken once, from the lower
+                continue
+            p = _screened_penetration(o[a, 0], o[a, 1], o[a, 2], o[a, 4], o[a, 5], o[j, 0], o[j, 1], o[j, 2],
+                                      o[j, 4], o[j, 5], margin)
+            if p > -margin:
+                if k < pairs.shape[0]:
+                    pairs[k, 0] = min(a, j)
+                    pairs[k, 1] = max(a, j)
+                k += 1
+                d = _pair_decision(p, False, tol, band)
+                if d < 0:
+                    others = -1
+                elif others >= 0:
+                    others += d
+    return k, others
 
 
 @njit(cache=True, nogil=True)
 def scene_contacts(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
                    ids: np.ndarray, extra: np.ndarray, extra_ids: np.ndarray, ex: float, ey: float, eh: float,
                    el: float, ew: float, margin: float, tol: float, band: float,
-                   pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, int, int]:
+                   pairs: np.ndarray, v: float, yaw_rate: float, consts: np.ndarray,
+                   obs: np.ndarray) -> tuple[np.ndarray, np.ndarray, int, int]:
     """One step's scene and its contacts in one call: :func:`gather_scene` (the rows ``extra`` being
     the handed-over vehicles, after the others), then :func:`touch_pairs` of the ego (``ex``,
     ``ey``, ``eh``, ``el``, ``ew``) and of the ``extra`` rows with everyone, written to the first
     rows of ``pairs`` (k, 2) as far as they fit, then :func:`decided_other_overlaps` of those pairs
     (0 when there are none). Returns (table, ids, number of pairs, others); the number may exceed
     ``pairs``' rows (then call :func:`touch_pairs` itself). Every returned array costs the caller
-    about half a microsecond, so the mask of the ``extra`` rows and the pairs are not returned."""
-    out, out_ids, _ = gather_scene(start, stop, row_track, hidden, table, ids, extra, extra_ids)
-    n = out.shape[0]
-    rows = np.arange(n - extra.shape[0], n)
-    i, j, pen = touch_pairs(rows, ex, ey, eh, el, ew, out[:, :2], out[:, 2], out[:, 4], out[:, 5], margin)
-    k = i.shape[0]
-    for a in range(min(k, pairs.shape[0])):
-        pairs[a, 0] = i[a]
-        pairs[a, 1] = j[a]
-    others = decided_other_overlaps(j, pen, n, tol, band) if k else 0
+    about half a microsecond, so the mask of the ``extra`` rows and the pairs are not returned.
+    Unless ``obs`` is empty, it also receives the ``"shail"`` observation of the scene
+    (:func:`shail_sectors` with the ego's speed ``v``, ``yaw_rate`` and ``consts``): one call
+    less per step for the simulator's default observation."""
+    out, out_ids = _gather(start, stop, row_track, hidden, table, ids, extra, extra_ids)
+    k, others = _scene_pairs(out, extra.shape[0], ex, ey, eh, el, ew, margin, tol, band, pairs)
+    if obs.shape[0]:
+        shail_sectors(ex, ey, eh, v, yaw_rate, out[:, :2], out[:, 2], out[:, 3], consts, obs)
     return out, out_ids, k, others
 
 

@@ -442,7 +442,8 @@ def _reference12_fn(reference_curvature: bool, clip: bool) -> Callable[[Snapshot
 # --- compiled fast path ------------------------------------------------------------------------
 _CENTRE_COS = np.cos(SECTOR_CENTRES)
 _CENTRE_SIN = np.sin(SECTOR_CENTRES)
-_SECTOR_CONSTS = np.concatenate([_INNER_EDGES, _CENTRE_COS, _CENTRE_SIN,
+#: the constants of :func:`~shail_sumo.features.kernels.shail_sectors` (its ``consts``)
+SHAIL_CONSTS = np.concatenate([_INNER_EDGES, _CENTRE_COS, _CENTRE_SIN,
                                  [LIDAR_RANGE, _INV_SPEED, _INV_YAW, _INV_D, _INV_DV]]).astype(np.float64)
 
 
@@ -456,7 +457,7 @@ def shail_observation_fast(snapshot: Snapshot) -> np.ndarray:
                   float(snapshot.ego_speed), float(snapshot.ego_yaw_rate),
                   xy if xy.dtype == np.float64 else xy.astype(np.float64),
                   np.asarray(snapshot.heading, np.float64), np.asarray(snapshot.speed, np.float64),
-                  _SECTOR_CONSTS, out)
+                  SHAIL_CONSTS, out)
     return out
 
 

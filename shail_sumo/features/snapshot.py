@@ -6,6 +6,7 @@ dataset's metric frame, headings in radians counter-clockwise from +x, speeds in
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,19 +40,37 @@ class Snapshot:
     @classmethod
     def of_arrays(cls, t: float, ego_id: int, ego_xy: np.ndarray, ego_heading: float, ego_speed: float,
                   ego_yaw_rate: float, ego_accel: float, ego_length: float, ego_width: float, ids: np.ndarray,
-                  table: np.ndarray, reactive: np.ndarray) -> "Snapshot":
+                  table: np.ndarray, reactive: np.ndarray | int) -> "Snapshot":
         """The snapshot whose others are the rows of ``table`` (n, 6: x, y, heading, speed, length,
         width; the columns become views), built without the dataclass ``__init__`` (a simulator makes
         one per step, and the frozen ``__init__``'s per-field ``object.__setattr__`` was most of the
-        cost). Same fields, same values as the keyword constructor."""
+        cost). ``reactive`` is the mask, or how many of the last rows are handed over. The column
+        views and the mask are made on first use (a step's consumer often reads none of them).
+        Same fields, same values as the keyword constructor."""
         snap = object.__new__(cls)
         snap.__dict__.update(
             t=t, ego_id=ego_id, ego_xy=ego_xy, ego_heading=ego_heading, ego_speed=ego_speed,
             ego_yaw_rate=ego_yaw_rate, ego_accel=ego_accel, ego_length=ego_length, ego_width=ego_width, ids=ids,
-            xy=table[:, :2], heading=table[:, 2], speed=table[:, 3], length=table[:, 4], width=table[:, 5],
-            reactive=reactive,
+            _table=table,
         )
+        if isinstance(reactive, np.ndarray):
+            snap.__dict__["reactive"] = reactive
+        else:
+            snap.__dict__["_n_reactive"] = reactive
         return snap
+
+    def __getattr__(self, name: str):
+        """The fields :meth:`of_arrays` leaves to first use (only called when ``name`` is missing)."""
+        d = self.__dict__
+        table = d.get("_table")
+        if table is None or name not in _COLUMNS:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        if name == "reactive":
+            value = trailing_mask(len(table), d["_n_reactive"])
+        else:
+            value = table[:, _COLUMNS[name]]
+        d[name] = value  # a cache of a view: the record stays frozen to its users
+        return value
 
     @property
     def n(self) -> int:
@@ -65,3 +84,15 @@ class Snapshot:
     @property
     def ego_velocity(self) -> np.ndarray:
         return self.ego_speed * np.array([np.cos(self.ego_heading), np.sin(self.ego_heading)])
+
+
+_COLUMNS = {"xy": slice(0, 2), "heading": 2, "speed": 3, "length": 4, "width": 5, "reactive": None}
+
+
+@functools.lru_cache(maxsize=4096)
+def trailing_mask(n: int, m: int) -> np.ndarray:
+    """Read-only (n,) mask, true on the last m rows (a snapshot's handed-over vehicles), shared."""
+    mask = np.zeros(n, bool)
+    mask[n - m:] = True
+    mask.flags.writeable = False
+    return mask

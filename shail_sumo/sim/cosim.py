@@ -18,7 +18,6 @@ frame (only the FCD export starts SUMO at the ego's first frame, so that the two
 
 from __future__ import annotations
 
-import functools
 import math
 import tempfile
 from dataclasses import dataclass, field
@@ -48,6 +47,7 @@ from shail_sumo.features.safety import (
     collision_report_on_pairs,
     overlaps_pairs,
 )
+from shail_sumo.features.observations import SHAIL_CONSTS, SHAIL_SIZE
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
@@ -58,6 +58,7 @@ _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
 _NO_EXTRA = np.zeros((0, 6))
 _NO_PAIRS = np.zeros((0, 2), np.int64)
+_NO_OBS = np.zeros(0, np.float32)  # scene_contacts: no observation wanted
 
 
 @dataclass(frozen=True)
@@ -119,6 +120,19 @@ class StepResult:
     reached_end: bool  # the ego passed the end of its recorded path
     handovers: int  # vehicles handed over to SUMO car following this step
     reactive_ids: tuple[int, ...] = field(default=())
+    #: the snapshot's ``"shail"`` observation, when the simulation computes it with the scene
+    #: (``CoSimulation.shail_observation``); else None
+    observation: np.ndarray | None = None
+
+    @classmethod
+    def of_step(cls, snapshot: Snapshot, collision: CollisionReport, reached_end: bool, handovers: int,
+                reactive_ids: tuple[int, ...], observation: np.ndarray | None) -> "StepResult":
+        """The keyword constructor's result without the frozen ``__init__``'s per-field
+        ``object.__setattr__`` (one per step; see :meth:`Snapshot.of_arrays`)."""
+        res = object.__new__(cls)
+        res.__dict__.update(snapshot=snapshot, collision=collision, reached_end=reached_end, handovers=handovers,
+                            reactive_ids=reactive_ids, observation=observation)
+        return res
 
 
 def vids_of(rec: RecordingData, k: int) -> str:
@@ -148,6 +162,9 @@ class CoSimulation:
         self._frames_cache: dict[int, dict[int, tuple[slice, set[int], list[tuple[int, tuple]]]]] = {}
         self.handover_total = 0
         self.last: StepResult | None = None  # what the last reset/step produced
+        #: compute the ``"shail"`` observation with the scene, in the same compiled call, into
+        #: ``StepResult.observation`` (the env turns this on when that is its layout)
+        self.shail_observation = False
 
     # ------------------------------------------------------------------------------------------
     def _start(self, begin_frame: int | None = None) -> None:
@@ -377,13 +394,16 @@ class CoSimulation:
         else:
             extra, extra_ids, reactive_ids = _NO_EXTRA, _NO_ROWS, ()
         x, y, h = self._pose
+        obs = np.empty(SHAIL_SIZE, np.float32) if self.shail_observation else _NO_OBS
         table, ids, n_pairs, others = scene_contacts(
             sl.start, sl.stop, rec.row_track, self._hidden, rec.row_table, rec.row_ids, extra, extra_ids, x, y, h,
-            self._ego_len, self._ego_wid, SCREEN_MARGIN, PENETRATION_TOL, DECISION_BAND, self._pairs)
+            self._ego_len, self._ego_wid, SCREEN_MARGIN, PENETRATION_TOL, DECISION_BAND, self._pairs,
+            self.ego_v, self.ego_yaw_rate, SHAIL_CONSTS, obs)
         snap = Snapshot.of_arrays(self.frame * DT, self.ego_id, np.array((x, y)), h, self.ego_v, self.ego_yaw_rate,
                                   self.ego_a, self._ego_len, self._ego_wid, ids, table,
-                                  _reactive_mask(len(ids), len(extra_ids)))
-        n = self._replayed_pairs()
+                                  len(extra_ids))
+        pairs = self._frame_pairs.get(self.frame)  # _replayed_pairs(), inlined for its usual case
+        n = 0 if pairs is not None and len(pairs) == 0 else self._replayed_pairs()
         if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
             if n_pairs <= len(self._pairs):
                 i, j = self._pairs[:n_pairs].T.copy()
@@ -395,8 +415,8 @@ class CoSimulation:
         else:
             n += others
             report = CollisionReport(other_pairs=n) if n else _NO_COLLISION
-        self.last = StepResult(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
-                               reactive_ids)
+        self.last = StepResult.of_step(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
+                                       reactive_ids, obs if self.shail_observation else None)
         return self.last
 
     def _replayed_pairs(self) -> int:
@@ -556,15 +576,6 @@ class CoSimulation:
                 v_stop = math.sqrt(2.0 * cfg.stop_decel * max(best_gap - 0.3, 0.0)) + lead
                 v_next = min(v_next, max(v_free, v), v_stop)
             r.move(*step_dynamics(r.s, v, (v_next - v) / DT))
-
-
-@functools.lru_cache(maxsize=4096)
-def _reactive_mask(n: int, m: int) -> np.ndarray:
-    """Read-only (n,) mask true on the last m rows (the snapshot's handed-over vehicles), shared."""
-    mask = np.zeros(n, bool)
-    mask[n - m:] = True
-    mask.flags.writeable = False
-    return mask
 
 
 def unprovoked_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
