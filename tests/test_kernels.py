@@ -234,6 +234,44 @@ def test_handover_contacts_equal_the_numpy_test() -> None:
     assert 20 < handed < seen // 2
 
 
+def test_handover_on_path_is_the_prediction_then_the_contacts() -> None:
+    """The simulator's one-call check equals the ego's path prediction followed by the kernel on
+    the frame's rows."""
+    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL
+
+    rng = np.random.default_rng(14)
+    ks = np.arange(1, 21)
+    kt = ks * 0.1
+    found_any = 0
+    for _ in range(200):
+        ego = _random_path(rng)
+        s0, v = float(rng.uniform(0, ego.length)), float(rng.uniform(0, 15))
+        ex, ey, _ = ego.pose(s0)
+        m = int(rng.integers(1, 8))
+        n_samples = rng.integers(5, 40, m)
+        trk_start = np.concatenate([[0], np.cumsum(n_samples)[:-1]]).astype(np.int64)
+        trk_x = np.concatenate([ex + rng.uniform(-8, 8) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
+        trk_y = np.concatenate([ey + rng.uniform(-8, 8) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
+        trk_h = rng.uniform(-np.pi, np.pi, int(n_samples.sum()))
+        first = rng.integers(0, 5, m).astype(np.int64)
+        frame = int(first.max())
+        at = trk_start + np.minimum(frame - first, n_samples - 1)
+        row_xy = np.column_stack([trk_x[at], trk_y[at]])
+        row_track = np.arange(m, dtype=np.int64)
+        start, stop = sorted(int(x) for x in rng.integers(0, m + 1, 2))
+        skip = rng.random(m) < 0.2
+        tracks = (first, trk_start, n_samples.astype(np.int64), trk_x, trk_y, trk_h, rng.uniform(3.5, 5.5, m),
+                  rng.uniform(1.6, 2.2, m), ks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
+        px, py, ph = K.path_poses(ego.s, ego.x, ego.y, ego.heading, s0, v, kt)
+        expect = K.handover_contacts(ex, ey, 40.0, px, py, ph, 4.5, 1.8, row_xy[start:stop].copy(),
+                                     row_track[start:stop].copy(), skip, frame, *tracks)
+        got = K.handover_on_path(ex, ey, 40.0, ego.s, ego.x, ego.y, ego.heading, s0, v, kt, 4.5, 1.8, start, stop,
+                                 row_xy, row_track, skip, frame, *tracks)
+        assert np.array_equal(got, expect)
+        found_any += len(expect) > 0
+    assert 10 < found_any < 190
+
+
 def test_any_pair_may_touch_never_misses_an_overlap() -> None:
     rng = np.random.default_rng(6)
     seen = set()

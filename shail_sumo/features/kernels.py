@@ -186,17 +186,23 @@ def decided_other_overlaps(j: np.ndarray, pen: np.ndarray, ego: int, tol: float,
 
 
 @njit(cache=True, nogil=True)
-def _interp(x: float, xp: np.ndarray, fp: np.ndarray) -> float:
-    """``np.interp(x, xp, fp)`` for one x inside [xp[0], xp[-1]], with numpy's exact arithmetic."""
-    n = xp.shape[0]
-    lo, hi = 0, n  # first index with xp[index] > x
+def _locate(x: float, xp: np.ndarray) -> int:
+    """The segment of ``xp`` (ascending) that :func:`_interp` uses for ``x``: one less than the
+    first index with ``xp[index] > x``."""
+    lo, hi = 0, xp.shape[0]
     while lo < hi:
         mid = (lo + hi) // 2
         if xp[mid] > x:
             hi = mid
         else:
             lo = mid + 1
-    j = lo - 1
+    return lo - 1
+
+
+@njit(cache=True, nogil=True)
+def _interp_at(j: int, x: float, xp: np.ndarray, fp: np.ndarray) -> float:
+    """:func:`_interp` with the segment ``j = _locate(x, xp)`` already found."""
+    n = xp.shape[0]
     if j <= 0 and x < xp[0]:
         return fp[0]
     if j >= n - 1:
@@ -208,6 +214,25 @@ def _interp(x: float, xp: np.ndarray, fp: np.ndarray) -> float:
 
 
 @njit(cache=True, nogil=True)
+def _interp(x: float, xp: np.ndarray, fp: np.ndarray) -> float:
+    """``np.interp(x, xp, fp)`` for one x inside [xp[0], xp[-1]], with numpy's exact arithmetic."""
+    return _interp_at(_locate(x, xp), x, xp, fp)
+
+
+@njit(cache=True, nogil=True)
+def _rect_gap(qx: float, qy: float, cx: float, cy: float, c: float, s: float, hl: float, hw: float) -> float:
+    """Distance from point q to a rectangle (centre, heading cos/sin, half sizes); 0 inside."""
+    dx = qx - cx
+    dy = qy - cy
+    u = abs(dx * c + dy * s) - hl
+    w = abs(-dx * s + dy * c) - hw
+    return math.hypot(max(u, 0.0), max(w, 0.0))
+
+
+_BLOCK = 4  # path_first_touch: look-ahead points screened together
+
+
+@njit(cache=True, nogil=True)
 def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, ahead: np.ndarray,
                      width: float, o: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ol: np.ndarray,
                      ow: np.ndarray, skip: int, margin: float) -> tuple[int, int, float]:
@@ -216,22 +241,51 @@ def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndar
     ``margin`` of one of m rectangles (centres/headings ``o`` (m, 3), ``cos_o``/``sin_o`` of the
     headings, sizes ``ol``, ``ow``; rectangle ``skip`` ignored): (rectangle, point index, path
     heading there), or (-1, -1, 0). Look-ahead points are at ``s0 + ahead`` clipped to the path.
-    At the first touching point the lowest rectangle index wins."""
+    At the first touching point the lowest rectangle index wins.
+
+    The points are taken in blocks of four: the distance to a rectangle is 1-Lipschitz and a
+    path point moves no farther than its arc length does (``ps`` are arc lengths), so a rectangle
+    farther from a block's first point than the block's arc span plus the limit touches none of
+    the block's points and is not tested on them (the same answer, with fewer tests)."""
     s_end = ps[ps.shape[0] - 1]
     lim = 0.5 * width + margin
-    for i in range(ahead.shape[0]):
-        x = min(max(s0 + ahead[i], 0.0), s_end)
-        qx = _interp(x, ps, px)
-        qy = _interp(x, ps, py)
-        for m in range(o.shape[0]):
-            if m == skip:
-                continue
-            dx = qx - o[m, 0]
-            dy = qy - o[m, 1]
-            u = abs(dx * cos_o[m] + dy * sin_o[m]) - 0.5 * ol[m]
-            w = abs(-dx * sin_o[m] + dy * cos_o[m]) - 0.5 * ow[m]
-            if math.hypot(max(u, 0.0), max(w, 0.0)) < lim:
-                return m, i, _interp(x, ps, ph)
+    n_pts = ahead.shape[0]
+    n_o = o.shape[0]
+    cand = np.empty(n_o, np.bool_)
+    j = -1
+    x_prev = -math.inf
+    for b0 in range(0, n_pts, _BLOCK):
+        b1 = min(b0 + _BLOCK, n_pts)
+        x0 = min(max(s0 + ahead[b0], 0.0), s_end)
+        span = 0.0
+        for i in range(b0 + 1, b1):
+            span = max(span, abs(min(max(s0 + ahead[i], 0.0), s_end) - x0))
+        j = _locate(x0, ps)
+        x_prev = x0
+        qx = _interp_at(j, x0, ps, px)
+        qy = _interp_at(j, x0, ps, py)
+        any_cand = False
+        for m in range(n_o):
+            cand[m] = m != skip and _rect_gap(qx, qy, o[m, 0], o[m, 1], cos_o[m], sin_o[m], 0.5 * ol[m],
+                                              0.5 * ow[m]) - span < lim + 1e-6
+            any_cand |= cand[m]
+        if not any_cand:
+            continue
+        for i in range(b0, b1):
+            x = min(max(s0 + ahead[i], 0.0), s_end)
+            if i > b0:
+                if x >= x_prev:  # ascending look-ahead: walk on from the last segment
+                    while j + 1 < ps.shape[0] and ps[j + 1] <= x:
+                        j += 1
+                else:
+                    j = _locate(x, ps)
+                x_prev = x
+                qx = _interp_at(j, x, ps, px)
+                qy = _interp_at(j, x, ps, py)
+            for m in range(n_o):
+                if cand[m] and _rect_gap(qx, qy, o[m, 0], o[m, 1], cos_o[m], sin_o[m], 0.5 * ol[m],
+                                         0.5 * ow[m]) < lim:
+                    return m, i, _interp_at(j, x, ps, ph)
     return -1, -1, 0.0
 
 
@@ -387,6 +441,23 @@ def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np
         out[a, 0] = out_k[a]
         out[a, 1] = out_s[a]
     return out
+
+
+@njit(cache=True, nogil=True)
+def handover_on_path(ex: float, ey: float, reach: float, ps: np.ndarray, pxs: np.ndarray, pys: np.ndarray,
+                     phs: np.ndarray, s0: float, v: float, kt: np.ndarray, el: float, ew: float, start: int,
+                     stop: int, row_xy: np.ndarray, row_track: np.ndarray, skip: np.ndarray, frame: int,
+                     first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
+                     trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray, width: np.ndarray, ks: np.ndarray,
+                     pen_tol: float, tie_tol: float, band: float) -> np.ndarray:
+    """:func:`handover_contacts` of the rows ``start:stop`` of the frame, for an ego predicted at
+    constant speed ``v`` along its recorded path (``ps``, ``pxs``, ``pys``, ``phs``) from arc
+    length ``s0`` at the times ``kt`` (:func:`path_poses`): the simulator's usual check in one
+    call, with no prediction to return."""
+    pred = path_poses(ps, pxs, pys, phs, s0, v, kt)
+    return handover_contacts(ex, ey, reach, pred[0], pred[1], pred[2], el, ew, row_xy[start:stop],
+                             row_track[start:stop], skip, frame, first_frame, trk_start, trk_n, trk_x, trk_y, trk_h,
+                             length, width, ks, pen_tol, tie_tol, band)
 
 
 @njit(cache=True, nogil=True)

@@ -33,6 +33,7 @@ from shail_sumo.features.kernels import (
     SCREEN_MARGIN,
     any_pair_may_touch,
     handover_contacts,
+    handover_on_path,
     path_first_touch,
     path_poses,
     reactive_leaders,
@@ -453,15 +454,25 @@ class CoSimulation:
         sl = self._rows
         ex, ey, _ = self._pose
         reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
-        px, py, ph = self._ego_prediction(self._kt)
-        found = handover_contacts(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[sl],
-                                  rec.row_track[sl], self._skip_mask, f, rec.first_frame, rec.trk_start, rec.trk_n,
-                                  rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width, self._ks, PENETRATION_TOL,
-                                  FAULT_TIE_TOL, DECISION_BAND)
+        tracks = (rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width,
+                  self._ks, PENETRATION_TOL, FAULT_TIE_TOL, DECISION_BAND)
+        pred = None  # the ego's predicted poses, made here only when SUMO drives it or numpy must decide
+        if self._sumo_ego:
+            pred = self._ego_prediction(self._kt)
+            found = handover_contacts(ex, ey, reach, *pred, self._ego_len, self._ego_wid, rec.row_xy[sl],
+                                      rec.row_track[sl], self._skip_mask, f, *tracks)
+        else:  # along its recorded path: the prediction inside the kernel
+            p = self.ego_path
+            found = handover_on_path(ex, ey, reach, p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, self._kt,
+                                     self._ego_len, self._ego_wid, sl.start, sl.stop, rec.row_xy, rec.row_track,
+                                     self._skip_mask, f, *tracks)
         count = 0
         for k, st in found.tolist():
-            if st == 3 and not self._hits_ego_unprovoked(k, f, reach, px, py, ph):
-                continue
+            if st == 3:
+                if pred is None:
+                    pred = self._ego_prediction(self._kt)
+                if not self._hits_ego_unprovoked(k, f, reach, *pred):
+                    continue
             path = rec.path(int(rec.track_ids[k]))
             jj = min(f - int(rec.first_frame[k]), len(path.s_at_frame) - 1)
             self._hand_over(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
