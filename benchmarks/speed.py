@@ -11,7 +11,10 @@ adds Gymnasium's default wrappers (order enforcing, passive checker). Resets are
 Timings on a shared machine drift by several per cent between runs (tens of per cent when its
 neighbours are busy), so after a discarded warm-up run per mode, every env run follows a bare run
 of its own, ``--repeat`` times per mode: ``time_per_step_vs_bare`` is the median of these paired
-ratios (env time per step / bare's), steps/s are medians.
+ratios (env time per step / bare's), steps/s are medians. Every run of a mode does the same work
+(same seed); ``fastest_vs_fastest_bare`` compares the fastest runs (timeit's rule: the slower ones
+met more interference). One env per mode serves all its runs, warm-up included, as one env serves a
+long training run; between runs only its SUMO session is closed, for the bare runs' own.
 ``sumo_calls_alone``: every libsumo call of one env run per mode is recorded, then replayed alone in
 a fresh session (``--repeat`` times, each after a bare run): what SUMO itself costs the env per
 step without the env's Python work, next to the bare replay, with the mean SUMO vehicles per step.
@@ -80,16 +83,25 @@ def bare_replay(scenario: Path, recording: int, steps: int) -> float:
     return rate
 
 
-def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped: bool, seed: int = 0) -> dict:
+def make_env(scenario: Path, recording: int, reactive: bool, wrapped: bool):
     import gymnasium as gym
 
     import shail_sumo  # noqa: F401
     from shail_sumo.envs.shail_env import ShailSumoEnv
 
     if wrapped:
-        env = gym.make("ShailSumo-v0", scenario=str(scenario), recordings=[recording], reactive=reactive)
-    else:
-        env = ShailSumoEnv(scenario, [recording], reactive=reactive)
+        return gym.make("ShailSumo-v0", scenario=str(scenario), recordings=[recording], reactive=reactive)
+    return ShailSumoEnv(scenario, [recording], reactive=reactive)
+
+
+def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped: bool, seed: int = 0,
+             env=None) -> dict:
+    """Steps/s of ``steps`` seeded random-action steps (resets included). With ``env``, that env
+    is stepped (its caches warm from earlier runs, as in a long training run) and only its SUMO
+    session is closed afterwards; else a new env is made and closed."""
+    own = env is None
+    if own:
+        env = make_env(scenario, recording, reactive, wrapped)
     env.reset(seed=seed)
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1, 1, (steps, 1)).astype(np.float32)
@@ -102,7 +114,10 @@ def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped
             handovers += info["handovers_total"]
             env.reset()
     rate = steps / (time.perf_counter() - t0)
-    env.close()
+    if own:
+        env.close()
+    else:  # libsumo: one session per process, and the bare runs need theirs; the next reset restarts it
+        env.unwrapped.sim.close()
     return {"steps_per_s": rate, "episodes": episodes, "handovers": handovers}
 
 
@@ -206,23 +221,29 @@ def main() -> int:
     runs: dict[str, list[dict]] = {k: [] for k in ("reactive_off", "reactive_off_gym_make", "reactive_on",
                                                     "reactive_on_gym_make")}
     bare = []
-    if args.warmup:  # the first SUMO run of a process is slow (cold caches): discarded
+    modes = {"reactive_off": (False, False), "reactive_on": (True, False), "reactive_off_gym_make": (False, True),
+             "reactive_on_gym_make": (True, True)}
+    envs = {key: make_env(args.scenario, args.recording, *mode) for key, mode in modes.items()}
+    if args.warmup:  # the first SUMO run of a process is slow (cold caches), and so are the envs': discarded
         bare_replay(args.scenario, args.recording, args.warmup)
-        for reactive in (False, True):
-            env_rate(args.scenario, args.recording, reactive, args.warmup, wrapped=False)
+        for key, (reactive, wrapped) in modes.items():
+            env_rate(args.scenario, args.recording, reactive, args.warmup, wrapped, env=envs[key])
     paired: dict[str, list[float]] = {k: [] for k in runs}
     for _ in range(args.repeat):  # every env run right after a bare run of its own: drift hits both alike
-        for reactive, wrapped in ((False, False), (True, False), (False, True), (True, True)):
-            key = ("reactive_on" if reactive else "reactive_off") + ("_gym_make" if wrapped else "")
+        for key, (reactive, wrapped) in modes.items():
             bare.append(bare_replay(args.scenario, args.recording, args.steps))
-            runs[key].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped=wrapped))
+            runs[key].append(env_rate(args.scenario, args.recording, reactive, args.steps, wrapped, env=envs[key]))
             paired[key].append(bare[-1] / runs[key][-1]["steps_per_s"])  # env time per step / bare's
+    for env in envs.values():
+        env.close()
     res["bare_steps_per_s"] = statistics.median(bare)
     res["bare_runs"] = bare
     for key, rs in runs.items():
-        res[key] = {**rs[0], "steps_per_s": statistics.median(r["steps_per_s"] for r in rs),
-                    "runs": [r["steps_per_s"] for r in rs],
-                    "time_per_step_vs_bare": statistics.median(paired[key]), "paired_ratios": paired[key]}
+        rates = [r["steps_per_s"] for r in rs]
+        res[key] = {**rs[0], "steps_per_s": statistics.median(rates), "runs": rates,
+                    "time_per_step_vs_bare": statistics.median(paired[key]), "paired_ratios": paired[key],
+                    # the fastest runs of the same work (timeit's rule: slower runs met more interference)
+                    "fastest_vs_fastest_bare": max(bare) / max(rates)}
     bare_us = 1e6 / res["bare_steps_per_s"]
     if args.soak:  # before the call recordings below, which hold a lot of memory
         res["soak"] = soak(args.scenario, args.recording, args.soak)
@@ -245,8 +266,9 @@ def main() -> int:
     for key in ("reactive_off", "reactive_on"):
         r, g = res[key], res[key + "_gym_make"]
         lo, hi = min(r["paired_ratios"]), max(r["paired_ratios"])
-        print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare, runs "
-              f"{lo:.2f}-{hi:.2f}; gym.make {g['steps_per_s']:.0f}, {g['time_per_step_vs_bare']:.2f} x; "
+        print(f"env {key:<20} {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare, pairs "
+              f"{lo:.2f}-{hi:.2f}, fastest runs {r['fastest_vs_fastest_bare']:.2f} x; gym.make "
+              f"{g['steps_per_s']:.0f}, {g['time_per_step_vs_bare']:.2f} x; "
               f"{r['episodes']} episodes, {r['handovers']} handovers)")
     print(f"libsumo calls alone: bare {alone['bare_us_per_step']:.0f} us/step; " + "; ".join(
         f"{key} {alone[key]['us_per_step']:.0f} us/step ({alone[key]['vehicles_per_step']:.2f} vehicles)"
