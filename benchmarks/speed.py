@@ -220,6 +220,8 @@ def main() -> int:
                  "repeat": args.repeat, "warmup": args.warmup}
     runs: dict[str, list[dict]] = {k: [] for k in ("reactive_off", "reactive_off_gym_make", "reactive_on",
                                                     "reactive_on_gym_make")}
+    if args.soak:  # first, in a process that holds no other env or call recording
+        res["soak"] = soak(args.scenario, args.recording, args.soak)
     bare = []
     modes = {"reactive_off": (False, False), "reactive_on": (True, False), "reactive_off_gym_make": (False, True),
              "reactive_on_gym_make": (True, True)}
@@ -245,8 +247,6 @@ def main() -> int:
                     # the fastest runs of the same work (timeit's rule: slower runs met more interference)
                     "fastest_vs_fastest_bare": max(bare) / max(rates)}
     bare_us = 1e6 / res["bare_steps_per_s"]
-    if args.soak:  # before the call recordings below, which hold a lot of memory
-        res["soak"] = soak(args.scenario, args.recording, args.soak)
     recorded = {key: record_sumo_calls(args.scenario, args.recording, args.steps, reactive)
                 for key, reactive in (("reactive_off", False), ("reactive_on", True))}
     replays: dict[str, list[float]] = {key: [] for key in recorded}
