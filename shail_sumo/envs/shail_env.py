@@ -124,26 +124,18 @@ class ShailSumoEnv(gym.Env):
         snap = res.snapshot
         x, y = snap.ego_xy.tolist()
         collision = res.collision
-        if collision.ego_collided or collision.other_pairs:
-            info = {
-                "recording": self.recording, "ego": self.ego, "t": snap.t, "x": x, "y": y,
-                "heading": snap.ego_heading, "speed": snap.ego_speed, "accel": snap.ego_accel, "s": self.sim.ego_s,
-                "path_length": self.sim.ego_path.length, "success": bool(res.reached_end and not collision.ego_collided),
-                "handovers": res.handovers, "handovers_total": self.sim.handover_total,
-                "reactive_ids": res.reactive_ids, "reward_parts": parts,
-            }
-            info.update(collision.as_info())
-            return info
-        # the usual step: the same keys, with CollisionReport().as_info() spelled out (one dict display)
-        return {
+        info = {  # one dict display, with the usual step's CollisionReport().as_info() spelled out
             "recording": self.recording, "ego": self.ego, "t": snap.t, "x": x, "y": y,
             "heading": snap.ego_heading, "speed": snap.ego_speed, "accel": snap.ego_accel, "s": self.sim.ego_s,
-            "path_length": self.sim.ego_path.length, "success": bool(res.reached_end),
+            "path_length": self.sim.ego_path.length, "success": bool(res.reached_end and not collision.ego_collided),
             "handovers": res.handovers, "handovers_total": self.sim.handover_total,
             "reactive_ids": res.reactive_ids, "reward_parts": parts,
             "collision": False, "ego_collision": False, "ego_at_fault": False, "collision_ids": [],
             "at_fault_ids": [], "not_at_fault_ids": [], "other_collision_pairs": 0,
         }
+        if collision.ego_collided or collision.other_pairs:
+            info.update(collision.as_info())
+        return info
 
     def close(self) -> None:
         self.sim.close()
