@@ -519,3 +519,19 @@ def test_the_fused_observation_is_the_registered_one_of_every_step() -> None:
         finally:
             env.close()
         assert handed_over > 0  # scenes with handed-over vehicles among them
+
+
+def test_step_result_of_step_equals_the_keyword_constructor() -> None:
+    import dataclasses
+
+    from shail_sumo.features.safety import CollisionReport
+    from shail_sumo.features.snapshot import Snapshot
+    from shail_sumo.sim.cosim import StepResult
+
+    snap = Snapshot(0.1, 3, np.zeros(2), 0.0, 1.0, 0.0, 0.0, 4.5, 1.8)
+    args = (snap, CollisionReport(other_pairs=1), True, 2, (5, 6), np.ones(27, np.float32))
+    fast, slow = StepResult.of_step(*args), StepResult(*args)
+    for f in dataclasses.fields(StepResult):
+        assert getattr(fast, f.name) is getattr(slow, f.name), f.name
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        fast.handovers = 0  # type: ignore[misc]
