@@ -19,9 +19,10 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
   arithmetic (:func:`_interp`, bit for bit); :func:`handover_contacts` is the handover test of
   :mod:`shail_sumo.sim.cosim` (its numpy reference: ``unprovoked_contact``), deciding every case
   but those within :data:`DECISION_BAND` of a threshold, which it leaves to the reference;
+  :func:`handover_on_path` is that test with the ego's prediction along its path, in one call;
 * :func:`reactive_leaders` is the car-following look-ahead of the handed-over vehicles;
 * :func:`gather_scene` and :func:`has_neighbour` are small helpers, :func:`scene_contacts` one
-  step's gather and collision screen in one call.
+  step's gather, collision screen and (when asked) ``"shail"`` observation in one call.
 
 Calling a kernel costs about 0.05 µs per scalar and 0.1 µs per array argument, and about 0.4 µs
 per array it returns (boxing): kernels called every step take packed arrays, return one array
