@@ -9,6 +9,7 @@ import pytest
 
 from shail_sumo.features import kernels as K
 from shail_sumo.features.safety import overlaps_one_to_many, overlaps_pairs
+from shail_sumo.features.snapshot import trailing_mask
 from shail_sumo.sim.path import RecordedPath
 
 
@@ -126,11 +127,11 @@ def test_gather_scene_and_has_neighbour_equal_numpy() -> None:
     hidden = rng.random(12) < 0.3
     extra, extra_ids = rng.normal(size=(3, 7)), rng.integers(0, 1000, 3)
     for more, more_ids in ((extra, extra_ids), (np.zeros((0, 7)), np.zeros(0, np.int64))):
-        out, out_ids, mask = K.gather_scene(10, 40, track, hidden, table, ids, more, more_ids)
+        out, out_ids = K.gather_scene(10, 40, track, hidden, table, ids, more, more_ids)
         keep = ~hidden[track[10:40]]
         assert np.array_equal(out, np.concatenate([table[10:40][keep], more]))
         assert np.array_equal(out_ids, np.concatenate([ids[10:40][keep], more_ids]))
-        assert np.array_equal(mask, np.arange(len(out)) >= keep.sum())
+        assert np.array_equal(trailing_mask(len(out), len(more)), np.arange(len(out)) >= keep.sum())
     o = rng.uniform(-30, 30, (6, 3))
     d2 = (o[:, None, 0] - o[None, :, 0]) ** 2 + (o[:, None, 1] - o[None, :, 1]) ** 2
     np.fill_diagonal(d2, np.inf)
@@ -347,9 +348,9 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
         got = K.scene_contacts(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows], table[n_rows:].copy(),
                                ids[n_rows:].copy(), *ego, K.SCREEN_MARGIN, PENETRATION_TOL, K.DECISION_BAND, buffer,
                                v, w, SHAIL_CONSTS, obs)
-        out, out_ids, mask = K.gather_scene(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows],
-                                            table[n_rows:].copy(), ids[n_rows:].copy())
-        assert np.array_equal(mask, np.arange(len(out)) >= len(out) - m)
+        out, out_ids = K.gather_scene(0, n_rows, track, hidden, table[:n_rows], ids[:n_rows],
+                                      table[n_rows:].copy(), ids[n_rows:].copy())
+        assert np.array_equal(trailing_mask(len(out), m), np.arange(len(out)) >= len(out) - m)
         rows = np.arange(len(out) - m, len(out))
         i, j, pen = K.touch_pairs(rows, *ego, out[:, :2].copy(), out[:, 2].copy(), out[:, 4].copy(),
                                   out[:, 5].copy(), K.SCREEN_MARGIN)

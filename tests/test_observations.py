@@ -599,15 +599,13 @@ def test_snapshot_of_arrays_equals_the_keyword_constructor() -> None:
     table = np.random.default_rng(0).normal(size=(4, 6))
     common = dict(t=1.5, ego_id=7, ego_xy=np.array([1.0, 2.0]), ego_heading=0.3, ego_speed=4.0, ego_yaw_rate=0.1,
                   ego_accel=-0.5, ego_length=4.5, ego_width=1.8, ids=np.arange(4), reactive=np.array([0, 0, 1, 1], bool))
-    fast = Snapshot.of_arrays(
-        **{k: v for k, v in common.items() if k != "reactive"}, table=table, reactive=common["reactive"])
+    fast = Snapshot.of_arrays(  # the mask given as how many of the last rows are handed over
+        **{k: v for k, v in common.items() if k != "reactive"}, table=table, n_reactive=2)
     slow = Snapshot(**common, xy=table[:, :2], heading=table[:, 2], speed=table[:, 3], length=table[:, 4],
                     width=table[:, 5])
-    counted = Snapshot.of_arrays(  # the mask given as how many of the last rows are handed over
-        **{k: v for k, v in common.items() if k != "reactive"}, table=table, reactive=2)
     import pickle
 
-    for snap in (fast, counted, pickle.loads(pickle.dumps(counted)), dataclasses.replace(counted, t=1.5)):
+    for snap in (fast, pickle.loads(pickle.dumps(fast)), dataclasses.replace(fast, t=1.5)):
         for f in dataclasses.fields(Snapshot):
             a, b = getattr(snap, f.name), getattr(slow, f.name)
             assert (np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b), f.name
@@ -615,4 +613,4 @@ def test_snapshot_of_arrays_equals_the_keyword_constructor() -> None:
     with pytest.raises(dataclasses.FrozenInstanceError):
         fast.t = 0.0  # type: ignore[misc]
     with pytest.raises(AttributeError, match="no attribute 'speeds'"):
-        counted.speeds  # noqa: B018 (a typo is still an error, not a column)
+        fast.speeds  # noqa: B018 (a typo is still an error, not a column)

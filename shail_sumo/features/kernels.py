@@ -253,8 +253,6 @@ def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndar
     n_pts = ahead.shape[0]
     n_o = o.shape[0]
     cand = np.empty(n_o, np.bool_)
-    j = -1
-    x_prev = -math.inf
     for b0 in range(0, n_pts, _BLOCK):
         b1 = min(b0 + _BLOCK, n_pts)
         x0 = min(max(s0 + ahead[b0], 0.0), s_end)
@@ -462,9 +460,11 @@ def handover_on_path(ex: float, ey: float, reach: float, ps: np.ndarray, pxs: np
 
 
 @njit(cache=True, nogil=True)
-def _gather(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray, ids: np.ndarray,
-            extra: np.ndarray, extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`gather_scene` without the mask."""
+def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
+                 ids: np.ndarray, extra: np.ndarray, extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``, then
+    the rows of ``extra``/``extra_ids`` (the snapshot marks those last rows:
+    :func:`shail_sumo.features.snapshot.trailing_mask`)."""
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
@@ -482,18 +482,6 @@ def _gather(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, ta
         out[n + i] = extra[i]
         out_ids[n + i] = extra_ids[i]
     return out, out_ids
-
-
-@njit(cache=True, nogil=True)
-def gather_scene(start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, table: np.ndarray,
-                 ids: np.ndarray, extra: np.ndarray,
-                 extra_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rows ``start:stop`` of ``table``/``ids`` whose track (``row_track``) is not ``hidden``, then
-    the rows of ``extra``/``extra_ids``; and a mask that is true on the ``extra`` rows."""
-    out, out_ids = _gather(start, stop, row_track, hidden, table, ids, extra, extra_ids)
-    mask = np.zeros(out.shape[0], np.bool_)
-    mask[out.shape[0] - extra.shape[0]:] = True
-    return out, out_ids, mask
 
 
 @njit(cache=True, nogil=True)
@@ -556,11 +544,11 @@ def scene_contacts(start: int, stop: int, row_track: np.ndarray, hidden: np.ndar
     rows of ``pairs`` (k, 2) as far as they fit, then :func:`decided_other_overlaps` of those pairs
     (0 when there are none). Returns (table, ids, number of pairs, others); the number may exceed
     ``pairs``' rows (then call :func:`touch_pairs` itself). Every returned array costs the caller
-    about half a microsecond, so the mask of the ``extra`` rows and the pairs are not returned.
+    about half a microsecond, so the pairs are not returned.
     Unless ``obs`` is empty, it also receives the ``"shail"`` observation of the scene
     (:func:`shail_sectors` with the ego's speed ``v``, ``yaw_rate`` and ``consts``): one call
     less per step for the simulator's default observation."""
-    out, out_ids = _gather(start, stop, row_track, hidden, table, ids, extra, extra_ids)
+    out, out_ids = gather_scene(start, stop, row_track, hidden, table, ids, extra, extra_ids)
     k, others = _scene_pairs(out, extra.shape[0], ex, ey, eh, el, ew, margin, tol, band, pairs)
     if obs.shape[0]:
         shail_sectors(ex, ey, eh, v, yaw_rate, out[:, :2], out[:, 2], out[:, 3], consts, obs)

@@ -40,23 +40,19 @@ class Snapshot:
     @classmethod
     def of_arrays(cls, t: float, ego_id: int, ego_xy: np.ndarray, ego_heading: float, ego_speed: float,
                   ego_yaw_rate: float, ego_accel: float, ego_length: float, ego_width: float, ids: np.ndarray,
-                  table: np.ndarray, reactive: np.ndarray | int) -> "Snapshot":
+                  table: np.ndarray, n_reactive: int) -> "Snapshot":
         """The snapshot whose others are the rows of ``table`` (n, 6: x, y, heading, speed, length,
-        width; the columns become views), built without the dataclass ``__init__`` (a simulator makes
-        one per step, and the frozen ``__init__``'s per-field ``object.__setattr__`` was most of the
-        cost). ``reactive`` is the mask, or how many of the last rows are handed over. The column
-        views and the mask are made on first use (a step's consumer often reads none of them).
-        Same fields, same values as the keyword constructor."""
+        width; the columns become views), the last ``n_reactive`` of them handed over, built without
+        the dataclass ``__init__`` (a simulator makes one per step, and the frozen ``__init__``'s
+        per-field ``object.__setattr__`` was most of the cost). The column views and the mask are
+        made on first use (a step's consumer often reads none of them). Same fields, same values as
+        the keyword constructor with ``reactive=trailing_mask(n, n_reactive)``."""
         snap = object.__new__(cls)
         snap.__dict__.update(
             t=t, ego_id=ego_id, ego_xy=ego_xy, ego_heading=ego_heading, ego_speed=ego_speed,
             ego_yaw_rate=ego_yaw_rate, ego_accel=ego_accel, ego_length=ego_length, ego_width=ego_width, ids=ids,
-            _table=table,
+            _table=table, _n_reactive=n_reactive,
         )
-        if isinstance(reactive, np.ndarray):
-            snap.__dict__["reactive"] = reactive
-        else:
-            snap.__dict__["_n_reactive"] = reactive
         return snap
 
     def __getattr__(self, name: str):

@@ -403,8 +403,7 @@ class CoSimulation:
         snap = Snapshot.of_arrays(self.frame * DT, self.ego_id, np.array((x, y)), h, self.ego_v, self.ego_yaw_rate,
                                   self.ego_a, self._ego_len, self._ego_wid, ids, table,
                                   len(extra_ids))
-        pairs = self._frame_pairs.get(self.frame)  # _replayed_pairs(), inlined for its usual case
-        n = 0 if pairs is not None and len(pairs) == 0 else self._replayed_pairs()
+        n = self._replayed_pairs()
         if others < 0:  # the ego may be hit, or a pair is within rounding of the threshold
             if n_pairs <= len(self._pairs):
                 i, j = self._pairs[:n_pairs].T.copy()
