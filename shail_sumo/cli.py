@@ -248,9 +248,17 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def _add_train(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train a learned model (bc or gail) on an experiment's training recordings")
-    p.add_argument("--model", choices=("bc", "gail"), required=True)
-    p.add_argument("--steps", type=int, default=None, help="gail: environment steps (default 1,000,000)")
+    p = sub.add_parser("train", help="train a learned model (bc, gail, hail or shail) on an experiment's training "
+                                     "recordings")
+    p.add_argument("--model", choices=("bc", "gail", "hail", "shail"), required=True)
+    p.add_argument("--steps", type=int, default=None,
+                   help="gail, hail, shail: low-level environment steps (default 1,000,000)")
+    p.add_argument("--options", choices=("constant", "smooth"), default="constant",
+                   help="hail, shail: the options' controller family (default constant, the paper's)")
+    p.add_argument("--predictor", choices=("fixed", "no_tail", "reference"), default="fixed",
+                   help="shail: the safety predictor (fixed; no_tail: without the braking tail; reference: the "
+                        "paper's, B1 included)")
+    p.add_argument("--no-early-termination", action="store_true", help="shail: mask only, options run to their end")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
     p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario with recordings 0-4")
     p.add_argument("--seed", type=int, default=0)
@@ -268,6 +276,18 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     data = ExpertData.concat([expert_data(args.scenario, r) for r in recs])
+    if args.model in ("hail", "shail"):
+        from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
+
+        hcfg = HAILConfig(safe=args.model == "shail", predictor=args.predictor,
+                          early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
+                          recordings=tuple(recs), **({"total_steps": args.steps} if args.steps else {}))
+        title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
+        with _progress(title, hcfg.total_steps) as advance:
+            _, _, done = train_hail(str(args.scenario), data, hcfg, args.out, progress=advance)
+        save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, done)
+        print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
+        return 0
     if args.model == "gail":
         from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
 

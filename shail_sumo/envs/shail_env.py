@@ -137,6 +137,10 @@ class ShailSumoEnv(gym.Env):
             info.update(collision.as_info())
         return info
 
+    def prediction_scene(self):
+        """The safety layer's view of the last step (:meth:`CoSimulation.prediction_scene`)."""
+        return self.sim.prediction_scene()
+
     def close(self) -> None:
         self.sim.close()
         super().close()

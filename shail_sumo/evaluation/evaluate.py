@@ -23,6 +23,9 @@ from shail_sumo.errors import ConfigError
 
 EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4}
 EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3)}
+LEARNED = ("bc", "gail", "hail", "shail")
+#: per-decision columns of an options model's ``decisions.csv``
+DECISION_COLUMNS = ("recording", "ego", "t", "option", "executed", "duration", "aborted", "mask")
 
 
 @dataclass(frozen=True)
@@ -31,7 +34,7 @@ class EvalConfig:
 
     scenario: str
     experiment: str = "A"
-    model: str = "expert"  # expert | idm | bc (with run_dir)
+    model: str = "expert"  # expert | idm | sumo | bc, gail, hail, shail (with run_dir)
     reactive: bool = True
     time_limit_s: float = 100.0
     max_egos: int | None = None
@@ -41,9 +44,10 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
             raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
-        if self.model not in ("expert", "idm", "sumo", "bc", "gail"):
-            raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm, sumo or a --run of bc")
-        if self.model in ("bc", "gail") and not self.run_dir:
+        if self.model not in ("expert", "idm", "sumo") + LEARNED:
+            raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm, sumo or a --run of "
+                              f"{', '.join(LEARNED)}")
+        if self.model in LEARNED and not self.run_dir:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
@@ -95,6 +99,35 @@ def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=No
     return out
 
 
+def run_option_episodes(env, model, egos: list[int], recording: int, progress=None) -> tuple[list, list[tuple]]:
+    """One deterministic episode per ego of an options policy (masked argmax) on an options env
+    (:class:`~shail_sumo.envs.options_env.ShailOptionsEnv`): its :class:`EpisodeRecord` objects,
+    built from the low-level steps, and one row of :data:`DECISION_COLUMNS` per decision."""
+    from shail_sumo.evaluation.metrics import EpisodeRecord
+
+    rec = env.unwrapped.sim.data[recording]
+    end_t = (rec.frame_end - 1) * 0.1
+    out, decisions = [], []
+    for n, ego in enumerate(egos):
+        obs, info = env.reset(options={"ego": int(ego), "recording": recording})
+        infos = [info]
+        done = False
+        while not done:
+            mask = env.action_masks()
+            o, _ = model.predict(obs, action_masks=mask, deterministic=True)
+            t = info["t"]
+            obs, _, te, tr, info = env.step(int(o))
+            infos.extend(info["ll_infos"])
+            decisions.append((recording, int(ego), round(t, 1), int(info["option"]), int(info["executed"]),
+                              int(info["duration"]), int(info["aborted"]), "".join("1" if m else "0" for m in mask)))
+            done = te or tr
+        out.append(EpisodeRecord.from_steps(infos, recording_end_t=end_t,
+                                            success_end=bool(env.unwrapped.sim.last.reached_end)))
+        if progress:
+            progress(n + 1, len(egos))
+    return out, decisions
+
+
 def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
     """Run the model and the expert on every test ego; write and return the summary."""
     from shail_sumo.envs.shail_env import ShailSumoEnv
@@ -113,6 +146,14 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
                                ego_driver="sumo")
             policy = run_episodes(env, lambda e, o, i: 0.0, egos, cfg.recording, progress)
+        elif cfg.model in ("hail", "shail"):
+            from shail_sumo.policies.loading import load_sb3_model
+            from shail_sumo.training.hail import make_options_env
+
+            run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
+            model = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+            opt_env = make_options_env(env, **run_cfg["options_env"])
+            policy, decisions = run_option_episodes(opt_env, model, egos, cfg.recording, progress)
         elif cfg.model == "gail":
             from shail_sumo.policies.loading import load_sb3_model
             from shail_sumo.training.gail import gail_agent
@@ -130,6 +171,13 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
     summary = summarize(policy, expert)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    if cfg.model in ("hail", "shail"):
+        import csv
+
+        with (out_dir / "decisions.csv").open("w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh)
+            w.writerow(DECISION_COLUMNS)
+            w.writerows(decisions)
     write_episodes_csv(out_dir / "episodes.csv", policy)
     write_episodes_csv(out_dir / "expert_episodes.csv", expert)
     (out_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=1) + "\n")

@@ -69,6 +69,14 @@ class Snapshot:
         return value
 
     @property
+    def table(self) -> np.ndarray:
+        """(n, 6) the others' x, y, heading, speed, length, width (the array :meth:`of_arrays` got)."""
+        t = self.__dict__.get("_table")
+        if t is None:
+            t = np.column_stack([self.xy, self.heading, self.speed, self.length, self.width]).astype(np.float64)
+        return t
+
+    @property
     def n(self) -> int:
         return len(self.ids)
 

@@ -49,6 +49,7 @@ from shail_sumo.features.safety import (
     overlaps_pairs,
 )
 from shail_sumo.features.observations import SHAIL_CONSTS, SHAIL_SIZE
+from shail_sumo.features.option_safety import PredictionScene
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
@@ -285,6 +286,29 @@ class CoSimulation:
         if self.config.reactive and self.step_count % self.config.check_every == 0:
             handovers = self._check_handover(f)
         return self._observe(handovers)
+
+    def prediction_scene(self) -> PredictionScene:
+        """The safety layer's view of the last step (:mod:`shail_sumo.features.option_safety`): the
+        ego on its recorded path, and every other vehicle of the snapshot (same rows) with its
+        recorded path and where it is on it (replayed: at the frame's sample; handed over: its state)."""
+        if self.last is None:
+            raise InputError("prediction_scene() before reset(); call reset(recording, ego) first")
+        rec = self.rec
+        snap = self.last.snapshot
+        sl = self._rows
+        rk = rec.row_track[sl]
+        visible = ~self._hidden[rk]
+        ks = rk[visible]
+        s = rec.row_s[sl][visible]
+        if self.reactive:
+            ks = np.concatenate([ks, np.fromiter(self.reactive, np.int64, len(self.reactive))])
+            s = np.concatenate([s, [r.s for r in self.reactive.values()]])
+        if len(ks) != snap.n:  # the snapshot's rows are gathered in this order (gather_scene)
+            raise RuntimeError(f"prediction scene has {len(ks)} vehicles, the snapshot {snap.n}")
+        offsets, points = rec.flat_paths
+        p = self.ego_path
+        return PredictionScene(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, self._ego_len, self._ego_wid,
+                               snap.table, ks.astype(np.int64), np.asarray(s, np.float64), offsets, points)
 
     def expert_accel(self) -> float:
         """The recorded ego's derived acceleration for the next step (0 past its recording)."""

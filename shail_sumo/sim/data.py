@@ -114,6 +114,28 @@ class RecordingData:
             e = self._expert[track_id] = expert_accelerations(self.path(track_id))
         return e
 
+    @functools.cached_property
+    def flat_paths(self) -> tuple[np.ndarray, np.ndarray]:
+        """Every track's :class:`RecordedPath` (track index order) packed for compiled code:
+        ``offsets`` (m + 1,) and ``points`` (4, P): arc length, x, y, heading; path k is
+        ``points[:, offsets[k]:offsets[k + 1]]``."""
+        paths = [self.path(int(tid)) for tid in self.track_ids]
+        n = np.array([len(p.s) for p in paths], np.int64)
+        offsets = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
+        points = np.vstack([np.concatenate([getattr(p, a) for p in paths]) for a in ("s", "x", "y", "heading")])
+        return offsets, np.ascontiguousarray(points, np.float64)
+
+    @functools.cached_property
+    def row_s(self) -> np.ndarray:
+        """(N,) per row: the arc length of its track's recorded path at the row's frame."""
+        frame = np.repeat(np.arange(self.frame0, self.frame_end), np.diff(self.frame_start))
+        out = np.empty(len(self.row_track))
+        for k, tid in enumerate(self.track_ids.tolist()):
+            rows = np.flatnonzero(self.row_track == k)
+            s_at = self.path(int(tid)).s_at_frame
+            out[rows] = s_at[np.minimum(frame[rows] - int(self.first_frame[k]), len(s_at) - 1)]
+        return out
+
     def egos(self, min_frames: int = 10) -> np.ndarray:
         """Track ids that can be the ego: routed, and present for at least ``min_frames`` frames."""
         ok = [tid for tid, f0, f1 in zip(self.track_ids, self.first_frame, self.last_frame)
