@@ -137,6 +137,16 @@ def test_car_close_behind_does_not_mask_slowing_down() -> None:
     assert no_exempt[0] and not no_exempt[1:].all()
 
 
+def test_a_stop_in_someones_lane_is_no_safe_stop() -> None:
+    # a car crossing along x = 4.5 at 5 m/s reaches the ego's side of the road in 1.2 s, after an
+    # ego slowing from 3 m/s to 2 m/s has stopped (0.7 s) with its front in that lane; without the
+    # hold that stop looks safe
+    sc = scene(3.0, [(straight(4.5, -9.45, math.pi / 2), 0.0, 5.0)])
+    i = V.tolist().index(2.0)
+    assert not mask_of(sc)[i] and mask_of(sc, PredictorConfig(hold_s=0.0))[i]
+    assert mask_of(sc)[0]  # braking at once stops short of that lane
+
+
 def test_vehicle_past_its_path_end_has_left() -> None:
     # a car standing 10 m ahead at the very end of its path is predicted gone from the next step
     s, x, y, h = straight(10.0, 0.0, 0.0, length=2.0)
@@ -162,13 +172,15 @@ def _conflicts_numpy(sc: PredictionScene, plan: np.ndarray, cfg: PredictorConfig
     """The predictor's rule, step by step in numpy (reference for the kernel)."""
     s, v = sc.ego_s, sc.ego_v
     acc = list(plan * cfg.accel_scale)
-    t = 0
+    t = held = 0
     exempt: set[int] = set()
     while True:
         if t < len(acc):
             a = acc[t]
         elif cfg.tail and v > 0:
             a = -10.0
+        elif cfg.tail and held < round(cfg.hold_s / DT):
+            a, held = 0.0, held + 1
         else:
             return -1
         s, v, _ = step_dynamics(s, v, a)
@@ -213,12 +225,13 @@ def test_predictor_kernel_matches_numpy_on_random_scenes() -> None:
             others.append((straight(x0, y0, h, length=60.0, step=0.5), rng.uniform(0, 10), rng.uniform(0, 10)))
         sc = scene(rng.uniform(0, 10), others)
         p, n = plans(opts, sc.ego_v, rng.uniform(-2, 2))
-        for cfg in (PredictorConfig(), PredictorConfig(geometry="circle", exempt_followers=False, tail=False)):
+        for cfg in (PredictorConfig(), PredictorConfig(hold_s=0.0),
+                    PredictorConfig(geometry="circle", exempt_followers=False, tail=False)):
             got = conflicts(sc, p, n, cfg)
             want = [_conflicts_numpy(sc, p[k, : n[k]], cfg) for k in range(len(n))]
             agree += got.tolist() == want
             hits += sum(w > 0 for w in want)
-    assert agree == 120 and hits > 50  # every scene agrees, and many have conflicts
+    assert agree == 180 and hits > 80  # every scene agrees, and many have conflicts
 
 
 def test_mask_always_holds_hardbrake() -> None:

@@ -4,7 +4,8 @@ One step of :class:`ShailOptionsEnv` runs one option ``(v, t)`` of an
 :class:`~shail_sumo.features.options.OptionSet`: its controller's plan (m/s^2, made from the ego's
 speed and acceleration when the option starts) is executed on the low-level env step by step until
 ``t`` elapses or the episode ends, or, with early termination (SHAIL), until the rest of the plan
-plus its braking tail is no longer safe, whereupon the selector chooses again.
+plus its braking tail is no longer safe, whereupon the selector chooses again (HardBrake, always
+valid, is never cut short).
 
 With a safety predictor (SHAIL) :meth:`ShailOptionsEnv.action_masks` gives p_safe(o | h) of every
 option at the current decision (:func:`~shail_sumo.features.option_safety.safe_mask`; HardBrake is
@@ -96,7 +97,7 @@ class ShailOptionsEnv(gym.Wrapper):
             ret += self.gamma ** i * float(r)
             if terminated or truncated:
                 break
-            if self.early_termination and i + 1 < len(plan) and \
+            if self.early_termination and executed != self.options.hard_brake and i + 1 < len(plan) and \
                     not plan_is_safe(self._scene(), plan[i + 1:], self.safety):
                 aborted = True
                 break

@@ -6,7 +6,9 @@ path (m/s^2, exactly what will be executed: the reference's /10 bug B1 is fixed)
 *braking tail* to standstill at the largest deceleration (-10 m/s^2), keeps the ego's oriented
 rectangle, grown by ``margin`` on every side, clear of every other vehicle of the scene over the
 plan's duration plus the braking time (the tail means: after this option, stopping is still
-possible; the reference checked 0.5 s and no tail, B2).
+possible; the reference checked 0.5 s and no tail, B2). Where the tail stops the ego, it must then
+stand clear for ``hold_s`` more (a stop with the ego's front in a lane someone is about to drive
+through is no safe stop: that car is not handed over, as the ego would be at fault).
 
 Other vehicles are predicted at their **current speed along their own recorded path's geometry**
 (never its future timing: where the recording has a car braking, the prediction does not know it);
@@ -54,24 +56,30 @@ class PredictorConfig:
     accel_scale: float = 1.0  # 0.1 reproduces the reference's bug B1
     exempt_followers: bool = True
     follower_angle_deg: float = 45.0
+    #: after the tail has stopped the ego: how long (s) it must still stand clear of the others
+    #: where it stopped (a stop with the ego's front in someone's lane is no safe stop)
+    hold_s: float = 1.0
 
     def __post_init__(self) -> None:
         if self.geometry not in ("box", "circle"):
             raise ConfigError(f"PredictorConfig.geometry={self.geometry!r}: use 'box' or 'circle'")
         check_number("PredictorConfig", "margin", self.margin, minimum=0.0, strict=False)
         check_number("PredictorConfig", "accel_scale", self.accel_scale, minimum=0.0)
+        check_number("PredictorConfig", "hold_s", self.hold_s, minimum=0.0, strict=False)
         if not 0.0 <= self.follower_angle_deg <= 90.0:
             raise ConfigError(f"PredictorConfig.follower_angle_deg={self.follower_angle_deg} must lie in [0, 90]")
 
     @classmethod
     def reference(cls) -> "PredictorConfig":
         """The reference implementation's predictor (circles, 0.5 s, no tail, B1)."""
-        return cls(margin=0.0, tail=False, geometry="circle", accel_scale=0.1, exempt_followers=False)
+        return cls(margin=0.0, tail=False, geometry="circle", accel_scale=0.1, exempt_followers=False, hold_s=0.0)
 
-    def kernel_args(self) -> tuple[float, float, float, bool, float]:
-        """(tail deceleration or 0, accel scale, margin, circles?, cos of the follower angle or 2)."""
+    def kernel_args(self) -> tuple[float, float, float, bool, float, int]:
+        """(tail deceleration or 0, accel scale, margin, circles?, cos of the follower angle or 2,
+        standstill steps checked after the tail)."""
         return (A_MIN if self.tail else 0.0, self.accel_scale, self.margin, self.geometry == "circle",
-                math.cos(math.radians(self.follower_angle_deg)) if self.exempt_followers else 2.0)
+                math.cos(math.radians(self.follower_angle_deg)) if self.exempt_followers else 2.0,
+                int(round(self.hold_s / DT)) if self.tail else 0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -98,10 +106,11 @@ class PredictionScene:
 
 
 @njit(cache=True, nogil=True)
-def _ego_states(plan: np.ndarray, n: int, scale: float, tail: float, s0: float, v0: float, dt: float,
+def _ego_states(plan: np.ndarray, n: int, scale: float, tail: float, hold: int, s0: float, v0: float, dt: float,
                 cap: int, out_s: np.ndarray) -> int:
     """The ego's arc lengths after each step of ``plan[:n]`` (scaled) and then of the braking tail
-    (``tail`` < 0) until it stands, at most ``cap`` steps, into ``out_s``; returns the count."""
+    (``tail`` < 0) until it stands, then ``hold`` steps standing, at most ``cap`` steps, into
+    ``out_s``; returns the count."""
     s, v = s0, v0
     k = 0
     for i in range(n):
@@ -125,12 +134,17 @@ def _ego_states(plan: np.ndarray, n: int, scale: float, tail: float, s0: float, 
             v = v2
             out_s[k] = s
             k += 1
+        for _ in range(hold):
+            if k >= cap:
+                break
+            out_s[k] = s
+            k += 1
     return k
 
 
 @njit(cache=True, nogil=True)
 def option_conflicts(plans: np.ndarray, steps: np.ndarray, tail: float, scale: float, margin: float, circle: bool,
-                     follower_cos: float, ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float,
+                     follower_cos: float, hold: int, ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float,
                      v0: float, el: float, ew: float, others: np.ndarray, o_path: np.ndarray, o_s: np.ndarray,
                      offsets: np.ndarray, points: np.ndarray, dt: float) -> np.ndarray:
     """For each plan (row k of ``plans``, its first ``steps[k]`` accelerations): the first future
@@ -141,7 +155,7 @@ def option_conflicts(plans: np.ndarray, steps: np.ndarray, tail: float, scale: f
     cap = 0
     for k in range(n_opt):
         cap = max(cap, steps[k])
-    cap += 2 + int(math.ceil((v0 + 10.0 * cap * dt * max(scale, 1.0)) / 10.0 / dt))  # tail steps, bounded
+    cap += 2 + hold + int(math.ceil((v0 + 10.0 * cap * dt * max(scale, 1.0)) / 10.0 / dt))  # tail, hold
     res = np.full(n_opt, -1, np.int64)
     ego_end = ps[ps.shape[0] - 1]
     # the others' predicted poses (filled on first use): x, y, heading; present while on their path
@@ -153,7 +167,7 @@ def option_conflicts(plans: np.ndarray, steps: np.ndarray, tail: float, scale: f
     es = np.empty(cap)
     exempt = np.zeros(n_o, np.bool_)
     for k in range(n_opt):
-        m = _ego_states(plans[k], steps[k], scale, tail, s0, v0, dt, cap, es)
+        m = _ego_states(plans[k], steps[k], scale, tail, hold, s0, v0, dt, cap, es)
         exempt[:] = False
         hit = -1
         for t in range(m):
@@ -207,9 +221,9 @@ def option_conflicts(plans: np.ndarray, steps: np.ndarray, tail: float, scale: f
 
 def conflicts(scene: PredictionScene, plans: np.ndarray, steps: np.ndarray, cfg: PredictorConfig) -> np.ndarray:
     """:func:`option_conflicts` of ``plans`` in ``scene``: per plan the first conflicting step or -1."""
-    tail, scale, margin, circle, fcos = cfg.kernel_args()
+    tail, scale, margin, circle, fcos, hold = cfg.kernel_args()
     return option_conflicts(np.ascontiguousarray(plans, np.float64), np.asarray(steps, np.int64), tail, scale, margin,
-                            circle, fcos, scene.ego_ps, scene.ego_px, scene.ego_py, scene.ego_ph, float(scene.ego_s),
+                            circle, fcos, hold, scene.ego_ps, scene.ego_px, scene.ego_py, scene.ego_ph, float(scene.ego_s),
                             float(scene.ego_v), float(scene.ego_length), float(scene.ego_width), scene.others,
                             scene.other_path, scene.other_s, scene.paths_offsets, scene.paths_points, DT)
 
