@@ -104,6 +104,7 @@ def run(scenario: str, recording: int, options: OptionSet, predictor: PredictorC
         "masked_share": dict(zip(options.names(), masked.round(4).tolist())),
         "decision_us": {"median": 1e6 * float(np.median(env.decide_s)),
                         "p99": 1e6 * float(np.percentile(env.decide_s, 99))},
+        "_episodes": (episodes, experts),
         "check_us": {"median": 1e6 * float(np.median(env.check_s)) if env.check_s else None,
                      "p99": 1e6 * float(np.percentile(env.check_s, 99)) if env.check_s else None},
     }
@@ -117,6 +118,7 @@ def main(argv=None) -> int:
     ap.add_argument("--predictor", choices=("fixed", "no_tail", "reference"), default="fixed")
     ap.add_argument("--hold", type=float, default=None, help="override PredictorConfig.hold_s (s)")
     ap.add_argument("--margin", type=float, default=None, help="override PredictorConfig.margin (m)")
+    ap.add_argument("--speeds", default=None, help="option target speeds, e.g. 0,1,2,4,6,8,10 (default: the paper's)")
     ap.add_argument("--max-egos", type=int, default=None)
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
@@ -129,10 +131,12 @@ def main(argv=None) -> int:
         pred = replace(pred, hold_s=args.hold)
     if args.margin is not None:
         pred = replace(pred, margin=args.margin)
-    options = OptionSet(family=args.family)
+    options = OptionSet(family=args.family) if args.speeds is None else \
+        OptionSet(tuple(float(v) for v in args.speeds.split(",")), family=args.family)
     results = []
     for r in parse_recordings(args.recordings):
         res = run(args.scenario, r, options, pred, args.max_egos)
+        res.pop("_episodes")
         results.append(res)
         print(f"rec {r:03d}: {res['egos']} egos, success {100 * res['success_rate']:.1f} %, at-fault "
               f"{100 * res['ego_at_fault_collision_rate']:.1f} %, JSD {res['accel_jsd']:.3f}, early termination "

@@ -337,6 +337,22 @@ def cmd_table(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_safety_figure(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("safety-figure", help="draw SHAIL's safety layer at work from evaluations of hail/shail runs")
+    p.add_argument("evals", type=Path, nargs="+", help="directories written by 'shail-sumo evaluate --run RUN'")
+    p.add_argument("--scenario", type=Path, required=True, help="the converted scenario they were evaluated on")
+    p.add_argument("--ego", type=int, default=None, help="the episode drawn on the map (default: most masking)")
+    p.add_argument("--out", type=Path, required=True, help="PNG file")
+    p.set_defaults(func=cmd_safety_figure)
+
+
+def cmd_safety_figure(args: argparse.Namespace) -> int:
+    from shail_sumo.evaluation.figures import safety_figure
+
+    print(f"wrote {safety_figure(args.evals, args.scenario, args.out, args.ego)}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="shail-sumo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -346,6 +362,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_evaluate(sub)
     _add_train(sub)
     _add_table(sub)
+    _add_safety_figure(sub)
     return parser
 
 

@@ -255,14 +255,14 @@ class LineEnv(gym.Env):
     """The ego on a straight road (double integrator), reward r_t = t + 1 on the t-th step of the
     episode; ``car_at`` (step -> x of a stopped car, or None) sets the scene the predictor sees."""
 
-    def __init__(self, v0: float = 6.0, car_at=lambda k: None, horizon: int = 100) -> None:
+    def __init__(self, v0: float = 6.0, car_at=lambda k: None, horizon: int = 100, end_s: float = 1e9) -> None:
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, (2,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
-        self.v0, self.car_at, self.horizon = v0, car_at, horizon
+        self.v0, self.car_at, self.horizon, self.end_s = v0, car_at, horizon, end_s
         self.actions: list[float] = []
 
     def _info(self):
-        return {"speed": self.v, "accel": self.a, "t": self.k * DT}
+        return {"speed": self.v, "accel": self.a, "t": self.k * DT, "success": self.s >= self.end_s}
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
@@ -274,7 +274,9 @@ class LineEnv(gym.Env):
         self.actions.append(a)
         self.s, self.v, self.a = step_dynamics(self.s, self.v, a)
         self.k += 1
-        return np.array([self.s, self.v], np.float32), float(self.k), False, self.k >= self.horizon, self._info()
+        end = self.s >= self.end_s
+        return np.array([self.s, self.v], np.float32), float(self.k), end, not end and self.k >= self.horizon, \
+            self._info()
 
     def prediction_scene(self) -> PredictionScene:
         x = self.car_at(self.k)
@@ -318,3 +320,27 @@ def test_masked_option_runs_hardbrake_instead() -> None:
     assert info["option"] == 6 and info["executed"] == 0 and base.actions[0] == -10.0
     with pytest.raises(InputError, match="not one of"):
         env.step(7)
+
+
+def test_reaching_the_path_end_is_a_truncation_for_learning_only() -> None:
+    for flag in (False, True):
+        env = ShailOptionsEnv(LineEnv(v0=6.0, end_s=2.0), OPTS, end_is_truncation=flag)
+        env.reset(seed=0)
+        _, _, terminated, truncated, info = env.step(3)
+        assert info["success"] and info["duration"] == 4  # 2 m at 6 m/s slowing to 4 m/s
+        assert (terminated, truncated) == ((False, True) if flag else (True, False))
+
+
+def test_smooth_tau_closes_the_speed_error_over_at_least_tau() -> None:
+    fast = plans(OptionSet(family="smooth", tau=0.0, jerk=100.0), 3.0, 0.0)[0]
+    slow = plans(OptionSet(family="smooth", tau=1.0, jerk=100.0), 3.0, 0.0)[0]
+    i = V.tolist().index(4.0)
+    # 1 m/s to gain: within the option's 0.5 s -> 2 m/s^2; over 1 s -> 1 m/s^2 at first
+    assert fast[i, 0] == pytest.approx(2.0) and slow[i, 0] == pytest.approx(1.0)
+
+
+def test_options_env_passes_gymnasium_checks() -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    env = ShailOptionsEnv(LineEnv(), OPTS, PredictorConfig())
+    check_env(env, skip_render_check=True)

@@ -21,6 +21,12 @@ discriminator's. ``info`` carries the low-level (observation, action) pairs exec
 and, unless ``step_infos=False``, the low-level step infos (``ll_infos``), so the discriminator
 and the metrics work on low-level steps unchanged; ``duration`` is the number of low-level steps
 (the semi-MDP discounts by gamma^duration between decisions).
+
+``end_is_truncation`` (training): reaching the end of the recorded path ends the episode as a
+*truncation*, not a termination. The recording ends there, the road does not; as a termination
+it would be an absorbing state worth nothing, and with the discriminator's reward (always > 0)
+the learner would be paid to never get there (the absorbing-state bias of adversarial imitation).
+Collisions stay terminations.
 """
 
 from __future__ import annotations
@@ -41,7 +47,8 @@ class ShailOptionsEnv(gym.Wrapper):
     ``speed`` and ``accel`` and a ``prediction_scene()`` on its unwrapped env)."""
 
     def __init__(self, env: gym.Env, options: OptionSet = OptionSet(), safety: PredictorConfig | None = None,
-                 early_termination: bool | None = None, gamma: float = 0.99, step_infos: bool = True) -> None:
+                 early_termination: bool | None = None, gamma: float = 0.99, step_infos: bool = True,
+                 end_is_truncation: bool = False) -> None:
         super().__init__(env)
         if not 0.0 < gamma <= 1.0:
             raise InputError(f"gamma={gamma} must lie in (0, 1]")
@@ -52,6 +59,7 @@ class ShailOptionsEnv(gym.Wrapper):
             raise InputError("early_termination needs a safety predictor; pass safety=PredictorConfig()")
         self.gamma = float(gamma)
         self.step_infos = step_infos
+        self.end_is_truncation = end_is_truncation
         self.action_space = gym.spaces.Discrete(options.n)
         self.observation_space = env.observation_space
         self._mask = np.ones(options.n, bool)
@@ -111,6 +119,8 @@ class ShailOptionsEnv(gym.Wrapper):
                "ll_actions": np.asarray(ll_act, np.float32), "ll_rewards": np.asarray(ll_rew)}
         if self.step_infos:
             out["ll_infos"] = ll_infos
+        if terminated and self.end_is_truncation and info.get("success", False):
+            terminated, truncated = False, True  # the road goes on past the recording: bootstrap it
         return obs, ret, terminated, truncated, out
 
     # ------------------------------------------------------------------------------------------

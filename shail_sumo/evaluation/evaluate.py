@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
 
@@ -40,6 +40,8 @@ class EvalConfig:
     max_egos: int | None = None
     seed: int = 0
     run_dir: str | None = None  # a training run (shail-sumo train) for learned models
+    #: the results table's row (options models: their variant, see :func:`options_label`)
+    label: str | None = None
 
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
@@ -99,6 +101,18 @@ def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=No
     return out
 
 
+def options_label(run_config: dict) -> str:
+    """``hail-constant``, ``shail-smooth``, ``shail-constant-no_tail``, ``shail-constant-reference``,
+    ``shail-constant-no_early_termination``: the table row of a HAIL/SHAIL run."""
+    env = run_config["options_env"]
+    label = f"{run_config['model']}-{env['options']['family']}"
+    if env["predictor"] not in (None, "fixed"):
+        label += f"-{env['predictor']}"
+    if env["predictor"] and not env["early_termination"]:
+        label += "-no_early_termination"
+    return label
+
+
 def run_option_episodes(env, model, egos: list[int], recording: int, progress=None) -> tuple[list, list[tuple]]:
     """One deterministic episode per ego of an options policy (masked argmax) on an options env
     (:class:`~shail_sumo.envs.options_env.ShailOptionsEnv`): its :class:`EpisodeRecord` objects,
@@ -154,6 +168,7 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             model = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
             opt_env = make_options_env(env, **run_cfg["options_env"])
             policy, decisions = run_option_episodes(opt_env, model, egos, cfg.recording, progress)
+            cfg = replace(cfg, label=options_label(run_cfg))
         elif cfg.model == "gail":
             from shail_sumo.policies.loading import load_sb3_model
             from shail_sumo.training.gail import gail_agent

@@ -14,7 +14,7 @@ from typing import Sequence
 import numpy as np
 
 from shail_sumo.evaluation.metrics import DEFAULT_ACCEL_BINS, accel_histogram, read_episodes_csv
-from shail_sumo.evaluation.table import MODEL_ORDER
+from shail_sumo.evaluation.table import model_rank, row_key, row_name
 
 #: (summary key, axis label, scale) of the bar panels.
 BAR_METRICS = (("success_rate", "Success %", 100.0), ("travel_distance", "Travel distance (m)", 1.0),
@@ -23,11 +23,11 @@ BAR_METRICS = (("success_rate", "Success %", 100.0), ("travel_distance", "Travel
 
 def _models(results: dict[str, dict[str, dict]]) -> list[str]:
     found = {m for exp in results.values() for m in exp}
-    return sorted(found, key=lambda m: (MODEL_ORDER.index(m) if m in MODEL_ORDER else 99, m))
+    return sorted(found, key=model_rank)
 
 
 def _label(model: str) -> str:
-    return "Expert" if model == "expert" else model.upper()
+    return row_name(model)
 
 
 def pooled_accelerations(runs: Sequence[Path]) -> dict[tuple[str, str], np.ndarray]:
@@ -37,7 +37,7 @@ def pooled_accelerations(runs: Sequence[Path]) -> dict[tuple[str, str], np.ndarr
     for run in runs:
         run = Path(run)
         cfg = json.loads((run / "config.json").read_text())
-        key = (cfg["experiment"], cfg["model"])
+        key = (cfg["experiment"], row_key(cfg))
         out.setdefault(key, []).extend(ep.step_accel for ep in read_episodes_csv(run / "episodes.csv"))
         exp_key = (cfg["experiment"], "expert")
         if exp_key not in out and (run / "expert_episodes.csv").is_file():
@@ -90,6 +90,114 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
         ax.set_title(f"experiment {exp}: acceleration distributions")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def _read_decisions(run: Path) -> list[dict]:
+    import csv
+
+    with (Path(run) / "decisions.csv").open(newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _lane_shapes(scenario: Path) -> list[np.ndarray]:
+    from lxml import etree
+
+    manifest = json.loads((Path(scenario) / "manifest.json").read_text())
+    root = etree.parse(str(Path(scenario) / manifest["network"]["file"])).getroot()
+    return [np.array([[float(v) for v in p.split(",")[:2]] for p in lane.get("shape").split()])
+            for lane in root.iter("lane")]
+
+
+def safety_figure(eval_dirs: Sequence[Path], scenario: Path, path: str | Path, ego: int | None = None) -> Path:
+    """SHAIL's safety layer at work, from the ``decisions.csv`` of options-model evaluations: per
+    option the share of decisions at which it was masked and at which it was chosen, the share of
+    options cut short by early termination, and one episode drawn on the map (the SUMO network's
+    lanes) with the option executed at every step. ``ego``: the episode drawn (default: of the
+    first evaluation, the one that used the most different options, then masked the most)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from shail_sumo.errors import InputError
+
+    eval_dirs = [Path(d) for d in eval_dirs]
+    for d in eval_dirs:
+        if not (d / "decisions.csv").is_file():
+            raise InputError(f"{d}: no decisions.csv; pass evaluations of hail or shail runs ('shail-sumo evaluate --run')")
+    rows = [r for d in eval_dirs for r in _read_decisions(d)]
+    if not rows:
+        raise InputError(f"{eval_dirs[0]}: decisions.csv is empty; evaluate on at least one ego")
+    cfg = json.loads((eval_dirs[0] / "config.json").read_text())
+    run_cfg = json.loads((Path(cfg["run_dir"]) / "config.json").read_text())
+    from shail_sumo.features.options import OptionSet
+
+    names = OptionSet.from_dict(run_cfg["options_env"]["options"]).names()
+    k = len(names)
+    masks = np.array([[c == "1" for c in r["mask"]] for r in rows])
+    chosen = np.bincount([int(r["executed"]) for r in rows], minlength=k) / len(rows)
+    aborted = np.mean([r["aborted"] == "1" for r in rows])
+    fig = plt.figure(figsize=(15, 5.5), constrained_layout=True)
+    grid = fig.add_gridspec(1, 3, width_ratios=[1, 1, 1.4])
+    ax = fig.add_subplot(grid[0, 0])
+    x = np.arange(k)
+    ax.bar(x - 0.2, 100 * (1 - masks.mean(0)), 0.4, label="masked (unsafe)")
+    ax.bar(x + 0.2, 100 * chosen, 0.4, label="chosen")
+    ax.set_xticks(x, [n.replace(" (HardBrake)", "\nHardBrake") for n in names], rotation=45, fontsize=8)
+    ax.set_ylabel("% of decisions")
+    ax.set_title(f"{len(rows)} decisions, {len(eval_dirs)} run(s): options cut short\nby early termination: "
+                 f"{100 * aborted:.1f} %")
+    ax.legend(fontsize=8)
+    ax.grid(axis="y", alpha=0.3)
+    ax = fig.add_subplot(grid[0, 1])
+    n_safe = masks.sum(1)
+    ax.hist(n_safe, bins=np.arange(0.5, k + 1.5), rwidth=0.8)
+    ax.set_xlabel("safe options at a decision")
+    ax.set_ylabel("decisions")
+    ax.set_yscale("log")
+    ax.set_title("how many options the mask leaves")
+    ax.grid(alpha=0.3)
+    first = [r for r in _read_decisions(eval_dirs[0])]
+    if ego is None:
+        used: dict[int, set] = {}
+        masked: dict[int, int] = {}
+        for r in first:
+            used.setdefault(int(r["ego"]), set()).add(r["executed"])
+            masked[int(r["ego"])] = masked.get(int(r["ego"]), 0) + r["mask"].count("0")
+        ego = max(used, key=lambda e: (len(used[e]), masked[e], -e))
+    dec = [r for r in first if int(r["ego"]) == ego]
+    if not dec:
+        raise InputError(f"ego {ego} is not in {eval_dirs[0]}/decisions.csv; pick one of its egos")
+    eps = [e for e in read_episodes_csv(eval_dirs[0] / "episodes.csv") if e.ego == ego]
+    ep = eps[0]
+    step_option = np.concatenate([np.full(int(r["duration"]), int(r["executed"])) for r in dec])
+    ax = fig.add_subplot(grid[0, 2])
+    lo, hi = np.array([ep.x.min(), ep.y.min()]) - 25, np.array([ep.x.max(), ep.y.max()]) + 25
+    for shape in _lane_shapes(scenario):
+        if ((shape >= lo) & (shape <= hi)).all(axis=1).any():
+            ax.plot(shape[:, 0], shape[:, 1], color="0.8", lw=0.8, zorder=1)
+    cmap = plt.get_cmap("viridis", k)
+    n = min(len(step_option), len(ep.x) - 1)
+    for i in range(n):
+        ax.plot(ep.x[i:i + 2], ep.y[i:i + 2], color=cmap(step_option[i]), lw=3, zorder=2)
+    t_dec = np.cumsum([0] + [int(r["duration"]) for r in dec])
+    cut = [t_dec[j + 1] for j, r in enumerate(dec) if r["aborted"] == "1" and t_dec[j + 1] < len(ep.x)]
+    ax.scatter(ep.x[cut], ep.y[cut], marker="x", color="r", s=30, zorder=3, label="early termination")
+    if ep.collided:
+        ax.scatter(ep.x[-1:], ep.y[-1:], marker="*", color="k", s=120, zorder=4, label="collision")
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_aspect("equal")
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(-0.5, k - 0.5))
+    bar = fig.colorbar(sm, ax=ax, ticks=range(k), fraction=0.04)
+    bar.ax.set_yticklabels([nm.split(" ")[0] for nm in names], fontsize=7)
+    ax.set_title(f"ego {ego} (recording {ep.recording:03d}): option executed along its path")
+    ax.legend(fontsize=8, loc="lower right")
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)

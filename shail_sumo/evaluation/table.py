@@ -19,6 +19,24 @@ COLUMNS = (("success_rate", "Success %", 100.0, 1), ("travel_distance", "Travel 
 MODEL_ORDER = ("expert", "idm", "sumo", "bc", "gail", "hail", "shail")
 
 
+def row_key(eval_config: dict) -> str:
+    """The table row of an evaluation: its model, or for options models their variant
+    (``shail-constant``, ``shail-smooth``, ablations ``shail-constant-no_tail`` ...)."""
+    return eval_config.get("label") or eval_config["model"]
+
+
+def model_rank(key: str) -> tuple[int, str]:
+    base = key.split("-")[0]
+    return (MODEL_ORDER.index(base) if base in MODEL_ORDER else 99, key)
+
+
+def row_name(key: str) -> str:
+    if key == "expert":
+        return "Expert"
+    base, _, variant = key.partition("-")
+    return base.upper() + (f" ({variant.replace('-', ', ')})" if variant else "")
+
+
 def collect(runs: Sequence[Path]) -> dict[str, dict[str, dict]]:
     """experiment -> model -> metric -> {mean, two_sigma, n_seeds}, from evaluation directories."""
     groups: dict[tuple[str, str], list[dict]] = {}
@@ -29,7 +47,7 @@ def collect(runs: Sequence[Path]) -> dict[str, dict[str, dict]]:
             raise InputError(f"{run}: not an evaluation directory (needs summary.json and config.json); "
                              "pass directories written by 'shail-sumo evaluate --out'")
         cfg = json.loads(config.read_text())
-        groups.setdefault((cfg["experiment"], cfg["model"]), []).append(json.loads(summary.read_text()))
+        groups.setdefault((cfg["experiment"], row_key(cfg)), []).append(json.loads(summary.read_text()))
     out: dict[str, dict[str, dict]] = {}
     for (exp, model), summaries in sorted(groups.items()):
         out.setdefault(exp, {})[model] = aggregate_seeds(summaries)
@@ -55,10 +73,10 @@ def render(results: dict[str, dict[str, dict]], fmt: str = "md") -> str:
     else:
         lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for exp in sorted(results):
-        models = sorted(results[exp], key=lambda m: MODEL_ORDER.index(m) if m in MODEL_ORDER else 99)
+        models = sorted(results[exp], key=model_rank)
         for model in models:
             stats = results[exp][model]
-            name = "Expert" if model == "expert" else model.upper()
+            name = row_name(model)
             cells = [exp, name] + [_cell(stats[key], scale, d, latex) for key, _, scale, d in COLUMNS]
             lines.append(" & ".join(cells) + r" \\" if latex else "| " + " | ".join(cells) + " |")
     if latex:

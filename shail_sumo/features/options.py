@@ -16,8 +16,10 @@ Controller families (:class:`OptionSet.family`):
   Each step it wants ``a* = (v - v_k) / t_left``, clipped to ``[-decel, accel]`` and to
   ``+-sqrt(2 jerk |v - v_k|)`` (what still lets it ramp the acceleration back to 0 without
   overshooting ``v``), and moves its acceleration towards ``a*`` by at most ``jerk * 0.1`` per step.
-  It reaches ``v`` at ``t`` where comfort allows, and keeps approaching it in the next option
-  otherwise.
+  ``t_left`` is the option's remaining time but at least ``tau`` (1 s): the speed error is closed
+  smoothly, as people do, rather than as fast as the option allows (holding a reached speed with
+  exactly zero acceleration is what made the accelerations unlike people's). It reaches ``v`` at
+  ``t`` where that allows, and keeps approaching it in the next option otherwise.
 
 The **HardBrake** option (lowest speed, shortest time: ``(0, 0.5 s)`` by default) always uses the
 constant law in both families, so it stays the largest deceleration (-10 m/s^2 from 5 m/s up).
@@ -51,6 +53,10 @@ class OptionSet:
     accel: float = 2.0  # smooth: largest comfortable acceleration (m/s^2; expert p99.5 2.1)
     decel: float = 3.0  # smooth: largest comfortable deceleration (m/s^2; expert p0.5 -2.0)
     jerk: float = 3.0  # smooth: largest jerk (m/s^3; expert |jerk| p99 1.9)
+    #: smooth: the speed error is closed over at least this long (s; 0: within the option). 1 s,
+    #: measured with benchmarks/safety_layer.py on FT 001: acceleration JSD of the oracle selector
+    #: 0.118 -> 0.026, success unchanged (2 s: 0.019 but 5 points less success)
+    tau: float = 1.0
 
     def __post_init__(self) -> None:
         if self.family not in FAMILIES:
@@ -68,6 +74,7 @@ class OptionSet:
         check_number("OptionSet", "plan_noise", self.plan_noise, minimum=0.0, strict=False)
         for name in ("accel", "decel", "jerk"):
             check_number("OptionSet", name, getattr(self, name), minimum=0.0)
+        check_number("OptionSet", "tau", self.tau, minimum=0.0, strict=False)
 
     @property
     def n(self) -> int:
@@ -115,7 +122,8 @@ class OptionSet:
 
 @njit(cache=True, nogil=True)
 def option_plans(v0: float, a0: float, targets: np.ndarray, steps: np.ndarray, family: np.ndarray,
-                 accel: float, decel: float, jerk: float, dt: float, a_min: float, a_max: float) -> np.ndarray:
+                 accel: float, decel: float, jerk: float, tau: float, dt: float, a_min: float,
+                 a_max: float) -> np.ndarray:
     """Every option's plan from speed ``v0`` and acceleration ``a0``: a (K, max steps) array of
     accelerations (m/s^2), row k valid on its first ``steps[k]`` entries (NaN after). The speed
     each step starts from is integrated as the simulator does (v >= 0)."""
@@ -135,7 +143,7 @@ def option_plans(v0: float, a0: float, targets: np.ndarray, steps: np.ndarray, f
         v, a = v0, min(max(a0, -decel), accel)
         for i in range(n):
             dv = targets[k] - v
-            want = dv / ((n - i) * dt)
+            want = dv / max((n - i) * dt, tau)
             cap = math.sqrt(2.0 * jerk * abs(dv))
             want = min(max(want, -decel, -cap), accel, cap)
             step = jerk * dt
@@ -151,7 +159,8 @@ def plans(options: OptionSet, v0: float, a0: float, rng: np.random.Generator | N
     ``a0`` (:func:`option_plans`); with ``plan_noise`` > 0, the constant family's plans get
     N(0, plan_noise) per step from ``rng`` (HardBrake too, as in the reference), clipped to +-10."""
     v, n, fam = options.arrays()
-    out = option_plans(float(v0), float(a0), v, n, fam, options.accel, options.decel, options.jerk, DT, A_MIN, A_MAX)
+    out = option_plans(float(v0), float(a0), v, n, fam, options.accel, options.decel, options.jerk, options.tau, DT,
+                       A_MIN, A_MAX)
     if options.plan_noise > 0.0 and options.family == "constant":
         if rng is None:
             raise ConfigError("OptionSet.plan_noise > 0 needs a random generator; pass rng=np.random.default_rng(seed)")

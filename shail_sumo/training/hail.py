@@ -15,6 +15,8 @@
 * Generator: sb3-contrib ``MaskablePPO`` on ``SubprocVecEnv`` workers; SHAIL's masks (p_safe) come
   from the options env, are applied to sampling and to PPO's log-probabilities, and are stored in
   the rollout buffer. HAIL: the same options without mask and without early termination.
+* Reaching the end of the recorded path is a truncation for learning (``end_is_truncation``): the
+  discriminator's reward is always > 0, so an absorbing end would pay the learner to never arrive.
 * ``total_steps`` counts low-level steps (as GAIL's budget); the run stops at the first rollout
   boundary past it (``learn`` is called once per rollout, continuing its step count). TensorBoard logs as GAIL's plus ``options/*`` (mask and abort rates).
 """
@@ -71,6 +73,8 @@ class HAILConfig:
     disc_batch: int = 512
     disc_action_noise: float = 0.0  # std of instance noise on generator actions (normalised; reference 0.1)
     time_limit_s: float = 20.0
+    #: reaching the path's end is a truncation for learning (no absorbing state; ShailOptionsEnv)
+    end_is_truncation: bool = True
     seed: int = 0
     recordings: tuple[int, ...] = field(default=(0,))
 
@@ -107,12 +111,13 @@ class HAILConfig:
 
 
 def make_options_env(base, options: dict, predictor: str | None, early_termination: bool, gamma: float = 0.99,
-                     step_infos: bool = True):
+                     step_infos: bool = True, end_is_truncation: bool = False):
     """The options env of a run (``HAILConfig.env_kwargs`` / a run's ``config.json``) over ``base``."""
     from shail_sumo.envs.options_env import ShailOptionsEnv
 
     return ShailOptionsEnv(base, OptionSet.from_dict(options), PREDICTORS[predictor] if predictor else None,
-                           early_termination=early_termination, gamma=gamma, step_infos=step_infos)
+                           early_termination=early_termination, gamma=gamma, step_infos=step_infos,
+                           end_is_truncation=end_is_truncation)
 
 
 def _semi_mdp_buffer_class():
@@ -232,7 +237,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     run_dir.mkdir(parents=True, exist_ok=True)
     env_kwargs = {"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
                   "time_limit_s": cfg.time_limit_s}
-    opt_kwargs = {**cfg.env_kwargs(), "step_infos": False}
+    opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
     venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed, vec_env_cls=SubprocVecEnv,
                         env_kwargs=env_kwargs, wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs,
                         vec_env_kwargs={"start_method": "fork"})
