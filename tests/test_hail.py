@@ -134,3 +134,26 @@ def test_cli_trains_and_evaluates_hail_and_shail(tmp_path: Path) -> None:
         assert sum(int(r["duration"]) for r in rows) == sum(1 for _ in open(out / "episodes.csv")) - 1 - 3
         if model == "hail":
             assert all(r["mask"] == "1111111" and r["aborted"] == "0" for r in rows)
+    from shail_sumo.evaluation.table import collect, render
+
+    md = render(collect([tmp_path / "eval_shail", tmp_path / "eval_hail"]))
+    assert md.index("| A | HAIL (constant) |") < md.index("| A | SHAIL (smooth) |")
+    png = tmp_path / "safety.png"
+    assert main(["safety-figure", str(tmp_path / "eval_shail"), "--scenario", str(SYNTHETIC_SCENARIO),
+                 "--out", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["safety-figure", str(tmp_path / "eval_shail"), "--scenario", str(SYNTHETIC_SCENARIO), "--ego",
+                 "99999", "--out", str(png)]) == 2
+
+
+def test_options_labels_name_the_variant() -> None:
+    from shail_sumo.evaluation.evaluate import options_label
+
+    def cfg(model, family, predictor, et):
+        return {"model": model, "options_env": {"options": {"family": family}, "predictor": predictor,
+                                                "early_termination": et}}
+
+    assert options_label(cfg("hail", "constant", None, False)) == "hail-constant"
+    assert options_label(cfg("shail", "smooth", "fixed", True)) == "shail-smooth"
+    assert options_label(cfg("shail", "constant", "no_tail", True)) == "shail-constant-no_tail"
+    assert options_label(cfg("shail", "constant", "fixed", False)) == "shail-constant-no_early_termination"

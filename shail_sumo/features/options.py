@@ -27,6 +27,7 @@ constant law in both families, so it stays the largest deceleration (-10 m/s^2 f
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -111,13 +112,20 @@ class OptionSet:
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Target speeds, step counts and per-option family code (0 constant, 1 smooth) for
-        :func:`option_plans`."""
-        opts = self.options
-        v = np.array([o[0] for o in opts], np.float64)
-        n = np.array([int(round(o[1] / DT)) for o in opts], np.int64)
-        fam = np.full(len(opts), 1 if self.family == "smooth" else 0, np.int64)
-        fam[self.hard_brake] = 0  # HardBrake is the largest deceleration in every family
-        return v, n, fam
+        :func:`option_plans` (made once per option set)."""
+        return _arrays(self)
+
+
+@functools.lru_cache(maxsize=64)
+def _arrays(options: OptionSet) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    opts = options.options
+    v = np.array([o[0] for o in opts], np.float64)
+    n = np.array([int(round(o[1] / DT)) for o in opts], np.int64)
+    fam = np.full(len(opts), 1 if options.family == "smooth" else 0, np.int64)
+    fam[options.hard_brake] = 0  # HardBrake is the largest deceleration in every family
+    for a in (v, n, fam):
+        a.flags.writeable = False  # shared by every call
+    return v, n, fam
 
 
 @njit(cache=True, nogil=True)
