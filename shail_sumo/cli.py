@@ -318,6 +318,8 @@ def _add_table(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--format", choices=("md", "latex"), default="md")
     p.add_argument("--json", type=Path, help="also write experiment -> model -> metric -> {mean, two_sigma, n_seeds}")
     p.add_argument("--figure", type=Path, help="also draw the metrics and acceleration distributions into this PNG")
+    p.add_argument("--merge", type=Path, help="a results JSON (as --json writes) whose rows are kept where RUNS "
+                                              "have none (e.g. rows whose evaluation directories are elsewhere)")
     p.set_defaults(func=cmd_table)
 
 
@@ -327,6 +329,17 @@ def cmd_table(args: argparse.Namespace) -> int:
     from shail_sumo.evaluation.table import collect, render
 
     results = collect(args.runs)
+    if args.merge:
+        from shail_sumo.errors import InputError
+
+        try:
+            kept = json.loads(args.merge.read_text())
+        except (OSError, ValueError) as exc:
+            raise InputError(f"--merge {args.merge}: not a results JSON ({type(exc).__name__}); pass a file "
+                             "written by 'shail-sumo table --json'") from None
+        for exp, rows in kept.items():
+            for model, stats in rows.items():
+                results.setdefault(exp, {}).setdefault(model, stats)
     print(render(results, args.format), end="")
     if args.json:
         args.json.write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")

@@ -86,6 +86,14 @@ def test_table_aggregates_seeds(tmp_path: Path) -> None:
     assert "| A | IDM | 50.0 | 60.0 | 10.0 | 1.00 | 0.020 |" in md
     assert "70.0 ± 20.0" in md and md.index("IDM") < md.index("BC")
     assert r"70.0 $\pm$ 20.0" in render(res, "latex")
+    # --merge keeps the rows of an earlier results JSON that these runs do not have
+    old = tmp_path.parent / f"{tmp_path.name}_old.json"
+    old.write_text(json.dumps({"A": {"gail": res["A"]["bc"], "idm": {**res["A"]["idm"], "n": "old"}},
+                               "B": {"bc": res["A"]["bc"]}}))
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", *map(str, sorted(tmp_path.iterdir())),
+                           "--merge", str(old)], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 0 and "| A | GAIL | 70.0 ± 20.0" in proc.stdout and "| B | BC |" in proc.stdout
+    assert proc.stdout.count("| A | IDM | 50.0") == 1
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", str(tmp_path)], capture_output=True,
                           text=True, cwd=REPO)
     assert proc.returncode == 2 and "not an evaluation directory" in proc.stderr

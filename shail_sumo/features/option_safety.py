@@ -113,11 +113,15 @@ def _ego_states(plan: np.ndarray, n: int, scale: float, tail: float, hold: int, 
     ``out_s``; returns the count."""
     s, v = s0, v0
     k = 0
-    for i in range(n):
-        if k >= cap:
-            return k
-        a = plan[i] * scale
-        a = min(max(a, -10.0), 10.0)
+    i = 0
+    while k < cap:
+        if i < n:  # the plan
+            a = min(max(plan[i] * scale, -10.0), 10.0)
+            i += 1
+        elif tail < 0.0 and v > 0.0:  # then the braking tail
+            a = tail
+        else:
+            break
         v2 = v + a * dt
         if v2 < 0.0:
             v2 = 0.0
@@ -126,14 +130,6 @@ def _ego_states(plan: np.ndarray, n: int, scale: float, tail: float, hold: int, 
         out_s[k] = s
         k += 1
     if tail < 0.0:
-        while v > 0.0 and k < cap:
-            v2 = v + tail * dt
-            if v2 < 0.0:
-                v2 = 0.0
-            s += dt * (v + v2) / 2.0
-            v = v2
-            out_s[k] = s
-            k += 1
         for _ in range(hold):
             if k >= cap:
                 break

@@ -53,15 +53,21 @@ class GAILConfig:
     recordings: tuple[int, ...] = field(default=(0,))
 
     def __post_init__(self) -> None:
-        for name in ("total_steps", "n_envs", "n_steps", "batch_size", "n_epochs", "disc_updates", "disc_batch",
-                     "hidden", "disc_hidden"):
-            check_int("GAILConfig", name, getattr(self, name))
-        for name in ("learning_rate", "disc_lr", "time_limit_s"):
-            check_number("GAILConfig", name, getattr(self, name), minimum=0.0)
-        if not 0 < self.gamma <= 1 or not 0 < self.gae_lambda <= 1:
-            raise ConfigError(f"GAILConfig gamma={self.gamma}, gae_lambda={self.gae_lambda} must lie in (0, 1]")
-        if not self.recordings:
-            raise ConfigError("GAILConfig.recordings is empty; give the training recordings, e.g. (0,)")
+        check_adversarial_config(self)
+
+
+def check_adversarial_config(cfg) -> None:
+    """The checks GAIL's and HAIL's configs share (their PPO, discriminator and run fields)."""
+    owner = type(cfg).__name__
+    for name in ("total_steps", "n_envs", "n_steps", "batch_size", "n_epochs", "disc_updates", "disc_batch",
+                 "hidden", "disc_hidden"):
+        check_int(owner, name, getattr(cfg, name))
+    for name in ("learning_rate", "disc_lr", "time_limit_s"):
+        check_number(owner, name, getattr(cfg, name), minimum=0.0)
+    if not 0 < cfg.gamma <= 1 or not 0 < cfg.gae_lambda <= 1:
+        raise ConfigError(f"{owner} gamma={cfg.gamma}, gae_lambda={cfg.gae_lambda} must lie in (0, 1]")
+    if not cfg.recordings:
+        raise ConfigError(f"{owner}.recordings is empty; give the training recordings, e.g. (0,)")
 
 
 def make_discriminator(obs_dim: int, hidden: int):

@@ -30,11 +30,12 @@ from typing import Callable
 
 import numpy as np
 
-from shail_sumo.checks import check_int, check_number
+from shail_sumo.checks import check_number
 from shail_sumo.errors import ConfigError
 from shail_sumo.features.option_safety import PredictorConfig
 from shail_sumo.features.options import OptionSet
 from shail_sumo.training.expert_data import ExpertData
+from shail_sumo.training.gail import check_adversarial_config
 
 #: the safety predictors a run can use (the ablations' variants included)
 PREDICTORS = {
@@ -79,18 +80,10 @@ class HAILConfig:
     recordings: tuple[int, ...] = field(default=(0,))
 
     def __post_init__(self) -> None:
-        for name in ("total_steps", "n_envs", "n_steps", "batch_size", "n_epochs", "disc_updates", "disc_batch",
-                     "hidden", "disc_hidden"):
-            check_int("HAILConfig", name, getattr(self, name))
-        for name in ("learning_rate", "disc_lr", "time_limit_s"):
-            check_number("HAILConfig", name, getattr(self, name), minimum=0.0)
+        check_adversarial_config(self)
         check_number("HAILConfig", "disc_action_noise", self.disc_action_noise, minimum=0.0, strict=False)
-        if not 0 < self.gamma <= 1 or not 0 < self.gae_lambda <= 1:
-            raise ConfigError(f"HAILConfig gamma={self.gamma}, gae_lambda={self.gae_lambda} must lie in (0, 1]")
         if self.predictor not in PREDICTORS:
             raise ConfigError(f"HAILConfig.predictor={self.predictor!r} is unknown; use one of {', '.join(PREDICTORS)}")
-        if not self.recordings:
-            raise ConfigError("HAILConfig.recordings is empty; give the training recordings, e.g. (0,)")
         self.option_set()  # checks speeds, durations, family
 
     @property
