@@ -128,6 +128,11 @@ def test_cli_trains_and_evaluates_hail_and_shail(tmp_path: Path) -> None:
                      "--out", str(out)]) == 0
         summary = json.loads((out / "summary.json").read_text())
         assert summary["n_episodes"] == 3
+        again = tmp_path / f"eval_{model}_again"  # deterministic: masked argmax, no plan noise
+        assert main(["evaluate", "--run", str(run), "--scenario", str(SYNTHETIC_SCENARIO), "--max-egos", "3",
+                     "--out", str(again)]) == 0
+        for name in ("summary.json", "episodes.csv", "decisions.csv"):
+            assert (out / name).read_bytes() == (again / name).read_bytes()
         with (out / "decisions.csv").open() as fh:
             rows = list(csv.DictReader(fh))
         assert rows and all(len(r["mask"]) == 7 and r["mask"][0] == "1" for r in rows)
@@ -157,3 +162,24 @@ def test_options_labels_name_the_variant() -> None:
     assert options_label(cfg("shail", "smooth", "fixed", True)) == "shail-smooth"
     assert options_label(cfg("shail", "constant", "no_tail", True)) == "shail-constant-no_tail"
     assert options_label(cfg("shail", "constant", "fixed", False)) == "shail-constant-no_early_termination"
+
+
+def test_run_configs_build_their_options_env() -> None:
+    """The ablations' variants reach the options env a run (or its evaluation) builds."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from test_options import LineEnv
+
+    from shail_sumo.features.option_safety import PredictorConfig
+    from shail_sumo.training.hail import make_options_env
+
+    for kwargs, safety, et in (({}, PredictorConfig(), True),
+                               ({"predictor": "reference"}, PredictorConfig.reference(), True),
+                               ({"predictor": "no_tail"}, PredictorConfig(tail=False), True),
+                               ({"early_termination": False}, PredictorConfig(), False),
+                               ({"safe": False}, None, False)):
+        cfg = HAILConfig(family="smooth", **kwargs)
+        env = make_options_env(LineEnv(), **cfg.env_kwargs())
+        assert env.safety == safety and env.early_termination == et and env.options.family == "smooth"
+        assert env.options == cfg.option_set() and not env.end_is_truncation  # training sets it, evaluation not

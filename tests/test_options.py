@@ -339,6 +339,7 @@ def test_smooth_tau_closes_the_speed_error_over_at_least_tau() -> None:
     assert fast[i, 0] == pytest.approx(2.0) and slow[i, 0] == pytest.approx(1.0)
 
 
+@pytest.mark.filterwarnings("ignore::UserWarning")  # check_env on a wrapper, unbounded test observations
 def test_options_env_passes_gymnasium_checks() -> None:
     from gymnasium.utils.env_checker import check_env
 
