@@ -345,3 +345,34 @@ def test_options_env_passes_gymnasium_checks() -> None:
 
     env = ShailOptionsEnv(LineEnv(), OPTS, PredictorConfig())
     check_env(env, skip_render_check=True)
+
+
+def test_prediction_scene_matches_the_snapshot_every_step() -> None:
+    """Every other vehicle of the sim's prediction scene sits, at its arc length, where the
+    snapshot has it (replayed and handed-over ones), and the ego too."""
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+    from shail_sumo.paths import SYNTHETIC_SCENARIO
+
+    env = ShailSumoEnv(SYNTHETIC_SCENARIO, [0], reactive=True, time_limit_s=30.0)
+    try:
+        env.reset(seed=3)
+        rng = np.random.default_rng(0)
+        seen_reactive = 0
+        for _ in range(600):
+            sc = env.prediction_scene()
+            snap = env.sim.last.snapshot
+            assert np.array_equal(sc.others, snap.table)
+            for i in range(len(sc.others)):
+                a, b = sc.paths_offsets[sc.other_path[i]], sc.paths_offsets[sc.other_path[i] + 1]
+                q = sc.paths_points[:, a:b]
+                xy = np.interp(sc.other_s[i], q[0], q[1]), np.interp(sc.other_s[i], q[0], q[2])
+                assert math.dist(xy, snap.xy[i]) < 2e-3  # consecutive samples within 1 mm are merged
+            e = np.interp(sc.ego_s, sc.ego_ps, sc.ego_px), np.interp(sc.ego_s, sc.ego_ps, sc.ego_py)
+            assert math.dist(e, snap.ego_xy) < 1e-9
+            seen_reactive += int(snap.reactive.sum())
+            _, _, te, tr, _ = env.step(rng.uniform(-0.3, 0.3, 1))
+            if te or tr:
+                env.reset()
+        assert seen_reactive > 0  # handed-over vehicles were among them
+    finally:
+        env.close()
