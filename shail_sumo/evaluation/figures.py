@@ -130,7 +130,8 @@ def safety_figure(eval_dirs: Sequence[Path], scenario: Path, path: str | Path, e
     for d in eval_dirs:
         if not (d / "decisions.csv").is_file():
             raise InputError(f"{d}: no decisions.csv; pass evaluations of hail or shail runs ('shail-sumo evaluate --run')")
-    rows = [r for d in eval_dirs for r in _read_decisions(d)]
+    per_run = [_read_decisions(d) for d in eval_dirs]
+    rows = [r for run in per_run for r in run]
     if not rows:
         raise InputError(f"{eval_dirs[0]}: decisions.csv is empty; evaluate on at least one ego")
     cfg = json.loads((eval_dirs[0] / "config.json").read_text())
@@ -162,7 +163,7 @@ def safety_figure(eval_dirs: Sequence[Path], scenario: Path, path: str | Path, e
     ax.set_yscale("log")
     ax.set_title("how many options the mask leaves")
     ax.grid(alpha=0.3)
-    first = [r for r in _read_decisions(eval_dirs[0])]
+    first = per_run[0]
     if ego is None:
         used: dict[int, set] = {}
         masked: dict[int, int] = {}

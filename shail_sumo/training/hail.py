@@ -119,7 +119,7 @@ def _semi_mdp_buffer_class():
     class SemiMDPRolloutBuffer(MaskableRolloutBuffer):
         """A maskable rollout buffer whose GAE discounts each transition by its own factor
         (``discounts[step, env]`` = gamma^(low-level steps of that option), written before each
-        ``add`` by :class:`_OptionsCallback`)."""
+        ``add`` by ``train_hail``'s ``OptionsCallback``)."""
 
         def reset(self) -> None:
             super().reset()
