@@ -247,6 +247,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _speed_list(text: str) -> tuple[float, ...]:
+    try:
+        speeds = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of speeds in m/s, e.g. 0,1,2,4") from None
+    return speeds
+
+
 def _add_train(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train a learned model (bc, gail, hail or shail) on an experiment's training "
                                      "recordings")
@@ -255,6 +263,8 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                    help="gail, hail, shail: low-level environment steps (default 1,000,000)")
     p.add_argument("--options", choices=("constant", "smooth"), default="constant",
                    help="hail, shail: the options' controller family (default constant, the paper's)")
+    p.add_argument("--speeds", type=_speed_list, default=None, metavar="V,V,...",
+                   help="hail, shail: the options' target speeds in m/s (default 0,1,2,4,6,8,10, the paper's)")
     p.add_argument("--predictor", choices=("fixed", "no_tail", "reference"), default="fixed",
                    help="shail: the safety predictor (fixed; no_tail: without the braking tail; reference: the "
                         "paper's, B1 included)")
@@ -281,7 +291,8 @@ def cmd_train(args: argparse.Namespace) -> int:
 
         hcfg = HAILConfig(safe=args.model == "shail", predictor=args.predictor,
                           early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
-                          recordings=tuple(recs), **({"total_steps": args.steps} if args.steps else {}))
+                          recordings=tuple(recs), **({"total_steps": args.steps} if args.steps else {}),
+                          **({"speeds": args.speeds} if args.speeds else {}))
         title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
         with _progress(title, hcfg.total_steps) as advance:
             _, _, done = train_hail(str(args.scenario), data, hcfg, args.out, progress=advance)

@@ -162,6 +162,11 @@ def test_options_labels_name_the_variant() -> None:
     assert options_label(cfg("shail", "smooth", "fixed", True)) == "shail-smooth"
     assert options_label(cfg("shail", "constant", "no_tail", True)) == "shail-constant-no_tail"
     assert options_label(cfg("shail", "constant", "fixed", False)) == "shail-constant-no_early_termination"
+    grid = cfg("shail", "smooth", "fixed", True)
+    grid["options_env"]["options"]["speeds"] = [float(v) for v in range(11)]
+    assert options_label(grid) == "shail-smooth-11speeds"
+    grid["options_env"]["options"]["speeds"] = [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0]
+    assert options_label(grid) == "shail-smooth"
 
 
 def test_run_configs_build_their_options_env() -> None:

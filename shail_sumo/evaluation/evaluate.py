@@ -103,9 +103,15 @@ def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=No
 
 def options_label(run_config: dict) -> str:
     """``hail-constant``, ``shail-smooth``, ``shail-constant-no_tail``, ``shail-constant-reference``,
-    ``shail-constant-no_early_termination``: the table row of a HAIL/SHAIL run."""
+    ``shail-constant-no_early_termination``, ``shail-smooth-11speeds`` (a speed set other than the paper's):
+    the table row of a HAIL/SHAIL run."""
     env = run_config["options_env"]
     label = f"{run_config['model']}-{env['options']['family']}"
+    from shail_sumo.features.options import OptionSet
+
+    speeds = tuple(env["options"].get("speeds", OptionSet.speeds))
+    if speeds != OptionSet.speeds:
+        label += f"-{len(speeds)}speeds"
     if env["predictor"] not in (None, "fixed"):
         label += f"-{env['predictor']}"
     if env["predictor"] and not env["early_termination"]:
