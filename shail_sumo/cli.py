@@ -163,37 +163,104 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("export-fcd", help="run one episode and write SUMO floating-car data (FCD) of every vehicle")
+    p = sub.add_parser("export-fcd", help="run episodes and write SUMO floating-car data (FCD) of every vehicle: "
+                                          "one ego into a file, or many (--egos) into a directory")
     p.add_argument("--scenario", type=Path, required=True, help="converted scenario directory")
     p.add_argument("--recording", type=int, default=0)
-    p.add_argument("--ego", type=int, required=True, help="track id of the ego")
+    who = p.add_mutually_exclusive_group(required=True)
+    who.add_argument("--ego", type=int, help="track id of the ego (--out is then a trace file)")
+    who.add_argument("--egos", help="'all' (every routed track), a list or ranges, e.g. 1-20,35 (--out is then a "
+                                    "directory: one trace per ego and summary.csv)")
     p.add_argument("--policy", default="expert", help="expert | idle | path to a trained policy checkpoint")
-    p.add_argument("--out", type=Path, required=True, help="trace file (.xml or .xml.gz)")
+    p.add_argument("--out", type=Path, required=True, help="trace file (.xml or .xml.gz), or with --egos a directory")
+    p.add_argument("--jobs", type=int, default=1, help="with --egos: episodes run at once, each in its own process")
     p.add_argument("--geo", action="store_true", help="lon/lat instead of x/y")
     p.add_argument("--no-reactive", action="store_true", help="pure replay: no vehicle is handed over to SUMO")
     p.set_defaults(func=cmd_export_fcd)
 
 
-def cmd_export_fcd(args: argparse.Namespace) -> int:
+def _fcd_policy_factory(spec: str) -> Callable:
+    """A () -> policy factory for ``--policy``: 'expert', 'idle' or a checkpoint (checked here, loaded
+    where the episode runs)."""
     from shail_sumo.errors import InputError
-    from shail_sumo.sim.fcd import expert_policy, export_fcd, idle_policy
+    from shail_sumo.sim.fcd import expert_policy, idle_policy
 
-    if args.policy == "expert":
-        policy = expert_policy
-    elif args.policy == "idle":
-        policy = idle_policy
-    else:
-        ckpt = Path(args.policy)
-        if not ckpt.exists():
-            raise InputError(f"--policy {args.policy}: not 'expert', 'idle' or an existing checkpoint file")
+    if spec in ("expert", "idle"):
+        policy = expert_policy if spec == "expert" else idle_policy
+        return lambda: policy
+    ckpt = Path(spec)
+    if not ckpt.is_file():
+        raise InputError(f"--policy {spec}: not 'expert', 'idle' or an existing checkpoint file")
+
+    def load():
         from shail_sumo.policies.loading import checkpoint_policy
 
-        policy = checkpoint_policy(ckpt)
-    summary = export_fcd(args.scenario, args.recording, args.ego, policy, args.out, geo=args.geo,
-                         reactive=not args.no_reactive)
-    print(f"wrote {args.out}: {summary['steps']} steps, t = {summary['t_start']:.1f}..{summary['t_end']:.1f} s, "
-          f"collided={summary['collided']}, reached end={summary['reached_end']}, handovers={summary['handovers']}")
-    return 0
+        return checkpoint_policy(ckpt)
+
+    return load
+
+
+def cmd_export_fcd(args: argparse.Namespace) -> int:
+    from shail_sumo.errors import InputError
+    from shail_sumo.sim.fcd import export_fcd
+
+    factory = _fcd_policy_factory(args.policy)
+    if args.ego is not None:
+        summary = export_fcd(args.scenario, args.recording, args.ego, factory(), args.out, geo=args.geo,
+                             reactive=not args.no_reactive)
+        print(f"wrote {args.out}: {summary['steps']} steps, t = {summary['t_start']:.1f}..{summary['t_end']:.1f} s, "
+              f"collided={summary['collided']}, reached end={summary['reached_end']}, handovers={summary['handovers']}")
+        return 0
+    return _export_fcd_many(args, factory)
+
+
+def _export_fcd_many(args: argparse.Namespace, factory: Callable) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+    from rich.table import Table
+
+    from shail_sumo.errors import InputError
+    from shail_sumo.isolation import run_isolated
+    from shail_sumo.paths import parse_numbers
+    from shail_sumo.sim.data import load_recording, scenario_manifest
+    from shail_sumo.sim.fcd import export_fcd_batch
+
+    scenario_manifest(args.scenario)
+    if args.out.suffix in (".xml", ".gz") or args.out.is_file():
+        raise InputError(f"--out {args.out}: with --egos give a directory (one trace per ego goes into it)")
+    if args.jobs < 1:
+        raise InputError(f"--jobs {args.jobs}: run at least one episode at a time")
+    rec = load_recording(args.scenario, args.recording)
+    egos = [int(e) for e in rec.egos(min_frames=2)] if args.egos.strip() == "all" else \
+        parse_numbers(args.egos, "--egos", 10**9, "all, 1-20 or 1,5,9")
+    if args.policy not in ("expert", "idle"):  # a corrupt checkpoint is bad input: found before any episode
+        check = run_isolated(factory)
+        if not check.ok:
+            raise InputError(f"--policy {args.policy}: {check.error}")
+    con = Console()
+    failed: list[dict] = []
+    with Progress(console=con, transient=True) as bar:
+        task = bar.add_task(f"FCD, recording {args.recording:03d}, {len(egos)} egos", total=len(egos))
+
+        def advance(done: int, total: int, row: dict) -> None:
+            bar.update(task, completed=done)
+            if row["status"] != "ok":
+                failed.append(row)
+                bar.console.print(f"[red]ego {row['ego']} failed:[/] {row['error']}")
+
+        rows = export_fcd_batch(args.scenario, args.recording, egos, factory, args.out, geo=args.geo,
+                                reactive=not args.no_reactive, jobs=args.jobs, progress=advance)
+    t = Table(title=f"FCD traces in {args.out}")
+    for col in ("ego", "status", "steps", "collided", "reached end", "handovers"):
+        t.add_column(col, justify="right")
+    for r in rows:
+        t.add_row(str(r["ego"]), r["status"] if r["status"] == "ok" else f"[red]{r['status']}[/]", str(r["steps"]),
+                  str(r["collided"]), str(r["reached_end"]), str(r["handovers"]))
+    con.print(t)
+    ok = len(rows) - len(failed)
+    con.print(f"{ok} of {len(rows)} traces written to {args.out} (summary.csv)"
+              + (f"; {len(failed)} failed: egos {', '.join(str(r['ego']) for r in failed)}" if failed else ""))
+    return 0 if not failed else 1
 
 
 def _add_evaluate(sub: argparse._SubParsersAction) -> None:

@@ -35,8 +35,9 @@ def resolve_data_root(arg: str | os.PathLike[str] | None) -> Path:
     return root
 
 
-def parse_recordings(text: str) -> list[int]:
-    """``"0-4"``, ``"0,2,3"``, ``"1"`` -> sorted unique recording numbers."""
+def parse_numbers(text: str, option: str, hi: int, example: str) -> list[int]:
+    """``"0-4"``, ``"0,2,3"``, ``"1"``, ``"1-3,7"`` -> sorted unique numbers in ``0..hi``; an
+    :class:`InputError` naming ``option`` otherwise."""
     out: set[int] = set()
     for part in text.split(","):
         part = part.strip()
@@ -45,14 +46,19 @@ def parse_recordings(text: str) -> list[int]:
         try:
             if "-" in part:
                 a, b = part.split("-", 1)
-                lo, hi = int(a), int(b)
-                if hi < lo:
+                lo, top = int(a), int(b)
+                if top < lo:
                     raise ValueError
-                out.update(range(lo, hi + 1))
+                out.update(range(lo, top + 1))
             else:
                 out.add(int(part))
         except ValueError:
-            raise InputError(f"--recordings {text!r}: {part!r} is not a number or range; use e.g. 0-4 or 0,2,3") from None
-    if not out or min(out) < 0 or max(out) > 999:
-        raise InputError(f"--recordings {text!r}: give recording numbers between 0 and 999, e.g. 0-4")
+            raise InputError(f"{option} {text!r}: {part!r} is not a number or range; use e.g. {example}") from None
+    if not out or min(out) < 0 or max(out) > hi:
+        raise InputError(f"{option} {text!r}: give numbers between 0 and {hi}, e.g. {example}")
     return sorted(out)
+
+
+def parse_recordings(text: str) -> list[int]:
+    """``"0-4"``, ``"0,2,3"``, ``"1"`` -> sorted unique recording numbers."""
+    return parse_numbers(text, "--recordings", 999, "0-4 or 0,2,3")

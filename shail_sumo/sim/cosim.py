@@ -53,9 +53,16 @@ from shail_sumo.features.option_safety import PredictionScene
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
-from shail_sumo.sim.session import SumoSession
+from shail_sumo.sim.session import SimulationError, SumoSession
 
 _DEG = 180.0 / math.pi
+#: moveToXY's keepRoute for every placed vehicle (replayed, handed over, the path-driven ego): 1 maps
+#: the recorded front bumper onto the nearest lane of the vehicle's own route (never a lane elsewhere,
+#: never none within the radius); with the sublane model on (``--lateral-resolution``) SUMO keeps the
+#: exact position and clamps only its lateral offset *on that lane* to the lane's band, so the vehicle
+#: always has a lane. keepRoute 2 (placement anywhere, off the network if need be) left 4.6 % of FT
+#: vehicle-steps without a lane, and SUMO's FCD writer crashed on some of them (docs/sumo.md).
+KEEP_ROUTE = 1
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
 _NO_EXTRA = np.zeros((0, 6))
@@ -71,7 +78,12 @@ class CoSimConfig:
     horizon_s: float = 2.0  # handover look-ahead
     check_every: int = 4  # steps between handover checks
     lookahead_m: float = 40.0  # path look-ahead of handed-over vehicles
-    match_threshold: float = 5.0  # moveToXY map-matching search radius (m)
+    #: moveToXY's limit (m) on the distance from a recorded front bumper to the nearest lane of the
+    #: vehicle's route; farther is an error (the track does not belong to its route)
+    match_threshold: float = 100.0
+    #: SUMO's --lateral-resolution (m): the sublane model, which keeps every placed vehicle on a lane
+    #: of its route at its exact recorded position (see :data:`KEEP_ROUTE`); below every vehicle's width
+    lateral_resolution: float = 1.0
     leader_decel: float = 2.5  # assumed leader max deceleration for getFollowSpeed
     stop_decel: float = 8.0  # m/s^2 a handed-over vehicle may brake with to avoid a collision
     fcd_file: Path | None = None  # write SUMO's FCD output here (export mode)
@@ -87,6 +99,9 @@ class CoSimConfig:
             raise ConfigError(f"ego_driver={self.ego_driver!r}: use 'path' or 'sumo'")
         if self.horizon_s <= 0 or self.check_every < 1 or self.lookahead_m <= 0 or self.match_threshold <= 0:
             raise ConfigError("CoSimConfig horizon_s, check_every, lookahead_m and match_threshold must be > 0")
+        if not 0.0 < self.lateral_resolution <= 1.5:
+            raise ConfigError(f"CoSimConfig lateral_resolution={self.lateral_resolution}: use a value in (0, 1.5] m "
+                              "(below every vehicle's width, so that SUMO keeps placed vehicles on their lane)")
 
 
 @dataclass
@@ -179,10 +194,12 @@ class CoSimulation:
             for tid, info in rec.vehicles.items():
                 vt = dict(info.vtype)
                 vt["id"] = f"r{r}_t{tid}"
+                vt.setdefault("latAlignment", "center")  # sublane model: SUMO-driven vehicles keep to the lane's middle
                 etree.SubElement(root, "vType", vt)
                 etree.SubElement(root, "route", {"id": f"r{r}_{tid}", "edges": " ".join(info.route)})
         etree.ElementTree(root).write(str(add))
-        extra: list[str] = ["--collision.action", "warn" if self.config.sumo_collisions else "none"]
+        extra: list[str] = ["--collision.action", "warn" if self.config.sumo_collisions else "none",
+                            "--lateral-resolution", f"{self.config.lateral_resolution:g}"]
         if self.config.fcd_file is not None:
             extra += ["--fcd-output", str(self.config.fcd_file), "--fcd-output.acceleration", "true"]
             if self.config.fcd_geo:
@@ -310,6 +327,12 @@ class CoSimulation:
         return PredictionScene(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, self._ego_len, self._ego_wid,
                                snap.table, ks.astype(np.int64), np.asarray(s, np.float64), offsets, points)
 
+    def vehicles_without_lane(self) -> list[str]:
+        """The SUMO vehicles that have no lane after the last step (SUMO's lane id ""): none, by
+        :data:`KEEP_ROUTE` and the sublane model; a check for tests and benchmarks (one getter per vehicle)."""
+        veh = self.t.vehicle
+        return [v for v in veh.getIDList() if not veh.getLaneID(v)]
+
     def expert_accel(self) -> float:
         """The recorded ego's derived acceleration for the next step (0 past its recording)."""
         acc, _ = self.rec.expert_for(self.ego_id)
@@ -320,7 +343,7 @@ class CoSimulation:
     def _move(self, vid: str, x: float, y: float, h: float, length: float) -> None:
         c, s_ = math.cos(h), math.sin(h)
         self.t.vehicle.moveToXY(vid, "", -1, x + 0.5 * length * c, y + 0.5 * length * s_,
-                                (90.0 - h * _DEG) % 360.0, 2, self.config.match_threshold)
+                                (90.0 - h * _DEG) % 360.0, KEEP_ROUTE, self.config.match_threshold)
 
     def _add_ego(self) -> None:
         """Insert the ego as a SUMO-driven vehicle at its matched departure lane and position."""
@@ -368,7 +391,8 @@ class CoSimulation:
             sl = rec.rows_at(f)
             fx, fy, ang, vids, rk = rec.row_front
             thr = self.config.match_threshold
-            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], (vids[i], "", -1, fx[i], fy[i], ang[i], 2, thr))
+            kr = KEEP_ROUTE
+            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], (vids[i], "", -1, fx[i], fy[i], ang[i], kr, thr))
                                                            for i in range(sl.start, sl.stop)])
         self._rows, tracks, moves = at  # the frame's rows, for the rest of the step
         move = self.t.vehicle.moveToXY
@@ -379,9 +403,13 @@ class CoSimulation:
             self._add(k)
             if self.config.reactive and not first and self._enters_behind_ego(k, f):
                 present.discard(k)  # now placed by its state, below
-        for k, a in moves:
-            if k not in skip:
-                move(*a)
+        try:
+            for k, a in moves:
+                if k not in skip:
+                    move(*a)
+        except self.t.TraCIException as exc:  # a recorded pose beyond match_threshold of its route's lanes
+            raise SimulationError(f"recording {rec.recording:03d}, frame {f}: {exc} (the track leaves its "
+                                  f"matched route; raise CoSimConfig.match_threshold or re-convert)") from exc
         # reactive vehicles and the ego are placed by their state
         for k, r in list(self.reactive.items()):
             if r.s >= r.path.length:

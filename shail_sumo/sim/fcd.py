@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -64,3 +64,68 @@ def export_fcd(scenario: Path, recording: int, ego: int, policy: Policy, out: Pa
         tmp.unlink(missing_ok=True)
         raise
     return summary
+
+
+#: the columns of a batch export's ``summary.csv``, one row per ego
+BATCH_COLUMNS = ("ego", "status", "steps", "t_start", "t_end", "collided", "reached_end", "handovers", "file", "error")
+
+
+def export_fcd_batch(scenario: Path, recording: int, egos: Sequence[int], policy_factory: Callable[[], Policy],
+                     out_dir: Path, geo: bool = False, reactive: bool = True, jobs: int = 1,
+                     progress: Callable[[int, int, dict], None] | None = None) -> list[dict]:
+    """One FCD trace per ego into ``out_dir`` (``fcd_rNNN_eID.xml``), each episode in its own child
+    process, so that one ego's failure, a crash inside SUMO included, is that ego's row of the
+    summary (``status`` ``failed``, the reason in ``error``) and the others go on. Writes
+    ``summary.csv`` and ``summary.json`` last; returns the rows in ego order."""
+    from shail_sumo.isolation import map_isolated
+    from shail_sumo.sim.data import load_recording
+
+    rec = load_recording(scenario, recording)
+    for ego in egos:  # every ego checked before anything is written
+        rec.index_of(int(ego))
+        if int(ego) not in rec.vehicles:
+            raise InputError(f"--egos: track {ego} of recording {recording:03d} has no route (map matching failed); "
+                             "leave it out or use --egos all (routed tracks only)")
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    suffix = ".xml"
+
+    def one(ego: int) -> dict:
+        return export_fcd(scenario, recording, ego, policy_factory(), out_dir / f"fcd_r{recording:03d}_e{ego}{suffix}",
+                          geo=geo, reactive=reactive)
+
+    rows: dict[int, dict] = {}
+    for ego, outcome in map_isolated(one, [int(e) for e in egos], jobs=jobs):
+        name = f"fcd_r{recording:03d}_e{ego}{suffix}"
+        if outcome.ok:
+            row = {"ego": ego, "status": "ok", **outcome.value, "file": name, "error": ""}
+        else:  # a child that died left its temporary trace (export_fcd's ".NAME.*"): nothing half-written stays
+            for tmp in out_dir.glob(f".{name}.*"):
+                tmp.unlink(missing_ok=True)
+            row = {"ego": ego, "status": "failed", "steps": "", "t_start": "", "t_end": "", "collided": "",
+                   "reached_end": "", "handovers": "", "file": "", "error": outcome.error}
+        rows[ego] = row
+        if progress is not None:
+            progress(len(rows), len(egos), row)
+    ordered = [rows[int(e)] for e in egos]
+    for name, write in (("summary.csv", _write_csv), ("summary.json", _write_json)):
+        tmp = out_dir / f".{name}.tmp"
+        write(tmp, ordered)
+        tmp.replace(out_dir / name)
+    return ordered
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    import csv
+
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=BATCH_COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in BATCH_COLUMNS})
+
+
+def _write_json(path: Path, rows: list[dict]) -> None:
+    import json
+
+    path.write_text(json.dumps(rows, indent=1) + "\n")

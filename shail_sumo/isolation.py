@@ -1,0 +1,109 @@
+"""Run work in a child process, so that a native crash (SUMO's C++ code inside libsumo) costs that
+piece of work, never the caller: the result, the error message, or the signal that ended the child.
+
+libsumo runs one simulation per process and a segmentation fault inside it ends the process without
+a Python exception. Work that must survive that (one ego of a batch FCD export, one evaluation
+episode) runs through :func:`run_isolated`; the parent never starts SUMO itself, so ``fork`` is safe
+and cheap.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import signal
+import traceback
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Iterator, Sequence
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one isolated call gave: ``ok`` with its ``value``, or ``error`` (one line: the exception's
+    message, or how the process ended)."""
+
+    ok: bool
+    value: Any = None
+    error: str = ""
+
+
+def describe_exit(code: int | None) -> str:
+    """``"the process was killed by SIGSEGV (a crash inside SUMO)"`` for a child's exit code."""
+    if code is None:
+        return "the process did not end"
+    if code < 0:
+        try:
+            name = signal.Signals(-code).name
+        except ValueError:
+            name = f"signal {-code}"
+        hint = " (a crash inside SUMO)" if -code in (signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS) else ""
+        return f"the process was killed by {name}{hint}"
+    return f"the process exited with code {code} without a result"
+
+
+def _child(conn, fn: Callable, args: tuple) -> None:
+    try:
+        value = fn(*args)
+    except BaseException as exc:  # noqa: BLE001 - reported to the parent, whatever it is
+        from shail_sumo.errors import ShailSumoError
+
+        msg = str(exc) if isinstance(exc, ShailSumoError) else \
+            f"{type(exc).__name__}: {exc} ({traceback.extract_tb(exc.__traceback__)[-1].name})"
+        conn.send(Outcome(False, error=msg.splitlines()[0] if msg else type(exc).__name__))
+    else:
+        conn.send(Outcome(True, value))
+    conn.close()
+
+
+def start_isolated(fn: Callable, *args: Any):
+    """Start ``fn(*args)`` in a forked child; returns ``(process, connection)`` for :func:`finish`."""
+    ctx = mp.get_context("fork")
+    recv, send = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_child, args=(send, fn, args), daemon=True)
+    proc.start()
+    send.close()
+    return proc, recv
+
+
+def finish(proc, recv) -> Outcome:
+    """Wait for a child of :func:`start_isolated` and return its :class:`Outcome`."""
+    try:
+        out = recv.recv()
+    except EOFError:  # it died before sending anything
+        out = None
+    finally:
+        recv.close()
+    proc.join()
+    return out if out is not None else Outcome(False, error=describe_exit(proc.exitcode))
+
+
+def run_isolated(fn: Callable, *args: Any) -> Outcome:
+    """``fn(*args)`` in a fresh child process: its value, its exception's message, or its death."""
+    return finish(*start_isolated(fn, *args))
+
+
+def map_isolated(fn: Callable, items: Sequence, jobs: int = 1) -> Iterator[tuple[Any, Outcome]]:
+    """``(item, outcome)`` of ``fn(item)`` for every item, each in its own child process, at most
+    ``jobs`` at a time, in the order they finish."""
+    if jobs < 1:
+        from shail_sumo.errors import ConfigError
+
+        raise ConfigError(f"jobs={jobs}: run at least one child at a time")
+    pending: Iterable = iter(items)
+    running: dict = {}
+    from multiprocessing.connection import wait
+
+    def launch() -> bool:
+        for item in pending:
+            proc, recv = start_isolated(fn, item)
+            running[recv] = (item, proc)
+            return True
+        return False
+
+    for _ in range(jobs):
+        if not launch():
+            break
+    while running:
+        for recv in wait(list(running)):
+            item, proc = running.pop(recv)
+            yield item, finish(proc, recv)
+            launch()

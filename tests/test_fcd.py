@@ -1,0 +1,143 @@
+"""SUMO's FCD export: one ego, many egos in child processes (a crash costs one ego), and every
+vehicle on a lane of its route every step (the root of the FT crashes, docs/sumo.md)."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from shail_sumo.isolation import map_isolated, run_isolated
+from shail_sumo.paths import SYNTHETIC_SCENARIO
+from shail_sumo.sim.data import load_recording
+from shail_sumo.sim.fcd import expert_policy, export_fcd_batch
+
+REPO = Path(__file__).resolve().parents[1]
+DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
+needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
+SCN = SYNTHETIC_SCENARIO
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "shail_sumo.cli", *args], capture_output=True, text=True, cwd=REPO)
+
+
+def _segfault() -> None:
+    os.kill(os.getpid(), signal.SIGSEGV)
+
+
+def _raise() -> None:
+    raise ValueError("bad value 7")
+
+
+def test_isolated_calls_return_values_errors_and_deaths() -> None:
+    assert run_isolated(pow, 2, 10).value == 1024
+    err = run_isolated(_raise)
+    assert not err.ok and "ValueError: bad value 7" in err.error
+    dead = run_isolated(_segfault)
+    assert not dead.ok and "SIGSEGV" in dead.error and "crash inside SUMO" in dead.error
+    got = dict((item, out.value) for item, out in map_isolated(lambda n: n * n, [1, 2, 3, 4, 5], jobs=2))
+    assert got == {1: 1, 2: 4, 3: 9, 4: 16, 5: 25}
+
+
+def test_batch_export_writes_one_trace_per_ego_and_a_crash_costs_only_its_ego(tmp_path: Path) -> None:
+    rec = load_recording(SCN, 0)
+    egos = [int(e) for e in rec.egos()[:3]]
+    victim = egos[1]
+
+    def factory():
+        def policy(k, sim):
+            if sim.ego_id == victim and k == 5:
+                _segfault()  # a native crash in the middle of the episode
+            return expert_policy(k, sim)
+        return policy
+
+    rows = export_fcd_batch(SCN, 0, egos, factory, tmp_path / "fcd", jobs=2)
+    assert [r["ego"] for r in rows] == egos
+    by_ego = {r["ego"]: r for r in rows}
+    assert by_ego[victim]["status"] == "failed" and "SIGSEGV" in by_ego[victim]["error"]
+    for e in egos:
+        if e != victim:
+            assert by_ego[e]["status"] == "ok" and by_ego[e]["steps"] > 10
+            assert (tmp_path / "fcd" / by_ego[e]["file"]).stat().st_size > 1000
+    assert not list((tmp_path / "fcd").glob(f"*e{victim}*"))  # nothing half-written for the crashed ego
+    with open(tmp_path / "fcd" / "summary.csv") as fh:
+        table = list(csv.DictReader(fh))
+    assert [int(r["ego"]) for r in table] == egos and table[1]["status"] == "failed"
+
+
+def test_export_fcd_egos_cli_and_its_bad_input(tmp_path: Path) -> None:
+    rec = load_recording(SCN, 0)
+    egos = [int(e) for e in rec.egos()[:2]]
+    out = tmp_path / "traces"
+    proc = _cli("export-fcd", "--scenario", str(SCN), "--egos", ",".join(map(str, egos)), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in out.glob("fcd_*.xml")) == sorted(f"fcd_r000_e{e}.xml" for e in egos)
+    assert "2 of 2 traces" in proc.stdout
+    for args, says in ((["--egos", "99999"], "99999"), (["--egos", "1-x"], "--egos"),
+                       (["--egos", "all", "--policy", str(tmp_path / "none.zip")], "--policy")):
+        bad = tmp_path / "bad"
+        proc = _cli("export-fcd", "--scenario", str(SCN), *args, "--out", str(bad))
+        assert proc.returncode == 2 and says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1 and not bad.exists()
+    proc = _cli("export-fcd", "--scenario", str(SCN), "--egos", "all", "--out", str(tmp_path / "t.xml"))
+    assert proc.returncode == 2 and "directory" in proc.stderr and not (tmp_path / "t.xml").exists()
+    corrupt = tmp_path / "policy.zip"
+    corrupt.write_bytes(b"not a zip")
+    proc = _cli("export-fcd", "--scenario", str(SCN), "--egos", str(egos[0]), "--policy", str(corrupt),
+                "--out", str(tmp_path / "c"))
+    assert proc.returncode == 2 and str(corrupt) in proc.stderr and not (tmp_path / "c").exists(), proc.stderr
+
+
+@pytest.fixture(scope="module")
+def ft0(tmp_path_factory) -> Path:
+    if not (DATA / "maps").is_dir():
+        pytest.skip(f"INTERACTION data not found at {DATA}")
+    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
+
+    out = tmp_path_factory.mktemp("ft") / "FT0"
+    map_path, recs = recordings_from_root(DATA, "DR_USA_Roundabout_FT", [0])
+    convert_scenario(ConvertRequest(map_path, out, recs, scene="DR_USA_Roundabout_FT"))
+    return out
+
+
+@needs_data
+def test_ft_egos_that_crashed_sumo_export(ft0: Path, tmp_path: Path) -> None:
+    """Egos 15, 20 and 50 of FT 000 (and 18, 42) ended in a segmentation fault of SUMO's FCD writer
+    while vehicles were placed off every lane (keepRoute 2, 5 m radius)."""
+    egos = [15, 18, 20, 42, 50]
+    proc = _cli("export-fcd", "--scenario", str(ft0), "--recording", "0", "--egos", ",".join(map(str, egos)),
+                "--jobs", "2", "--out", str(tmp_path / "fcd"))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    with open(tmp_path / "fcd" / "summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [int(r["ego"]) for r in rows] == egos and all(r["status"] == "ok" for r in rows)
+    assert all(int(r["steps"]) > 50 for r in rows)
+
+
+@needs_data
+def test_ft_every_vehicle_sumo_holds_has_a_lane_every_step(ft0: Path) -> None:
+    from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
+
+    sim = CoSimulation(ft0, [0], CoSimConfig())
+    try:
+        rec = sim.data[0]
+        egos = [15, 16, 18, 20, 42, 50] + [int(e) for e in rec.egos()[::25]]
+        steps = vehicle_steps = 0
+        for ego in egos:
+            res = sim.reset(0, ego)
+            while True:
+                assert sim.vehicles_without_lane() == [], (ego, sim.frame)
+                vehicle_steps += len(sim.t.vehicle.getIDList())
+                res = sim.step(sim.expert_accel())
+                steps += 1
+                if res.collision.ego_collided or res.reached_end or sim.frame + 1 >= rec.frame_end:
+                    break
+        assert steps > 1500 and vehicle_steps > 10000
+    finally:
+        sim.close()
