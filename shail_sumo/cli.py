@@ -300,11 +300,22 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         cfg_file = args.run / "config.json"
         if not cfg_file.is_file():
             raise InputError(f"{args.run}: not a training run (no config.json); pass a directory made by 'shail-sumo train'")
-        model, run = json.loads(cfg_file.read_text())["model"], str(args.run)
+        try:
+            model, run = json.loads(cfg_file.read_text())["model"], str(args.run)
+        except (ValueError, KeyError, TypeError):
+            raise InputError(f"{cfg_file}: not a training run's config (unreadable, or no 'model'); pass a "
+                             "directory made by 'shail-sumo train'") from None
+    if args.max_egos is not None and args.max_egos < 1:
+        raise InputError(f"--max-egos {args.max_egos}: give at least 1")
     cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
                      run_dir=run)
     with _progress(f"{model} on experiment {args.experiment}", None) as advance:
         summary = evaluate(cfg, args.out, advance)
+    failed = args.out / "failed_episodes.csv"
+    if failed.is_file():
+        lines = failed.read_text().splitlines()[1:]
+        Console(stderr=True).print(f"[red]{len(lines)} episode(s) failed[/] (left out of the metrics; "
+                                   f"{failed}): " + "; ".join(lines[:5]))
     t = Table(title=f"{model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
     t.add_column("metric")
     t.add_column("value", justify="right")
@@ -325,7 +336,9 @@ def _speed_list(text: str) -> tuple[float, ...]:
 def _add_train(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train a learned model (bc, gail, hail or shail) on an experiment's training "
                                      "recordings")
-    p.add_argument("--model", choices=("bc", "gail", "hail", "shail"), required=True)
+    p.add_argument("--model", choices=("bc", "gail", "hail", "shail"))
+    p.add_argument("--resume", type=Path, metavar="RUN", help="continue a gail run from its last checkpoint "
+                                                              "(RUN/checkpoint) to its full step count")
     p.add_argument("--steps", type=int, default=None,
                    help="gail, hail, shail: low-level environment steps (default 1,000,000)")
     p.add_argument("--options", choices=("constant", "smooth"), default="constant",
@@ -337,20 +350,76 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                         "paper's, B1 included)")
     p.add_argument("--no-early-termination", action="store_true", help="shail: mask only, options run to their end")
     p.add_argument("--experiment", choices=("A", "B"), default="A")
-    p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario with recordings 0-4")
+    p.add_argument("--scenario", type=Path, help="converted FT scenario with recordings 0-4")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out", type=Path, required=True, help="run directory (policy, config.json, tensorboard/)")
+    p.add_argument("--out", type=Path, help="run directory (policy, config.json, status, checkpoint/, tensorboard/)")
     p.set_defaults(func=cmd_train)
+
+
+def _resume_gail(run: Path) -> int:
+    import json
+
+    from shail_sumo.errors import InputError
+    from shail_sumo.training.expert_data import ExpertData, expert_data
+    from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
+
+    try:
+        cfg_json = json.loads((run / "config.json").read_text())
+    except (OSError, ValueError):
+        raise InputError(f"--resume {run}: not a training run (no readable config.json); pass a directory made by "
+                         "'shail-sumo train'") from None
+    if cfg_json.get("model") != "gail":
+        raise InputError(f"--resume {run}: a {cfg_json.get('model')!r} run; --resume continues gail runs only "
+                         "(train hail/shail runs anew)")
+    if (run / "status").is_file() and (run / "status").read_text().strip() == "done":
+        print(f"{run}: already complete ({cfg_json['gail']['total_steps']} steps)")
+        return 0
+    g = dict(cfg_json["gail"])
+    g["recordings"] = tuple(g["recordings"])
+    gcfg = GAILConfig(**g)
+    scenario = cfg_json["scenario"]
+    data = ExpertData.concat([expert_data(Path(scenario), r) for r in gcfg.recordings])
+    (run / "status").write_text("running\n")
+    with _progress(f"GAIL (resumed), experiment {cfg_json['experiment']}, seed {gcfg.seed}", gcfg.total_steps) as advance:
+        _train_with_status(run, lambda: train_gail(scenario, data, gcfg, run, progress=advance, resume=True))
+    save_run_config(run, cfg_json["experiment"], scenario, gcfg)
+    print(f"resumed and trained gail to {gcfg.total_steps} steps -> {run}")
+    return 0
+
+
+def _train_with_status(run: Path, train: Callable) -> None:
+    """``train()``, with ``RUN/status`` ``running`` while it runs, ``done`` after, ``failed: <reason>``."""
+    run.mkdir(parents=True, exist_ok=True)
+    (run / "status").write_text("running\n")
+    try:
+        train()
+    except BaseException as exc:
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        (run / "status").write_text(f"failed: {reason}\n")
+        raise
+    (run / "status").write_text("done\n")
 
 
 def cmd_train(args: argparse.Namespace) -> int:
     import json
     from dataclasses import asdict
 
+    from shail_sumo.errors import InputError
     from shail_sumo.evaluation.evaluate import EXPERIMENT_TRAIN_RECORDINGS
+    from shail_sumo.sim.data import scenario_manifest
     from shail_sumo.training.bc import BCConfig, train_bc
     from shail_sumo.training.expert_data import ExpertData, expert_data
 
+    if args.resume is not None:
+        if args.model or args.out or args.scenario:
+            raise InputError("--resume RUN takes the model, scenario and run directory from RUN; leave out "
+                             "--model, --scenario and --out")
+        return _resume_gail(args.resume)
+    if not args.model or not args.scenario or not args.out:
+        raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
+    if args.steps is not None and args.steps < 1:
+        raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
+    scenario_manifest(args.scenario)
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     data = ExpertData.concat([expert_data(args.scenario, r) for r in recs])
     if args.model in ("hail", "shail"):
@@ -371,9 +440,10 @@ def cmd_train(args: argparse.Namespace) -> int:
 
         gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
                           **({"total_steps": args.steps} if args.steps else {}))
+        args.out.mkdir(parents=True, exist_ok=True)
+        save_run_config(args.out, args.experiment, str(args.scenario), gcfg)  # first: --resume reads it
         with _progress(f"GAIL, experiment {args.experiment}, seed {args.seed}", gcfg.total_steps) as advance:
-            train_gail(str(args.scenario), data, gcfg, args.out, progress=advance)
-        save_run_config(args.out, args.experiment, str(args.scenario), gcfg)
+            _train_with_status(args.out, lambda: train_gail(str(args.scenario), data, gcfg, args.out, progress=advance))
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
     cfg = BCConfig(seed=args.seed)

@@ -107,3 +107,77 @@ def map_isolated(fn: Callable, items: Sequence, jobs: int = 1) -> Iterator[tuple
             item, proc = running.pop(recv)
             yield item, finish(proc, recv)
             launch()
+
+
+def _worker(conn, setup: Callable, items: list) -> None:
+    try:
+        fn = setup()
+    except BaseException as exc:  # noqa: BLE001 - the parent raises it
+        conn.send(("fatal", None, _one_line(exc)))
+        conn.close()
+        return
+    for item in items:
+        conn.send(("start", item, None))
+        try:
+            value = fn(item)
+        except BaseException as exc:  # noqa: BLE001
+            conn.send(("raise", item, _one_line(exc)))
+            break
+        conn.send(("ok", item, value))
+    conn.close()
+
+
+def _one_line(exc: BaseException) -> str:
+    from shail_sumo.errors import ShailSumoError
+
+    msg = str(exc) if isinstance(exc, ShailSumoError) else f"{type(exc).__name__}: {exc}"
+    return msg.splitlines()[0] if msg.strip() else type(exc).__name__
+
+
+def run_in_worker(setup: Callable[[], Callable[[Any], Any]], items: Sequence,
+                  on_result: Callable[[Any, Any], None]) -> dict[Any, str]:
+    """``fn(item)`` for every item in one child process, where ``fn = setup()`` is built once (an
+    environment, a model); each value goes to ``on_result(item, value)`` as it arrives. When the child
+    dies (a native crash), the item it was on is failed with the reason and a fresh child takes the
+    rest. Returns ``{item: reason}`` of the failed items. A Python exception in ``setup`` or ``fn`` is
+    no crash: it is raised here as a :class:`~shail_sumo.sim.session.SimulationError` (its message)."""
+    from shail_sumo.sim.session import SimulationError
+
+    left = list(items)
+    failed: dict[Any, str] = {}
+    ctx = mp.get_context("fork")
+    while left:
+        recv, send = ctx.Pipe(duplex=False)
+        proc = ctx.Process(target=_worker, args=(send, setup, left), daemon=True)
+        proc.start()
+        send.close()
+        current = None
+        try:
+            while True:
+                try:
+                    kind, item, value = recv.recv()
+                except EOFError:
+                    break
+                if kind == "fatal":
+                    raise SimulationError(value)
+                if kind == "raise":
+                    raise SimulationError(f"{item}: {value}")
+                if kind == "start":
+                    current = item
+                else:
+                    on_result(item, value)
+                    left.remove(item)
+                    current = None
+        finally:
+            recv.close()
+            proc.join(timeout=30)
+            if proc.is_alive():
+                proc.kill()
+                proc.join()
+        if current is not None:  # it died on this item
+            failed[current] = describe_exit(proc.exitcode)
+            left.remove(current)
+        elif left:  # ended between items without finishing: the next one is charged, so this ends
+            failed[left[0]] = describe_exit(proc.exitcode)
+            left.pop(0)
+    return failed

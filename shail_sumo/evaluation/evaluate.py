@@ -19,7 +19,7 @@ from typing import Callable
 
 import numpy as np
 
-from shail_sumo.errors import ConfigError
+from shail_sumo.errors import ConfigError, InputError
 
 EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4}
 EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3)}
@@ -79,23 +79,27 @@ def _idm_agent() -> Agent:
     return act
 
 
-def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=None) -> list:
-    """One deterministic episode per ego; returns :class:`EpisodeRecord` objects."""
+def run_episode(env, agent: Agent, ego: int, recording: int) -> tuple:
+    """One deterministic episode of ``ego``: its :class:`EpisodeRecord` and (no decisions) ``[]``."""
     from shail_sumo.evaluation.metrics import EpisodeRecord
 
-    rec = env.sim.data[recording]
-    end_t = (rec.frame_end - 1) * 0.1
+    end_t = (env.sim.data[recording].frame_end - 1) * 0.1
+    obs, info = env.reset(options={"ego": int(ego), "recording": recording})
+    infos = [info]
+    done = False
+    while not done:
+        a = agent(env, obs, info)
+        obs, _, te, tr, info = env.step(np.array([a], np.float32))
+        infos.append(info)
+        done = te or tr
+    return EpisodeRecord.from_steps(infos, recording_end_t=end_t, success_end=bool(env.sim.last.reached_end)), []
+
+
+def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=None) -> list:
+    """One deterministic episode per ego, in this process; returns :class:`EpisodeRecord` objects."""
     out = []
     for n, ego in enumerate(egos):
-        obs, info = env.reset(options={"ego": int(ego), "recording": recording})
-        infos = [info]
-        done = False
-        while not done:
-            a = agent(env, obs, info)
-            obs, _, te, tr, info = env.step(np.array([a], np.float32))
-            infos.append(info)
-            done = te or tr
-        out.append(EpisodeRecord.from_steps(infos, recording_end_t=end_t, success_end=bool(env.sim.last.reached_end)))
+        out.append(run_episode(env, agent, ego, recording)[0])
         if progress:
             progress(n + 1, len(egos))
     return out
@@ -119,77 +123,133 @@ def options_label(run_config: dict) -> str:
     return label
 
 
-def run_option_episodes(env, model, egos: list[int], recording: int, progress=None) -> tuple[list, list[tuple]]:
-    """One deterministic episode per ego of an options policy (masked argmax) on an options env
-    (:class:`~shail_sumo.envs.options_env.ShailOptionsEnv`): its :class:`EpisodeRecord` objects,
-    built from the low-level steps, and one row of :data:`DECISION_COLUMNS` per decision."""
+def run_option_episode(env, model, ego: int, recording: int) -> tuple:
+    """One deterministic episode of an options policy (masked argmax) on an options env
+    (:class:`~shail_sumo.envs.options_env.ShailOptionsEnv`): its :class:`EpisodeRecord`, built from
+    the low-level steps, and one row of :data:`DECISION_COLUMNS` per decision."""
     from shail_sumo.evaluation.metrics import EpisodeRecord
 
-    rec = env.unwrapped.sim.data[recording]
-    end_t = (rec.frame_end - 1) * 0.1
+    end_t = (env.unwrapped.sim.data[recording].frame_end - 1) * 0.1
+    decisions = []
+    obs, info = env.reset(options={"ego": int(ego), "recording": recording})
+    infos = [info]
+    done = False
+    while not done:
+        mask = env.action_masks()
+        o, _ = model.predict(obs, action_masks=mask, deterministic=True)
+        t = info["t"]
+        obs, _, te, tr, info = env.step(int(o))
+        infos.extend(info["ll_infos"])
+        decisions.append((recording, int(ego), round(t, 1), int(info["option"]), int(info["executed"]),
+                          int(info["duration"]), int(info["aborted"]), "".join("1" if m else "0" for m in mask)))
+        done = te or tr
+    rec = EpisodeRecord.from_steps(infos, recording_end_t=end_t, success_end=bool(env.unwrapped.sim.last.reached_end))
+    return rec, decisions
+
+
+def run_option_episodes(env, model, egos: list[int], recording: int, progress=None) -> tuple[list, list[tuple]]:
+    """:func:`run_option_episode` for every ego, in this process: the records and all decision rows."""
     out, decisions = [], []
     for n, ego in enumerate(egos):
-        obs, info = env.reset(options={"ego": int(ego), "recording": recording})
-        infos = [info]
-        done = False
-        while not done:
-            mask = env.action_masks()
-            o, _ = model.predict(obs, action_masks=mask, deterministic=True)
-            t = info["t"]
-            obs, _, te, tr, info = env.step(int(o))
-            infos.extend(info["ll_infos"])
-            decisions.append((recording, int(ego), round(t, 1), int(info["option"]), int(info["executed"]),
-                              int(info["duration"]), int(info["aborted"]), "".join("1" if m else "0" for m in mask)))
-            done = te or tr
-        out.append(EpisodeRecord.from_steps(infos, recording_end_t=end_t,
-                                            success_end=bool(env.unwrapped.sim.last.reached_end)))
+        r, d = run_option_episode(env, model, ego, recording)
+        out.append(r)
+        decisions.extend(d)
         if progress:
             progress(n + 1, len(egos))
     return out, decisions
 
 
-def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
-    """Run the model and the expert on every test ego; write and return the summary."""
-    from shail_sumo.envs.shail_env import ShailSumoEnv
-    from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
+def _episode_runner(cfg: EvalConfig, model: str) -> Callable:
+    """A setup for :func:`~shail_sumo.isolation.run_in_worker`: builds the env (and loads the model)
+    in the worker, and returns ``ego -> (EpisodeRecord, decision rows)``."""
 
-    env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s)
-    try:
-        egos = [int(e) for e in env.sim.data[cfg.recording].egos(env.config.min_ego_frames)][: cfg.max_egos]
-        expert = run_episodes(env, _expert_agent, egos, cfg.recording, progress)
-        if cfg.model == "expert":
-            policy = expert
-        elif cfg.model == "idm":
-            policy = run_episodes(env, _idm_agent(), egos, cfg.recording, progress)
-        elif cfg.model == "sumo":  # SUMO drives the ego: the action is ignored
-            env.close()
-            env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
-                               ego_driver="sumo")
-            policy = run_episodes(env, lambda e, o, i: 0.0, egos, cfg.recording, progress)
-        elif cfg.model in ("hail", "shail"):
+    def setup():
+        from shail_sumo.envs.shail_env import ShailSumoEnv
+
+        env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
+                           ego_driver="sumo" if model == "sumo" else "path")
+        rec = cfg.recording
+        if model == "expert":
+            return lambda ego: run_episode(env, _expert_agent, ego, rec)
+        if model == "idm":
+            agent = _idm_agent()
+            return lambda ego: run_episode(env, agent, ego, rec)
+        if model == "sumo":  # SUMO drives the ego: the action is ignored
+            return lambda ego: run_episode(env, lambda e, o, i: 0.0, ego, rec)
+        if model in ("hail", "shail"):
             from shail_sumo.policies.loading import load_sb3_model
             from shail_sumo.training.hail import make_options_env
 
             run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
-            model = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+            sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
             opt_env = make_options_env(env, **run_cfg["options_env"])
-            policy, decisions = run_option_episodes(opt_env, model, egos, cfg.recording, progress)
-            cfg = replace(cfg, label=options_label(run_cfg))
-        elif cfg.model == "gail":
+            return lambda ego: run_option_episode(opt_env, sb3, ego, rec)
+        if model == "gail":
             from shail_sumo.policies.loading import load_sb3_model
             from shail_sumo.training.gail import gail_agent
 
-            model = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
-            policy = run_episodes(env, gail_agent(model), egos, cfg.recording, progress)
-        else:
-            from shail_sumo.policies.bc import GaussianMLPPolicy
-            from shail_sumo.training.bc import bc_agent
+            agent = gail_agent(load_sb3_model(Path(cfg.run_dir) / "policy.zip"))
+            return lambda ego: run_episode(env, agent, ego, rec)
+        from shail_sumo.policies.bc import GaussianMLPPolicy
+        from shail_sumo.training.bc import bc_agent
 
-            net = GaussianMLPPolicy.load(Path(cfg.run_dir) / "policy.pt")
-            policy = run_episodes(env, bc_agent(net), egos, cfg.recording, progress)
-    finally:
-        env.close()
-    summary = summarize(policy, expert)
+        agent = bc_agent(GaussianMLPPolicy.load(Path(cfg.run_dir) / "policy.pt"))
+        return lambda ego: run_episode(env, agent, ego, rec)
+
+    return setup
+
+
+def _run_isolated_episodes(cfg: EvalConfig, model: str, egos: list[int], progress=None) -> tuple[dict, dict]:
+    """``({ego: (record, decisions)}, {ego: reason})``: every ego's episode in a worker process; an
+    episode whose worker dies (a crash inside SUMO) is failed with the reason and a fresh worker
+    goes on with the rest."""
+    from shail_sumo.isolation import run_in_worker
+
+    done: dict[int, tuple] = {}
+
+    def got(ego: int, value: tuple) -> None:
+        done[ego] = value
+        if progress:
+            progress(len(done), len(egos))
+
+    failed = run_in_worker(_episode_runner(cfg, model), egos, got)
+    return done, failed
+
+
+def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
+    """Run the model and the expert on every test ego; write and return the summary.
+
+    Episodes run in worker processes (:func:`_run_isolated_episodes`): an episode whose SUMO crashes
+    is recorded as failed, with the reason, in ``failed_episodes.csv`` (recording, ego, reason) and
+    left out of the metrics (with the expert's episode of that ego); the others go on in a fresh worker."""
+    from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
+    from shail_sumo.sim.data import load_recording
+
+    rec = load_recording(cfg.scenario, cfg.recording)
+    from shail_sumo.envs.shail_env import EnvConfig
+
+    egos = [int(e) for e in rec.egos(EnvConfig().min_ego_frames)][: cfg.max_egos]
+    if cfg.model in LEARNED:  # a missing or corrupt model is bad input, found before any episode runs
+        from shail_sumo.isolation import run_isolated
+
+        setup = _episode_runner(cfg, cfg.model)
+        check = run_isolated(lambda: setup() and None)
+        if not check.ok:
+            raise InputError(f"--run {cfg.run_dir}: {check.error}")
+    if cfg.model in ("hail", "shail"):
+        run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
+        cfg = replace(cfg, label=options_label(run_cfg))
+    expert, failed = _run_isolated_episodes(cfg, "expert", egos, progress)
+    if cfg.model == "expert":
+        policy = expert
+    else:
+        policy, failed_policy = _run_isolated_episodes(cfg, cfg.model, [e for e in egos if e in expert], progress)
+        failed.update(failed_policy)
+    kept = [e for e in egos if e in policy and e in expert]
+    policy_eps = [policy[e][0] for e in kept]
+    expert_eps = [expert[e][0] for e in kept]
+    decisions = [row for e in kept for row in policy[e][1]]
+    summary = summarize(policy_eps, expert_eps)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     if cfg.model in ("hail", "shail"):
@@ -199,8 +259,12 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             w = csv.writer(fh)
             w.writerow(DECISION_COLUMNS)
             w.writerows(decisions)
-    write_episodes_csv(out_dir / "episodes.csv", policy)
-    write_episodes_csv(out_dir / "expert_episodes.csv", expert)
+    (out_dir / "failed_episodes.csv").unlink(missing_ok=True)
+    if failed:
+        (out_dir / "failed_episodes.csv").write_text(
+            "recording,ego,reason\n" + "".join(f"{cfg.recording},{e},\"{r}\"\n" for e, r in sorted(failed.items())))
+    write_episodes_csv(out_dir / "episodes.csv", policy_eps)
+    write_episodes_csv(out_dir / "expert_episodes.csv", expert_eps)
     (out_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=1) + "\n")
     tmp = out_dir / ".summary.json.tmp"
     tmp.write_text(json.dumps(summary, indent=1, sort_keys=True) + "\n")

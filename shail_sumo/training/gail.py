@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 
 from shail_sumo.checks import check_int, check_number
-from shail_sumo.errors import ConfigError
+from shail_sumo.errors import ConfigError, InputError
 from shail_sumo.training.expert_data import ExpertData
 
 
@@ -51,9 +51,11 @@ class GAILConfig:
     time_limit_s: float = 20.0  # training episodes are cut at 20 s, as the reference's 200-step rollouts
     seed: int = 0
     recordings: tuple[int, ...] = field(default=(0,))
+    checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
 
     def __post_init__(self) -> None:
         check_adversarial_config(self)
+        check_int("GAILConfig", "checkpoint_every", self.checkpoint_every, minimum=1)
 
 
 def check_adversarial_config(cfg) -> None:
@@ -138,6 +140,8 @@ def _reward_wrapper(venv, disc: Discriminator):
     class GAILReward(VecEnvWrapper):
         """Replaces the env reward with the discriminator's (the env reward stays in ``info``)."""
 
+        last_infos: list = [None] * venv.num_envs  # per worker, the last step info it returned
+
         def reset(self):
             self._obs = self.venv.reset()
             return self._obs
@@ -151,6 +155,7 @@ def _reward_wrapper(venv, disc: Discriminator):
             r = disc.reward(self._obs, self._act).astype(np.float32)
             for i, info in enumerate(infos):
                 info["env_reward"] = float(rew[i])
+                self.last_infos[i] = info
             self._obs = obs
             return obs, r, done, infos
 
@@ -158,9 +163,12 @@ def _reward_wrapper(venv, disc: Discriminator):
 
 
 def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path,
-               progress: Callable[[int, int], None] | None = None):
-    """Train; writes ``policy.zip`` and ``discriminator.pt`` into ``run_dir``. ``progress(steps_done,
-    total_steps)`` is called after every rollout."""
+               progress: Callable[[int, int], None] | None = None, resume: bool = False):
+    """Train; writes ``policy.zip`` and ``discriminator.pt`` into ``run_dir``, and a checkpoint
+    (:mod:`~shail_sumo.training.checkpoints`) every ``cfg.checkpoint_every`` rollouts. ``resume``:
+    continue from ``run_dir``'s checkpoint to ``cfg.total_steps``. ``progress(steps_done,
+    total_steps)`` is called after every rollout. A worker whose SUMO dies stops the run with a
+    :class:`~shail_sumo.training.checkpoints.WorkerCrashError` after a checkpoint is saved."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
@@ -168,19 +176,38 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     from shail_sumo.envs.shail_env import ShailSumoEnv
+    from shail_sumo.training.checkpoints import (
+        WorkerCrashError,
+        checkpoint_state,
+        crash_message,
+        dead_worker,
+        restore_discriminator_and_rngs,
+        save_checkpoint,
+    )
 
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed, vec_env_cls=SubprocVecEnv,
+    state = checkpoint_state(run_dir) if resume else None
+    if resume and state is None:
+        raise InputError(f"{run_dir}: no checkpoint to resume from (RUN/checkpoint/state.json); train it anew")
+    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed + (state["rollouts"] if state else 0),
+                        vec_env_cls=SubprocVecEnv,
                         env_kwargs={"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
                                     "time_limit_s": cfg.time_limit_s},
                         vec_env_kwargs={"start_method": "fork"})
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
+    at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}
 
     class DiscriminatorUpdate(BaseCallback):
         def _on_step(self) -> bool:
             return True
+
+        def _on_rollout_start(self) -> None:  # the previous rollout's PPO update is done: a consistent state
+            if self.model.num_timesteps > at["steps"]:
+                at["steps"], at["rollouts"] = int(self.model.num_timesteps), at["rollouts"] + 1
+                if at["rollouts"] % cfg.checkpoint_every == 0:
+                    save_checkpoint(run_dir, self.model, disc, at["steps"], at["rollouts"])
 
         def _on_rollout_end(self) -> None:
             buf = self.model.rollout_buffer
@@ -193,17 +220,36 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
                 progress(min(int(self.num_timesteps), cfg.total_steps), cfg.total_steps)
 
     torch.set_num_threads(1)
-    model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
-                learning_rate=cfg.learning_rate, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
-                ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu", tensorboard_log=str(run_dir / "tensorboard"),
-                policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
-                               "activation_fn": torch.nn.Tanh})
+    if state:
+        model = PPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
+                         tensorboard_log=str(run_dir / "tensorboard"))
+        restore_discriminator_and_rngs(run_dir, disc)
+    else:
+        model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
+                    learning_rate=cfg.learning_rate, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
+                    clip_range=cfg.clip_range, ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu",
+                    tensorboard_log=str(run_dir / "tensorboard"),
+                    policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
+                                   "activation_fn": torch.nn.Tanh})
     try:
-        model.learn(total_timesteps=cfg.total_steps, callback=DiscriminatorUpdate())
+        if at["steps"] < cfg.total_steps:
+            model.learn(total_timesteps=cfg.total_steps - at["steps"], callback=DiscriminatorUpdate(),
+                        reset_num_timesteps=state is None)
+    except (EOFError, ConnectionError, BrokenPipeError) as exc:  # a worker's pipe broke: which one, and where
+        dead = dead_worker(env)
+        if dead is None:
+            raise
+        model.num_timesteps = at["steps"]  # the state of the last completed rollout, unchanged since
+        save_checkpoint(run_dir, model, disc, at["steps"], at["rollouts"])
+        raise WorkerCrashError(crash_message(dead[0], dead[1], env.last_infos[dead[0]], at["steps"], run_dir)) from exc
     finally:
-        env.close()
+        try:
+            env.close()
+        except (EOFError, ConnectionError, BrokenPipeError):
+            pass
     model.save(run_dir / "policy.zip")
     torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
+    save_checkpoint(run_dir, model, disc, max(at["steps"], int(model.num_timesteps)), at["rollouts"])
     return model, disc
 
 
