@@ -337,8 +337,8 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train a learned model (bc, gail, hail or shail) on an experiment's training "
                                      "recordings")
     p.add_argument("--model", choices=("bc", "gail", "hail", "shail"))
-    p.add_argument("--resume", type=Path, metavar="RUN", help="continue a gail run from its last checkpoint "
-                                                              "(RUN/checkpoint) to its full step count")
+    p.add_argument("--resume", type=Path, metavar="RUN", help="continue a gail, hail or shail run from its last "
+                                                              "checkpoint (RUN/checkpoint) to its full step count")
     p.add_argument("--steps", type=int, default=None,
                    help="gail, hail, shail: low-level environment steps (default 1,000,000)")
     p.add_argument("--options", choices=("constant", "smooth"), default="constant",
@@ -356,34 +356,47 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_train)
 
 
-def _resume_gail(run: Path) -> int:
+def _resume(run: Path) -> int:
+    """``train --resume RUN``: the run's config.json says what to train; its checkpoint where from."""
     import json
 
     from shail_sumo.errors import InputError
     from shail_sumo.training.expert_data import ExpertData, expert_data
-    from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
 
     try:
         cfg_json = json.loads((run / "config.json").read_text())
-    except (OSError, ValueError):
+        model = cfg_json["model"]
+    except (OSError, ValueError, KeyError, TypeError):
         raise InputError(f"--resume {run}: not a training run (no readable config.json); pass a directory made by "
                          "'shail-sumo train'") from None
-    if cfg_json.get("model") != "gail":
-        raise InputError(f"--resume {run}: a {cfg_json.get('model')!r} run; --resume continues gail runs only "
-                         "(train hail/shail runs anew)")
+    if model not in ("gail", "hail", "shail"):
+        raise InputError(f"--resume {run}: a {model!r} run; --resume continues gail, hail and shail runs "
+                         "(bc trains in seconds: train it anew)")
     if (run / "status").is_file() and (run / "status").read_text().strip() == "done":
-        print(f"{run}: already complete ({cfg_json['gail']['total_steps']} steps)")
+        print(f"{run}: already complete")
         return 0
-    g = dict(cfg_json["gail"])
-    g["recordings"] = tuple(g["recordings"])
-    gcfg = GAILConfig(**g)
-    scenario = cfg_json["scenario"]
-    data = ExpertData.concat([expert_data(Path(scenario), r) for r in gcfg.recordings])
-    (run / "status").write_text("running\n")
-    with _progress(f"GAIL (resumed), experiment {cfg_json['experiment']}, seed {gcfg.seed}", gcfg.total_steps) as advance:
-        _train_with_status(run, lambda: train_gail(scenario, data, gcfg, run, progress=advance, resume=True))
-    save_run_config(run, cfg_json["experiment"], scenario, gcfg)
-    print(f"resumed and trained gail to {gcfg.total_steps} steps -> {run}")
+    scenario, experiment = cfg_json["scenario"], cfg_json["experiment"]
+    if model == "gail":
+        from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
+
+        g = dict(cfg_json["gail"])
+        cfg = GAILConfig(**{**g, "recordings": tuple(g["recordings"])})
+    else:
+        from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
+
+        h = dict(cfg_json["hail"])
+        cfg = HAILConfig(**{**h, **{k: tuple(h[k]) for k in ("recordings", "speeds", "durations")}})
+    data = ExpertData.concat([expert_data(Path(scenario), r) for r in cfg.recordings])
+    with _progress(f"{model.upper()} (resumed), experiment {experiment}, seed {cfg.seed}", cfg.total_steps) as advance:
+        if model == "gail":
+            _train_with_status(run, lambda: train_gail(scenario, data, cfg, run, progress=advance, resume=True))
+            save_run_config(run, experiment, scenario, cfg)
+        else:
+            out: list = []
+            _train_with_status(run, lambda: out.append(train_hail(scenario, data, cfg, run, progress=advance,
+                                                                  resume=True)))
+            save_hail_config(run, experiment, scenario, cfg, out[0][2])
+    print(f"resumed and trained {model} to {cfg.total_steps} steps -> {run}")
     return 0
 
 
@@ -414,7 +427,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         if args.model or args.out or args.scenario:
             raise InputError("--resume RUN takes the model, scenario and run directory from RUN; leave out "
                              "--model, --scenario and --out")
-        return _resume_gail(args.resume)
+        return _resume(args.resume)
     if not args.model or not args.scenario or not args.out:
         raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
     if args.steps is not None and args.steps < 1:
@@ -430,8 +443,13 @@ def cmd_train(args: argparse.Namespace) -> int:
                           recordings=tuple(recs), **({"total_steps": args.steps} if args.steps else {}),
                           **({"speeds": args.speeds} if args.speeds else {}))
         title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
+        args.out.mkdir(parents=True, exist_ok=True)
+        save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, 0)  # first: --resume reads it
+        out: list = []
         with _progress(title, hcfg.total_steps) as advance:
-            _, _, done = train_hail(str(args.scenario), data, hcfg, args.out, progress=advance)
+            _train_with_status(args.out, lambda: out.append(train_hail(str(args.scenario), data, hcfg, args.out,
+                                                                       progress=advance)))
+        done = out[0][2]
         save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, done)
         print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
         return 0

@@ -89,3 +89,20 @@ def test_train_bad_input_exits_2_and_writes_nothing(tmp_path: Path) -> None:
         assert proc.returncode == 2 and says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1
     assert not any((tmp_path / r).exists() for r in ("r1", "r2", "r3"))
+
+
+def test_shail_resumes_from_its_checkpoint(tmp_path: Path) -> None:
+    from shail_sumo.training.checkpoints import checkpoint_state
+    from shail_sumo.training.expert_data import expert_data
+    from shail_sumo.training.hail import HAILConfig, train_hail
+
+    cfg = HAILConfig(safe=True, family="smooth", total_steps=3000, n_envs=2, n_steps=32, batch_size=64, n_epochs=1,
+                     checkpoint_every=1, seed=2)
+    half = HAILConfig(**{**cfg.__dict__, "total_steps": 1200})
+    run = tmp_path / "shail"
+    _, _, first = train_hail(str(SCN), expert_data(SCN, 0), half, run)
+    state = checkpoint_state(run)
+    assert state["steps"] == first >= 1200
+    _, _, done = train_hail(str(SCN), expert_data(SCN, 0), cfg, run, resume=True)
+    after = checkpoint_state(run)
+    assert done >= 3000 and after["steps"] == done and after["rollouts"] > state["rollouts"]

@@ -30,8 +30,8 @@ from typing import Callable
 
 import numpy as np
 
-from shail_sumo.checks import check_number
-from shail_sumo.errors import ConfigError
+from shail_sumo.checks import check_int, check_number
+from shail_sumo.errors import ConfigError, InputError
 from shail_sumo.features.option_safety import PredictorConfig
 from shail_sumo.features.options import OptionSet
 from shail_sumo.training.expert_data import ExpertData
@@ -78,9 +78,11 @@ class HAILConfig:
     end_is_truncation: bool = True
     seed: int = 0
     recordings: tuple[int, ...] = field(default=(0,))
+    checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
 
     def __post_init__(self) -> None:
         check_adversarial_config(self)
+        check_int("HAILConfig", "checkpoint_every", self.checkpoint_every, minimum=1)
         check_number("HAILConfig", "disc_action_noise", self.disc_action_noise, minimum=0.0, strict=False)
         if self.predictor not in PREDICTORS:
             raise ConfigError(f"HAILConfig.predictor={self.predictor!r} is unknown; use one of {', '.join(PREDICTORS)}")
@@ -169,6 +171,7 @@ def _reward_wrapper(venv, disc, cfg: HAILConfig, rng: np.random.Generator):
             self.pairs_act: list[np.ndarray] = []
             self.masks = np.ones((venv.num_envs, venv.action_space.n), bool)
             self.stats = {"decisions": 0, "aborted": 0, "overridden": 0, "masked": np.zeros(venv.action_space.n)}
+            self.last_infos: list = [None] * venv.num_envs  # per worker, the last step info it returned
 
         def reset(self):
             obs = self.venv.reset()
@@ -195,6 +198,7 @@ def _reward_wrapper(venv, disc, cfg: HAILConfig, rng: np.random.Generator):
             self.pairs_act.append(a_cat)
             for i, info in enumerate(infos):
                 info["env_reward"] = float(rew[i])
+                self.last_infos[i] = info
                 self.masks[i] = self.venv.reset_infos[i]["action_mask"] if dones[i] else info["action_mask"]
                 self.stats["decisions"] += 1
                 self.stats["aborted"] += bool(info["aborted"])
@@ -213,10 +217,13 @@ def _reward_wrapper(venv, disc, cfg: HAILConfig, rng: np.random.Generator):
 
 
 def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path,
-               progress: Callable[[int, int], None] | None = None, callback=None):
+               progress: Callable[[int, int], None] | None = None, callback=None, resume: bool = False):
     """Train HAIL (``cfg.safe`` False) or SHAIL; writes ``policy.zip`` and ``discriminator.pt`` into
-    ``run_dir``. ``progress(low_level_steps, total_steps)`` after every rollout; ``callback``: an
-    extra SB3 callback. Returns (model, discriminator, low-level steps taken)."""
+    ``run_dir``, and a checkpoint every ``cfg.checkpoint_every`` rollouts (``resume``: continue from
+    it, as :func:`~shail_sumo.training.gail.train_gail`). ``progress(low_level_steps, total_steps)``
+    after every rollout; ``callback``: an extra SB3 callback. A worker whose SUMO dies stops the run
+    with a :class:`~shail_sumo.training.checkpoints.WorkerCrashError` after a checkpoint is saved.
+    Returns (model, discriminator, low-level steps taken)."""
     import torch
     from sb3_contrib import MaskablePPO
     from stable_baselines3.common.callbacks import BaseCallback, CallbackList
@@ -224,21 +231,34 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     from shail_sumo.envs.shail_env import ShailSumoEnv
+    from shail_sumo.training.checkpoints import (
+        WorkerCrashError,
+        checkpoint_state,
+        crash_message,
+        dead_worker,
+        restore_discriminator_and_rngs,
+        save_checkpoint,
+    )
     from shail_sumo.training.gail import Discriminator
 
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
+    state = checkpoint_state(run_dir) if resume else None
+    if resume and state is None:
+        raise InputError(f"{run_dir}: no checkpoint to resume from (RUN/checkpoint/state.json); train it anew")
     env_kwargs = {"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
                   "time_limit_s": cfg.time_limit_s}
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
-    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed, vec_env_cls=SubprocVecEnv,
+    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed + (state["rollouts"] if state else 0),
+                        vec_env_cls=SubprocVecEnv,
                         env_kwargs=env_kwargs, wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs,
                         vec_env_kwargs={"start_method": "fork"})
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc, cfg, np.random.default_rng(cfg.seed + 7919))
     options = cfg.option_set()
     nominal = int(round(min(options.durations) / 0.1))
-    ll_steps = [0]
+    ll_steps = [state["steps"] if state else 0]
+    rollouts = [state["rollouts"] if state else 0]
 
     class OptionsCallback(BaseCallback):
         """Before each ``add``: the transition's discount gamma^duration; at a rollout's end: the
@@ -270,24 +290,44 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
                 progress(min(ll_steps[0], cfg.total_steps), cfg.total_steps)
 
     torch.set_num_threads(1)
-    model = MaskablePPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
-                        learning_rate=cfg.learning_rate, gamma=cfg.gamma ** nominal, gae_lambda=cfg.gae_lambda,
-                        clip_range=cfg.clip_range, ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu",
-                        rollout_buffer_class=_semi_mdp_buffer_class(),
-                        tensorboard_log=str(run_dir / "tensorboard"),
-                        policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
-                                       "activation_fn": torch.nn.Tanh})
+    if state:
+        model = MaskablePPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
+                                 tensorboard_log=str(run_dir / "tensorboard"))
+        restore_discriminator_and_rngs(run_dir, disc)
+    else:
+        model = MaskablePPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
+                            learning_rate=cfg.learning_rate, gamma=cfg.gamma ** nominal, gae_lambda=cfg.gae_lambda,
+                            clip_range=cfg.clip_range, ent_coef=cfg.ent_coef, seed=cfg.seed, device="cpu",
+                            rollout_buffer_class=_semi_mdp_buffer_class(),
+                            tensorboard_log=str(run_dir / "tensorboard"),
+                            policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
+                                           "activation_fn": torch.nn.Tanh})
+    saved = [ll_steps[0]]  # the low-level steps of the last consistent state (after a rollout's update)
     try:
         callbacks = CallbackList([OptionsCallback()] + ([callback] if callback is not None else []))
-        first = True
+        first = state is None
         while ll_steps[0] < cfg.total_steps:  # one rollout and its update per call, until the budget is spent
             model.learn(total_timesteps=cfg.n_steps * cfg.n_envs, callback=callbacks, tb_log_name=cfg.model.upper(),
                         reset_num_timesteps=first)
             first = False
+            saved[0] = ll_steps[0]
+            rollouts[0] += 1
+            if rollouts[0] % cfg.checkpoint_every == 0:
+                save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
+    except (EOFError, ConnectionError, BrokenPipeError) as exc:  # a worker's pipe broke: which one, and where
+        dead = dead_worker(env)
+        if dead is None:
+            raise
+        save_checkpoint(run_dir, model, disc, saved[0], rollouts[0])
+        raise WorkerCrashError(crash_message(dead[0], dead[1], env.last_infos[dead[0]], saved[0], run_dir)) from exc
     finally:
-        env.close()
+        try:
+            env.close()
+        except (EOFError, ConnectionError, BrokenPipeError):
+            pass
     model.save(run_dir / "policy.zip")
     torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
+    save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
     return model, disc, ll_steps[0]
 
 
