@@ -58,6 +58,11 @@ def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -
     (not_json / "config.json").write_text("{not json")
     empty = tmp_path / "empty"
     empty.mkdir()
+    shail_zip = REPO / "docs" / "runs" / "shail_smooth_A_1" / "policy.zip"  # an options policy (MaskablePPO)
+    wrong_kind = tmp_path / "gail_run"
+    wrong_kind.mkdir()
+    (wrong_kind / "config.json").write_text(json.dumps({"model": "gail"}))
+    (wrong_kind / "policy.zip").write_bytes(shail_zip.read_bytes())
     cases = [
         (["evaluate", "--model", "idm", "--scenario", str(tmp_path / "nope"), "--out", str(tmp_path / "o1")],
          "manifest.json", "o1"),
@@ -66,6 +71,12 @@ def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -
         (["evaluate", "--run", str(not_json), "--scenario", str(SCN), "--out", str(tmp_path / "o4")], "config.json",
          "o4"),
         (["evaluate", "--run", str(empty), "--scenario", str(SCN), "--out", str(tmp_path / "o5")], "config.json", "o5"),
+        (["evaluate", "--run", str(wrong_kind), "--scenario", str(SCN), "--out", str(tmp_path / "o8")], "options policy",
+         "o8"),
+        (["export-fcd", "--scenario", str(SCN), "--ego", "1", "--policy", str(shail_zip), "--out",
+          str(tmp_path / "o9.xml")], "options policy", "o9.xml"),
+        (["export-fcd", "--scenario", str(SCN), "--recording", "7", "--ego", "1", "--out", str(tmp_path / "o10.xml")],
+         "007", "o10.xml"),
         (["table", str(empty), "--json", str(tmp_path / "o6.json")], str(empty), "o6.json"),
         (["table", str(tmp_path / "missing"), "--json", str(tmp_path / "o7.json")], "missing", "o7.json"),
     ]

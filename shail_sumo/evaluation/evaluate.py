@@ -177,18 +177,21 @@ def _episode_runner(cfg: EvalConfig, model: str) -> Callable:
         if model == "sumo":  # SUMO drives the ego: the action is ignored
             return lambda ego: run_episode(env, lambda e, o, i: 0.0, ego, rec)
         if model in ("hail", "shail"):
-            from shail_sumo.policies.loading import load_sb3_model
+            from shail_sumo.policies.loading import load_sb3_model, require_action_space
             from shail_sumo.training.hail import make_options_env
 
             run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
             sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+            require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "options")
             opt_env = make_options_env(env, **run_cfg["options_env"])
             return lambda ego: run_option_episode(opt_env, sb3, ego, rec)
         if model == "gail":
-            from shail_sumo.policies.loading import load_sb3_model
+            from shail_sumo.policies.loading import load_sb3_model, require_action_space
             from shail_sumo.training.gail import gail_agent
 
-            agent = gail_agent(load_sb3_model(Path(cfg.run_dir) / "policy.zip"))
+            sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+            require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "continuous")
+            agent = gail_agent(sb3)
             return lambda ego: run_episode(env, agent, ego, rec)
         from shail_sumo.policies.bc import GaussianMLPPolicy
         from shail_sumo.training.bc import bc_agent

@@ -40,6 +40,21 @@ def load_sb3_model(path: Path):
                      "pass a .zip written by model.save()")
 
 
+def require_action_space(model, path: Path, kind: str) -> None:
+    """``kind`` "continuous": one acceleration in [-1, 1] (BC, GAIL); "options": a choice of option
+    (HAIL, SHAIL). A model of the other kind is an :class:`InputError` naming what it is."""
+    from gymnasium import spaces
+
+    space = model.action_space
+    continuous = isinstance(space, spaces.Box) and space.shape == (1,)
+    if kind == "continuous" and not continuous:
+        raise InputError(f"{path}: an options policy ({type(space).__name__} actions, as HAIL/SHAIL); this needs a "
+                         "low-level policy with one acceleration (gail), or evaluate --run the hail/shail run")
+    if kind == "options" and not isinstance(space, spaces.Discrete):
+        raise InputError(f"{path}: a low-level policy ({type(space).__name__} actions); a hail/shail run needs "
+                         "its options policy (MaskablePPO, Discrete actions)")
+
+
 def checkpoint_policy(path: Path, observation: str = "shail") -> Callable:
     """A (step, simulation) -> acceleration (m/s^2) policy from a checkpoint, acting
     deterministically on the ``observation`` features of the simulation's last snapshot."""
@@ -47,6 +62,7 @@ def checkpoint_policy(path: Path, observation: str = "shail") -> Callable:
     from shail_sumo.sim.path import A_MAX
 
     model = load_sb3_model(path)
+    require_action_space(model, path, "continuous")
     fn = get_observation(observation).fn
     expected = model.observation_space.shape
     if expected != (get_observation(observation).size,):
