@@ -201,7 +201,6 @@ def _fcd_policy_factory(spec: str) -> Callable:
 
 
 def cmd_export_fcd(args: argparse.Namespace) -> int:
-    from shail_sumo.errors import InputError
     from shail_sumo.sim.fcd import export_fcd
 
     factory = _fcd_policy_factory(args.policy)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import faulthandler
 import json
 import os
 import signal
@@ -63,6 +64,7 @@ def test_a_worker_that_dies_stops_training_with_where_and_a_checkpoint(tmp_path:
     def crashing_step(self, action):
         calls["n"] += 1  # per worker process (forked)
         if calls["n"] == 700:
+            faulthandler.disable()  # a deliberate crash: no stack dump in the test log
             os.kill(os.getpid(), signal.SIGSEGV)  # as SUMO's C++ code does
         return real_step(self, action)
 

@@ -3,6 +3,7 @@ with one line, writing nothing; table refuses bad input the same way."""
 
 from __future__ import annotations
 
+import faulthandler
 import json
 import os
 import signal
@@ -32,6 +33,7 @@ def test_an_episode_whose_sumo_crashes_is_failed_and_the_others_go_on(tmp_path: 
 
     def step(self, action):
         if self.ego == victim and self.sim.step_count == 15 and self.sim.config.ego_driver == "path":
+            faulthandler.disable()  # a deliberate crash: no stack dump in the test log
             os.kill(os.getpid(), signal.SIGSEGV)  # only the IDM episodes: the expert's run through
         return real_step(self, action)
 

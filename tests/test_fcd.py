@@ -4,6 +4,7 @@ vehicle on a lane of its route every step (the root of the FT crashes, docs/sumo
 from __future__ import annotations
 
 import csv
+import faulthandler
 import os
 import signal
 import subprocess
@@ -28,6 +29,7 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
 
 
 def _segfault() -> None:
+    faulthandler.disable()  # a deliberate crash: no stack dump in the test log
     os.kill(os.getpid(), signal.SIGSEGV)
 
 

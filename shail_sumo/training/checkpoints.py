@@ -68,6 +68,17 @@ def checkpoint_state(run_dir: Path) -> dict[str, Any] | None:
     return json.loads(f.read_text())
 
 
+def start_run(run_dir: Path, resume: bool) -> tuple[Path, dict[str, Any] | None]:
+    """The run directory (created) and, when resuming, its checkpoint's state (an
+    :class:`InputError` when there is none)."""
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    state = checkpoint_state(run_dir) if resume else None
+    if resume and state is None:
+        raise InputError(f"{run_dir}: no checkpoint to resume from (RUN/checkpoint/state.json); train it anew")
+    return run_dir, state
+
+
 def restore_discriminator_and_rngs(run_dir: Path, disc) -> None:
     """Load the checkpoint's discriminator (network, optimiser, RNG) into ``disc`` and restore the
     global RNG states."""
@@ -98,6 +109,29 @@ def dead_worker(venv) -> tuple[int, int] | None:
         if proc.exitcode is not None:
             return i, proc.exitcode
     return None
+
+
+#: what a ``SubprocVecEnv`` raises in the trainer when one of its workers has died
+PIPE_ERRORS = (EOFError, ConnectionError, BrokenPipeError)
+
+
+def stop_on_dead_worker(env, model, disc, run_dir: Path, steps: int, rollouts: int, exc: BaseException) -> None:
+    """After a pipe error of the vector env: save the last consistent state (``steps``, ``rollouts``)
+    and raise :class:`WorkerCrashError` naming the dead worker's recording, ego and episode time;
+    re-raise ``exc`` when no worker died (another failure)."""
+    dead = dead_worker(env)
+    if dead is None:
+        raise exc
+    save_checkpoint(run_dir, model, disc, steps, rollouts)
+    raise WorkerCrashError(crash_message(dead[0], dead[1], env.last_infos[dead[0]], steps, run_dir)) from exc
+
+
+def close_quietly(env) -> None:
+    """Close a vector env whose worker may be dead."""
+    try:
+        env.close()
+    except PIPE_ERRORS:
+        pass
 
 
 def crash_message(index: int, code: int, info: dict | None, steps: int, run_dir: Path) -> str:

@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 
 from shail_sumo.checks import check_int, check_number
-from shail_sumo.errors import ConfigError, InputError
+from shail_sumo.errors import ConfigError
 from shail_sumo.training.expert_data import ExpertData
 
 
@@ -176,20 +176,9 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     from shail_sumo.envs.shail_env import ShailSumoEnv
-    from shail_sumo.training.checkpoints import (
-        WorkerCrashError,
-        checkpoint_state,
-        crash_message,
-        dead_worker,
-        restore_discriminator_and_rngs,
-        save_checkpoint,
-    )
+    from shail_sumo.training import checkpoints as ck
 
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    state = checkpoint_state(run_dir) if resume else None
-    if resume and state is None:
-        raise InputError(f"{run_dir}: no checkpoint to resume from (RUN/checkpoint/state.json); train it anew")
+    run_dir, state = ck.start_run(run_dir, resume)
     venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed + (state["rollouts"] if state else 0),
                         vec_env_cls=SubprocVecEnv,
                         env_kwargs={"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
@@ -207,7 +196,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
             if self.model.num_timesteps > at["steps"]:
                 at["steps"], at["rollouts"] = int(self.model.num_timesteps), at["rollouts"] + 1
                 if at["rollouts"] % cfg.checkpoint_every == 0:
-                    save_checkpoint(run_dir, self.model, disc, at["steps"], at["rollouts"])
+                    ck.save_checkpoint(run_dir, self.model, disc, at["steps"], at["rollouts"])
 
         def _on_rollout_end(self) -> None:
             buf = self.model.rollout_buffer
@@ -223,7 +212,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     if state:
         model = PPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
                          tensorboard_log=str(run_dir / "tensorboard"))
-        restore_discriminator_and_rngs(run_dir, disc)
+        ck.restore_discriminator_and_rngs(run_dir, disc)
     else:
         model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
                     learning_rate=cfg.learning_rate, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
@@ -235,21 +224,14 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
         if at["steps"] < cfg.total_steps:
             model.learn(total_timesteps=cfg.total_steps - at["steps"], callback=DiscriminatorUpdate(),
                         reset_num_timesteps=state is None)
-    except (EOFError, ConnectionError, BrokenPipeError) as exc:  # a worker's pipe broke: which one, and where
-        dead = dead_worker(env)
-        if dead is None:
-            raise
+    except ck.PIPE_ERRORS as exc:  # a worker's pipe broke: which one died, and where
         model.num_timesteps = at["steps"]  # the state of the last completed rollout, unchanged since
-        save_checkpoint(run_dir, model, disc, at["steps"], at["rollouts"])
-        raise WorkerCrashError(crash_message(dead[0], dead[1], env.last_infos[dead[0]], at["steps"], run_dir)) from exc
+        ck.stop_on_dead_worker(env, model, disc, run_dir, at["steps"], at["rollouts"], exc)
     finally:
-        try:
-            env.close()
-        except (EOFError, ConnectionError, BrokenPipeError):
-            pass
+        ck.close_quietly(env)
     model.save(run_dir / "policy.zip")
     torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
-    save_checkpoint(run_dir, model, disc, max(at["steps"], int(model.num_timesteps)), at["rollouts"])
+    ck.save_checkpoint(run_dir, model, disc, max(at["steps"], int(model.num_timesteps)), at["rollouts"])
     return model, disc
 
 

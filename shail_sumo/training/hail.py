@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 from shail_sumo.checks import check_int, check_number
-from shail_sumo.errors import ConfigError, InputError
+from shail_sumo.errors import ConfigError
 from shail_sumo.features.option_safety import PredictorConfig
 from shail_sumo.features.options import OptionSet
 from shail_sumo.training.expert_data import ExpertData
@@ -231,21 +231,10 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     from shail_sumo.envs.shail_env import ShailSumoEnv
-    from shail_sumo.training.checkpoints import (
-        WorkerCrashError,
-        checkpoint_state,
-        crash_message,
-        dead_worker,
-        restore_discriminator_and_rngs,
-        save_checkpoint,
-    )
+    from shail_sumo.training import checkpoints as ck
     from shail_sumo.training.gail import Discriminator
 
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    state = checkpoint_state(run_dir) if resume else None
-    if resume and state is None:
-        raise InputError(f"{run_dir}: no checkpoint to resume from (RUN/checkpoint/state.json); train it anew")
+    run_dir, state = ck.start_run(run_dir, resume)
     env_kwargs = {"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
                   "time_limit_s": cfg.time_limit_s}
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
@@ -293,7 +282,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     if state:
         model = MaskablePPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
                                  tensorboard_log=str(run_dir / "tensorboard"))
-        restore_discriminator_and_rngs(run_dir, disc)
+        ck.restore_discriminator_and_rngs(run_dir, disc)
     else:
         model = MaskablePPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
                             learning_rate=cfg.learning_rate, gamma=cfg.gamma ** nominal, gae_lambda=cfg.gae_lambda,
@@ -313,21 +302,14 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
             saved[0] = ll_steps[0]
             rollouts[0] += 1
             if rollouts[0] % cfg.checkpoint_every == 0:
-                save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
-    except (EOFError, ConnectionError, BrokenPipeError) as exc:  # a worker's pipe broke: which one, and where
-        dead = dead_worker(env)
-        if dead is None:
-            raise
-        save_checkpoint(run_dir, model, disc, saved[0], rollouts[0])
-        raise WorkerCrashError(crash_message(dead[0], dead[1], env.last_infos[dead[0]], saved[0], run_dir)) from exc
+                ck.save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
+    except ck.PIPE_ERRORS as exc:  # a worker's pipe broke: which one died, and where
+        ck.stop_on_dead_worker(env, model, disc, run_dir, saved[0], rollouts[0], exc)
     finally:
-        try:
-            env.close()
-        except (EOFError, ConnectionError, BrokenPipeError):
-            pass
+        ck.close_quietly(env)
     model.save(run_dir / "policy.zip")
     torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
-    save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
+    ck.save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
     return model, disc, ll_steps[0]
 
 
