@@ -35,7 +35,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from shail_sumo.sim.cosim import CoSimConfig, CoSimulation  # noqa: E402
+from shail_sumo.sim.cosim import KEEP_ROUTE, CoSimConfig, CoSimulation  # noqa: E402
 
 
 def rss_mb() -> float:
@@ -68,7 +68,7 @@ def bare_replay(scenario: Path, recording: int, steps: int) -> float:
                 t.vehicle.setLaneChangeMode(str(tid), 0)
             for i in range(sl.start, sl.stop):
                 if rk[i] in routed:
-                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], 2, 5.0)
+                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], KEEP_ROUTE, sim.config.match_threshold)
             for k in present - now:
                 t.vehicle.remove(str(int(rec.track_ids[k])))
             present = now
