@@ -132,6 +132,8 @@ class LaneletMap:
     right_of_way: tuple[RightOfWay, ...]
     traffic_signs: Mapping[int, str]  # regulatory element id -> subtype (speed_limit, all_way_stop, ...)
     skipped: Mapping[str, int]  # what was skipped and why, counted
+    #: defects of regulatory elements that cost a member or an element, not the map (one line each)
+    warnings: tuple[str, ...] = ()
 
     def counts(self) -> dict[str, int]:
         return {
@@ -161,8 +163,15 @@ def _parse_speed(text: str) -> float | None:
         return None
 
 
-def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin()) -> LaneletMap:
-    """Parse a Lanelet2 OSM file; raise :class:`MapError` (one line: what, where, fix) on bad input."""
+def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), strict: bool = False) -> LaneletMap:
+    """Parse a Lanelet2 OSM file; raise :class:`MapError` (one line: what, where, fix) on a map that
+    cannot be converted (not XML, no lanelets, a bound that names a missing way or node).
+
+    A defect of a regulatory element (a member that is not a lanelet of the map where a lanelet
+    belongs, a member role the element does not have, a lanelet naming a missing element) costs that
+    member, and the element when it is left without priority or yield lanelets, as Lanelet2's own
+    loader keeps going: each one is a line of :attr:`LaneletMap.warnings`. ``strict``: a
+    :class:`MapError` instead."""
     p = Path(path)
     if not p.is_file():
         raise MapError(f"{p}: map file not found; pass an existing Lanelet2 .osm file")
@@ -224,22 +233,39 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin()) ->
     speed_of_reg: dict[int, float] = {}
     traffic_signs: dict[int, str] = {}
     rows: list[RightOfWay] = []
+    warnings: list[str] = []
     lanelet_ids = {int(r.get("id")) for r, _ in raw_lanelets}
+
+    def defect(line: int | None, msg: str, fix: str) -> None:
+        if strict:
+            raise MapError(f"{p}:{line}: {msg}; {fix}")
+        warnings.append(f"{p.name}:{line}: {msg}")
+
     for rid, (r, tags) in reg_elems.items():
         sub = tags.get("subtype", "")
         if sub == "right_of_way":
             members: dict[str, list[int]] = {"right_of_way": [], "yield": [], "ref_line": []}
+            dropped = 0
             for m in r.iterfind("member"):
-                role, ref = m.get("role"), int(m.get("ref"))
+                role, ref, kind = m.get("role"), int(m.get("ref")), m.get("type", "relation")
                 if role in ("right_of_way", "yield"):
-                    if ref not in lanelet_ids:
-                        raise MapError(
-                            f"{p}:{m.sourceline}: right_of_way element {rid} names missing lanelet {ref} "
-                            f"as {role!r}; fix or remove the member"
-                        )
+                    if kind != "relation" or ref not in lanelet_ids:
+                        what = f"{kind} {ref}" if kind != "relation" else f"missing lanelet {ref}"
+                        defect(m.sourceline, f"right_of_way element {rid} names {what} as {role!r}",
+                               "fix or remove the member")
+                        dropped += 1
+                        continue
                     members[role].append(ref)
                 elif role == "ref_line":
                     members[role].append(ref)
+                else:
+                    defect(m.sourceline, f"right_of_way element {rid} has a member in role {role!r} (right_of_way, "
+                           "yield or ref_line expected)", "fix or remove the member")
+                    dropped += 1
+            if dropped and not (members["right_of_way"] and members["yield"]):
+                warnings.append(f"{p.name}:{r.sourceline}: right_of_way element {rid} dropped: no "
+                                f"{'priority' if not members['right_of_way'] else 'yield'} lanelet left")
+                continue
             rows.append(RightOfWay(rid, tuple(members["right_of_way"]), tuple(members["yield"]),
                                    tuple(members["ref_line"])))
         else:
@@ -266,9 +292,9 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin()) ->
                 bounds[role] = ref
             elif role == "regulatory_element":
                 if ref not in reg_elems:
-                    raise MapError(
-                        f"{p}:{m.sourceline}: lanelet {lid} references missing regulatory element {ref}; fix the map"
-                    )
+                    defect(m.sourceline, f"lanelet {lid} references missing regulatory element {ref}",
+                           "fix the map")
+                    continue
                 regs.append(ref)
         if set(bounds) != {"left", "right"}:
             raise MapError(f"{p}:{r.sourceline}: lanelet {lid} lacks a left or right bound; give it both")
@@ -286,7 +312,7 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin()) ->
         RightOfWay(r.id, tuple(x for x in r.priority if x in lanelets), tuple(x for x in r.yield_ if x in lanelets), r.ref_lines)
         for r in rows
     ]
-    return LaneletMap(p, origin, node_xy, ways, lanelets, tuple(rows), traffic_signs, dict(skipped))
+    return LaneletMap(p, origin, node_xy, ways, lanelets, tuple(rows), traffic_signs, dict(skipped), tuple(warnings))
 
 
 def _reversed(w: Way) -> Way:

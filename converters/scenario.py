@@ -54,6 +54,8 @@ class ConvertRequest:
     origin: Origin = Origin()
     network: NetworkConfig = NetworkConfig()
     matching: MatchConfig = MatchConfig()
+    #: a defect of a regulatory element refuses the map (else it costs the member or element, with a warning)
+    strict: bool = False
 
     def __post_init__(self) -> None:
         for n in self.recordings:
@@ -127,7 +129,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     t0 = time.perf_counter()
     scene = req.scene_name
     say("reading map", 0.0)
-    lmap = read_lanelet_map(req.map_path, req.origin)
+    lmap = read_lanelet_map(req.map_path, req.origin, strict=req.strict)
     recordings: dict[int, Recording] = {}
     for k, (n, path) in enumerate(sorted(req.recordings.items())):
         say(f"reading recording {n:03d}", 0.05 + 0.05 * k / max(1, len(req.recordings)))
@@ -150,6 +152,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
                        "junctions": sum(1 for n in build.nodes.values() if n["kind"] == "junction")},
             "map_counts": lmap.counts(),
             "map_skipped": dict(lmap.skipped),
+            "map_warnings": list(lmap.warnings),
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "netconvert_warnings": warnings,
             "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},

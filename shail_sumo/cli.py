@@ -26,6 +26,8 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracks", type=Path, nargs="*", default=[], help="with --map: vehicle_tracks_NNN.csv files")
     p.add_argument("--origin", default="0,0", help="map origin 'lat,lon' (default 0,0 as INTERACTION)")
     p.add_argument("--out", type=Path, required=True, help="output scenario directory (replaced atomically)")
+    p.add_argument("--strict", action="store_true", help="refuse a map with a defective regulatory element (by "
+                                                         "default the member or element is dropped, with a warning)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -60,7 +62,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
         else:
             numbers = parse_recordings(args.recordings)
         map_path, recs = recordings_from_root(root, args.scene, numbers)
-        req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin)
+        req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict)
     else:
         if args.recordings is not None:
             raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
@@ -73,7 +75,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
             if n in recs:
                 raise InputError(f"{path}: recording number {n:03d} given twice; name files vehicle_tracks_NNN.csv")
             recs[n] = path
-        req = ConvertRequest(args.map, args.out, recs, origin=origin)
+        req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict)
     manifest = _run_with_progress(req, args.quiet)
     if not args.quiet:
         print_summary(manifest, args.out)
@@ -104,6 +106,10 @@ def print_summary(manifest: dict, out: Path) -> None:
     con.print(f"network: {net['counts']['edges']} edges, {net['counts']['junctions']} junctions, "
               f"{net['counts']['connections']} connections; right of way {row_ok}/{len(net['right_of_way'])} elements; "
               f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+    for w in net.get("map_warnings", [])[:5]:
+        con.print(f"[yellow]map warning:[/] {w}")
+    if len(net.get("map_warnings", [])) > 5:
+        con.print(f"[yellow]... {len(net['map_warnings']) - 5} more map warnings in manifest.json[/]")
     if manifest["recordings"]:
         t = Table(title="recordings")
         for col in ("rec", "vehicle tracks", "matched", "failed", "skipped agents", "points in lanes"):

@@ -345,9 +345,9 @@ def _break_straight(what: str) -> mf.TinyMap:
     return m
 
 
-def _map_error(path: Path) -> str:
+def _map_error(path: Path, strict: bool = False) -> str:
     with pytest.raises(MapError) as info:
-        read_lanelet_map(path)
+        read_lanelet_map(path, strict=strict)
     msg = str(info.value)
     assert "\n" not in msg, msg
     assert str(path) in msg, msg
@@ -393,7 +393,6 @@ def test_bad_node_coordinates(tmp_path: Path) -> None:
     ("no lanelets", "no lanelet relations (type=lanelet)"),
     ("missing way", "lanelet 30001 right bound references missing way 19999"),
     ("missing node", "way 10001 references missing node 1999"),
-    ("missing regulatory element", "lanelet 30001 references missing regulatory element 59999"),
     ("no bound", "lanelet 30000 lacks a left or right bound"),
     ("short bound", "lanelet 30000 has a bound with fewer than 2 nodes"),
 ])
@@ -402,11 +401,60 @@ def test_broken_references(tmp_path: Path, what: str, fragment: str) -> None:
 
 
 def test_right_of_way_naming_a_missing_lanelet(tmp_path: Path) -> None:
+    """strict: the map is refused, as before; by default the member and its element are dropped with a warning."""
     m = mf.merge()
     rel = m.relations[50000]
     rel.members = [(t, 30099 if role == "yield" else r, role) for t, r, role in rel.members]
-    msg = _map_error(_write(tmp_path, m))
+    path = _write(tmp_path, m)
+    msg = _map_error(path, strict=True)
     assert "right_of_way element 50000 names missing lanelet 30099 as 'yield'" in msg
+    lmap = read_lanelet_map(path)
+    assert lmap.right_of_way == () and len(lmap.lanelets) == len(read_lanelet_map(_write(tmp_path / "ok", mf.merge())).lanelets)
+    assert any("names missing lanelet 30099 as 'yield'" in w for w in lmap.warnings)
+    assert any("element 50000 dropped: no yield lanelet left" in w for w in lmap.warnings)
+
+
+def _with_second_element(m: "mf.TinyMap") -> tuple[int, int]:
+    """A copy of the merge's right_of_way element under another id, referenced from its yield lanelet."""
+    rid = 50000
+    new = max(m.relations) + 1
+    spec = m.relations[rid]
+    m.relations[new] = mf.RelationSpec(list(spec.members), spec.tags)
+    yield_id = next(ref for t, ref, role in spec.members if role == "yield")
+    m.lanelets[yield_id].regs.append(new)
+    return rid, new
+
+
+@pytest.mark.parametrize("defect, says", [
+    ("way as right_of_way", "names way"),
+    ("missing member", "names missing lanelet 30099"),
+    ("unknown role", "role 'cancel_line'"),
+])
+def test_a_defective_right_of_way_member_costs_the_member_not_the_map(tmp_path: Path, defect: str, says: str) -> None:
+    m = mf.merge()
+    bad, good = _with_second_element(m)
+    rel = m.relations[bad]
+    ref_line = next(ref for t, ref, role in rel.members if role == "ref_line")
+    if defect == "way as right_of_way":  # as on one public map: the stop line, also the ref_line, as a lanelet
+        rel.members = list(rel.members) + [("way", ref_line, "right_of_way")]
+    elif defect == "missing member":
+        rel.members = list(rel.members) + [("relation", 30099, "right_of_way")]
+    else:
+        rel.members = list(rel.members) + [("way", ref_line, "cancel_line")]
+    path = _write(tmp_path, m)
+    assert says in _map_error(path, strict=True)
+    lmap = read_lanelet_map(path)
+    assert len(lmap.warnings) == 1 and says in lmap.warnings[0] and f"element {bad}" in lmap.warnings[0]
+    by_id = {r.id: r for r in lmap.right_of_way}
+    assert set(by_id) == {bad, good}  # the defective element keeps its good members, the other is untouched
+    assert by_id[bad].priority == by_id[good].priority and by_id[bad].yield_ == by_id[good].yield_
+
+
+def test_a_lanelet_naming_a_missing_regulatory_element_warns(tmp_path: Path) -> None:
+    path = _write(tmp_path, _break_straight("missing regulatory element"))
+    assert "lanelet 30001 references missing regulatory element 59999" in _map_error(path, strict=True)
+    lmap = read_lanelet_map(path)
+    assert any("missing regulatory element 59999" in w for w in lmap.warnings) and 30001 in lmap.lanelets
 
 
 def test_error_lines_point_into_the_file(tmp_path: Path) -> None:

@@ -545,3 +545,39 @@ def test_no_lane_change_passage_across_a_solid_line() -> None:
     from converters.network import _lane_change_passages
 
     assert _lane_change_passages(*_passage_inputs("solid")) == []
+
+
+def test_a_way_in_a_lanelet_role_warns_and_the_right_of_way_still_holds(tmp_path: Path) -> None:
+    """As on a public map: a right_of_way element lists its stop line (also its ref_line) as
+    'right_of_way'. The map converts (the member is dropped, with a warning in the manifest and the
+    summary), the element's real members still make the side yield; --strict refuses the map."""
+    import json
+    import subprocess
+    import sys
+
+    m = mf.merge()
+    rel = m.relations[50000]
+    ref_line = next(ref for t, ref, role in rel.members if role == "ref_line")
+    rel.members = list(rel.members) + [("way", ref_line, "right_of_way")]
+    osm = m.write(tmp_path / "map")
+    repo = Path(__file__).resolve().parents[1]
+    out = tmp_path / "scn"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "convert-scenario", "--map", str(osm), "--out",
+                           str(out)], capture_output=True, text=True, cwd=repo)
+    assert proc.returncode == 0, proc.stderr
+    said = " ".join(proc.stdout.split())  # rich wraps long lines
+    assert "map warning" in said and f"names way {ref_line} as 'right_of_way'" in said
+    manifest = json.loads((out / "manifest.json").read_text())
+    (warning,) = manifest["network"]["map_warnings"]
+    assert "right_of_way element 50000" in warning
+    (row,) = manifest["network"]["right_of_way"]
+    assert row["junction"] is not None and row["yield_edges"] == ["30001"] and row["priority_edges"] == ["30000"]
+    net = sumolib.net.readNet(str(out / f"{osm.stem}.net.xml"))
+    states = {(c.getFrom().getID(), c.getTo().getID()): c.getState()
+              for e in net.getEdges() for conns in e.getOutgoing().values() for c in conns}
+    assert states[("30000", "30002")] == "M" and states[("30001", "30002")] == "m"
+    strict = tmp_path / "strict"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "convert-scenario", "--map", str(osm), "--strict",
+                           "--out", str(strict)], capture_output=True, text=True, cwd=repo)
+    assert proc.returncode == 2 and "names way" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not strict.exists()
