@@ -171,7 +171,8 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
     belongs, a member role the element does not have, a lanelet naming a missing element) costs that
     member, and the element when it is left without priority or yield lanelets, as Lanelet2's own
     loader keeps going: each one is a line of :attr:`LaneletMap.warnings`. ``strict``: a
-    :class:`MapError` instead."""
+    :class:`MapError` instead (the behaviour before). A member in a role Lanelet2 does not define
+    is ignored with a warning either way."""
     p = Path(path)
     if not p.is_file():
         raise MapError(f"{p}: map file not found; pass an existing Lanelet2 .osm file")
@@ -258,10 +259,9 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
                     members[role].append(ref)
                 elif role == "ref_line":
                     members[role].append(ref)
-                else:
-                    defect(m.sourceline, f"right_of_way element {rid} has a member in role {role!r} (right_of_way, "
-                           "yield or ref_line expected)", "fix or remove the member")
-                    dropped += 1
+                elif role not in ("refers", "cancels", "cancel_line"):  # Lanelet2's other roles: not used here
+                    warnings.append(f"{p.name}:{m.sourceline}: right_of_way element {rid} has a member in role "
+                                    f"{role!r}, which Lanelet2 does not define; member ignored")
             if dropped and not (members["right_of_way"] and members["yield"]):
                 warnings.append(f"{p.name}:{r.sourceline}: right_of_way element {rid} dropped: no "
                                 f"{'priority' if not members['right_of_way'] else 'yield'} lanelet left")

@@ -428,7 +428,7 @@ def _with_second_element(m: "mf.TinyMap") -> tuple[int, int]:
 @pytest.mark.parametrize("defect, says", [
     ("way as right_of_way", "names way"),
     ("missing member", "names missing lanelet 30099"),
-    ("unknown role", "role 'cancel_line'"),
+    ("unknown role", "role 'priority'"),
 ])
 def test_a_defective_right_of_way_member_costs_the_member_not_the_map(tmp_path: Path, defect: str, says: str) -> None:
     m = mf.merge()
@@ -440,9 +440,12 @@ def test_a_defective_right_of_way_member_costs_the_member_not_the_map(tmp_path: 
     elif defect == "missing member":
         rel.members = list(rel.members) + [("relation", 30099, "right_of_way")]
     else:
-        rel.members = list(rel.members) + [("way", ref_line, "cancel_line")]
+        rel.members = list(rel.members) + [("way", ref_line, "priority")]
     path = _write(tmp_path, m)
-    assert says in _map_error(path, strict=True)
+    if defect == "unknown role":  # ignored with a warning, strict or not (Lanelet2 does the same)
+        assert any(says in w for w in read_lanelet_map(path, strict=True).warnings)
+    else:
+        assert says in _map_error(path, strict=True)
     lmap = read_lanelet_map(path)
     assert len(lmap.warnings) == 1 and says in lmap.warnings[0] and f"element {bad}" in lmap.warnings[0]
     by_id = {r.id: r for r in lmap.right_of_way}
