@@ -17,6 +17,7 @@ import json
 import subprocess
 import sys
 import time
+import os
 from pathlib import Path
 from types import ModuleType
 
@@ -26,7 +27,7 @@ import pytest
 from shail_sumo.sumo_home import sumo_binary
 
 _BENCH = Path(__file__).resolve().parents[1] / "benchmarks" / "fidelity.py"
-_SHARED = Path(__file__).resolve().parents[2] / "shared" / "interaction"
+_SHARED = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", Path(__file__).resolve().parents[2] / "shared" / "interaction"))
 
 
 def _load_benchmark() -> ModuleType:
