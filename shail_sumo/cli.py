@@ -274,10 +274,13 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--model", choices=("expert", "idm", "sumo"))
     src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train)")
-    p.add_argument("--scenario", type=Path, required=True, help="converted FT scenario (convert-scenario --recordings 0-4)")
+    p.add_argument("--scenario", type=Path, required=True, help="converted scenario: FT with recordings 0-4 for experiments A and B, or any scene with --recording")
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--no-reactive", action="store_true")
     p.add_argument("--max-egos", type=int, default=None, help="evaluate only the first N test egos (smoke runs)")
+    p.add_argument("--recording", type=int, default=None,
+                   help="test on this recording of --scenario instead of the experiment's (any converted scene, "
+                        "e.g. a model trained on FT tested on EP); the table groups it as 'A on SCENE NNN'")
     p.set_defaults(func=cmd_evaluate)
 
 
@@ -312,8 +315,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                              "directory made by 'shail-sumo train'") from None
     if args.max_egos is not None and args.max_egos < 1:
         raise InputError(f"--max-egos {args.max_egos}: give at least 1")
+    if args.recording is not None and not 0 <= args.recording <= 999:
+        raise InputError(f"--recording {args.recording}: give a recording number 0-999")
     cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
-                     run_dir=run)
+                     run_dir=run, test_recording=args.recording)
     with _progress(f"{model} on experiment {args.experiment}", None) as advance:
         summary = evaluate(cfg, args.out, advance)
     failed = args.out / "failed_episodes.csv"

@@ -88,3 +88,22 @@ def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -
         assert says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
         assert not (tmp_path / out).exists(), out
+
+
+def test_evaluate_on_another_recording_and_the_table_groups_it_there(tmp_path: Path) -> None:
+    """A model can be tested on any converted scene and recording (generalisation); the table keeps
+    those runs apart from the experiment's own test."""
+    out = tmp_path / "eval_idm_rec1"
+    proc = _cli("evaluate", "--model", "idm", "--scenario", str(SCN), "--recording", "1", "--max-egos", "2",
+                "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    cfg = json.loads((out / "config.json").read_text())
+    assert cfg["test_recording"] == 1 and cfg["tested_on"] == "A on SYN_Roundabout 001"
+    import csv
+
+    with open(out / "episodes.csv") as fh:
+        assert {int(r["recording"]) for r in csv.DictReader(fh)} == {1}
+    table = _cli("table", str(out))
+    assert table.returncode == 0 and "| A on SYN_Roundabout 001 | IDM |" in table.stdout, table.stdout
+    bad = _cli("evaluate", "--model", "idm", "--scenario", str(SCN), "--recording", "42", "--out", str(tmp_path / "x"))
+    assert bad.returncode == 2 and "042" in bad.stderr and not (tmp_path / "x").exists(), bad.stderr

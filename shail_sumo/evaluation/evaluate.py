@@ -42,6 +42,10 @@ class EvalConfig:
     run_dir: str | None = None  # a training run (shail-sumo train) for learned models
     #: the results table's row (options models: their variant, see :func:`options_label`)
     label: str | None = None
+    #: test on this recording of ``scenario`` instead of the experiment's (any converted scene: a
+    #: generalisation test); the table then groups the run under ``tested_on``
+    test_recording: int | None = None
+    tested_on: str | None = None
 
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
@@ -53,9 +57,13 @@ class EvalConfig:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
+        if self.test_recording is not None and not 0 <= self.test_recording <= 999:
+            raise ConfigError(f"test_recording={self.test_recording}: give a recording number 0-999")
 
     @property
     def recording(self) -> int:
+        if self.test_recording is not None:
+            return int(self.test_recording)
         return EXPERIMENT_TEST_RECORDING[self.experiment]
 
 
@@ -230,6 +238,11 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
 
     rec = load_recording(cfg.scenario, cfg.recording)
     from shail_sumo.envs.shail_env import EnvConfig
+    from shail_sumo.sim.data import scenario_manifest
+
+    if cfg.test_recording is not None and cfg.tested_on is None:
+        scene = scenario_manifest(cfg.scenario).get("scene", Path(cfg.scenario).name)
+        cfg = replace(cfg, tested_on=f"{cfg.experiment} on {scene} {cfg.recording:03d}")
 
     egos = [int(e) for e in rec.egos(EnvConfig().min_ego_frames)][: cfg.max_egos]
     if cfg.model in LEARNED:  # a missing or corrupt model is bad input, found before any episode runs

@@ -47,7 +47,8 @@ def collect(runs: Sequence[Path]) -> dict[str, dict[str, dict]]:
             raise InputError(f"{run}: not an evaluation directory (needs summary.json and config.json); "
                              "pass directories written by 'shail-sumo evaluate --out'")
         cfg = json.loads(config.read_text())
-        groups.setdefault((cfg["experiment"], row_key(cfg)), []).append(json.loads(summary.read_text()))
+        exp = cfg.get("tested_on") or cfg["experiment"]  # a generalisation test: where it was tested
+        groups.setdefault((exp, row_key(cfg)), []).append(json.loads(summary.read_text()))
     out: dict[str, dict[str, dict]] = {}
     for (exp, model), summaries in sorted(groups.items()):
         out.setdefault(exp, {})[model] = aggregate_seeds(summaries)
