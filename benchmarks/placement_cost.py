@@ -12,11 +12,11 @@ import argparse
 import json
 import statistics
 import sys
-import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(REPO / "benchmarks"))
 
 from shail_sumo.isolation import run_isolated  # noqa: E402
 
@@ -24,55 +24,21 @@ PLACEMENTS = {"old": (2, 5.0, None), "new": (1, 100.0, 1.0)}
 
 
 def replay(scenario: str, recording: int, steps: int, placement: str) -> dict:
-    from lxml import etree  # noqa: F401 - CoSimulation writes its vTypes with it
-
-    from shail_sumo.sim.cosim import CoSimulation
     from shail_sumo.sim.session import SumoSession
+    from speed import bare_replay
 
     keep, radius, lat = PLACEMENTS[placement]
-    sim = CoSimulation(scenario, [recording])
-    if lat is None:  # the old session: SumoSession without --lateral-resolution
+    if lat is None:  # the old session: SumoSession without --lateral-resolution (this child process only)
         orig = SumoSession.args
-        SumoSession.args = lambda self: [a for i, a in enumerate(orig(self))
-                                         if a != "--lateral-resolution" and orig(self)[i - 1] != "--lateral-resolution"]
-    sim._start()
-    t = sim.t
-    rec = sim.data[recording]
-    fx, fy, ang, vids, rk = rec.row_front
-    routed = {k for k, tid in enumerate(rec.track_ids) if int(tid) in rec.vehicles}
-    prefix = f"r{recording}_"
-    n = off = held = 0
-    t0 = time.perf_counter()
-    while n < steps:
-        present: set[int] = set()
-        for f in range(rec.frame0, rec.frame_end):
-            sl = rec.rows_at(f)
-            now = set(rk[sl.start:sl.stop]) & routed
-            for k in now - present:
-                tid = int(rec.track_ids[k])
-                t.vehicle.add(str(tid), f"{prefix}{tid}", typeID=f"{prefix}t{tid}", depart="now",
-                              departLane="first", departPos="base", departSpeed="0")
-                t.vehicle.setSpeedMode(str(tid), 0)
-                t.vehicle.setLaneChangeMode(str(tid), 0)
-            for i in range(sl.start, sl.stop):
-                if rk[i] in routed:
-                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], keep, radius)
-            for k in present - now:
-                t.vehicle.remove(str(int(rec.track_ids[k])))
-            present = now
-            t.simulationStep()
-            n += 1
-            if n % 50 == 0:  # a sample of the lane check (its getters cost time of their own)
-                ids = t.vehicle.getIDList()
-                held += len(ids)
-                off += sum(1 for v in ids if not t.vehicle.getLaneID(v))
-            if n >= steps:
-                break
-        for v in t.vehicle.getIDList():
-            t.vehicle.remove(v)
-    wall = time.perf_counter() - t0
-    sim.close()
-    return {"steps_per_s": steps / wall, "off_lane_share": off / max(held, 1)}
+
+        def args(self):
+            a = orig(self)
+            i = a.index("--lateral-resolution")
+            return a[:i] + a[i + 2:]
+
+        SumoSession.args = args
+    rate, off = bare_replay(Path(scenario), recording, steps, keep, radius, lane_check_every=50)
+    return {"steps_per_s": rate, "off_lane_share": off}
 
 
 def main() -> int:

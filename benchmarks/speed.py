@@ -44,16 +44,20 @@ def rss_mb() -> float:
     return pages * os.sysconf("SC_PAGE_SIZE") / 1e6
 
 
-def bare_replay(scenario: Path, recording: int, steps: int) -> float:
-    """Steps/s of a plain replay of every routed vehicle (no ego, no features)."""
+def bare_replay(scenario: Path, recording: int, steps: int, keep_route: int = KEEP_ROUTE,
+                radius: float | None = None, lane_check_every: int = 0) -> float | tuple[float, float]:
+    """Steps/s of a plain replay of every routed vehicle (no ego, no features), placed with
+    moveToXY ``keep_route`` and ``radius`` (default: the env's). ``lane_check_every`` > 0: also the
+    share of vehicles without a lane, sampled every that many steps (returns ``(steps/s, share)``)."""
     sim = CoSimulation(scenario, [recording], CoSimConfig(reactive=False))
+    radius = sim.config.match_threshold if radius is None else radius
     rec = sim.data[recording]
     sim._start()
     t = sim.t
     prefix = f"r{recording}_"
     fx, fy, ang, vids, rk = rec.row_front
     routed = {k for k, tid in enumerate(rec.track_ids) if int(tid) in rec.vehicles}
-    n = 0
+    n = held = off = 0
     t0 = time.perf_counter()
     while n < steps:
         present: set[int] = set()
@@ -68,19 +72,23 @@ def bare_replay(scenario: Path, recording: int, steps: int) -> float:
                 t.vehicle.setLaneChangeMode(str(tid), 0)
             for i in range(sl.start, sl.stop):
                 if rk[i] in routed:
-                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], KEEP_ROUTE, sim.config.match_threshold)
+                    t.vehicle.moveToXY(vids[i], "", -1, fx[i], fy[i], ang[i], keep_route, radius)
             for k in present - now:
                 t.vehicle.remove(str(int(rec.track_ids[k])))
             present = now
             t.simulationStep()
             n += 1
+            if lane_check_every and n % lane_check_every == 0:  # its getters cost time of their own
+                ids = t.vehicle.getIDList()
+                held += len(ids)
+                off += sum(1 for v in ids if not t.vehicle.getLaneID(v))
             if n >= steps:
                 break
         for vid in t.vehicle.getIDList():
             t.vehicle.remove(vid)
     rate = n / (time.perf_counter() - t0)
     sim.close()
-    return rate
+    return (rate, off / max(held, 1)) if lane_check_every else rate
 
 
 def make_env(scenario: Path, recording: int, reactive: bool, wrapped: bool):
