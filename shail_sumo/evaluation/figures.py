@@ -37,9 +37,10 @@ def pooled_accelerations(runs: Sequence[Path]) -> dict[tuple[str, str], np.ndarr
     for run in runs:
         run = Path(run)
         cfg = json.loads((run / "config.json").read_text())
-        key = (cfg["experiment"], row_key(cfg))
+        exp = cfg.get("tested_on") or cfg["experiment"]  # grouped as the table does
+        key = (exp, row_key(cfg))
         out.setdefault(key, []).extend(ep.step_accel for ep in read_episodes_csv(run / "episodes.csv"))
-        exp_key = (cfg["experiment"], "expert")
+        exp_key = (exp, "expert")
         if exp_key not in out and (run / "expert_episodes.csv").is_file():
             out[exp_key] = [ep.step_accel for ep in read_episodes_csv(run / "expert_episodes.csv")]
     return {k: np.concatenate(v) if v else np.zeros(0) for k, v in out.items()}
@@ -68,7 +69,7 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
             err = [results[exp][m][key]["two_sigma"] * scale
                    if m in results[exp] and results[exp][m][key]["n_seeds"] > 1 else np.nan for m in models]
             ax.bar(x + (i - (len(exps) - 1) / 2) * width, mean, width, yerr=err, capsize=2, label=f"exp. {exp}")
-        ax.set_xticks(x, [_label(m) for m in models], rotation=30)
+        ax.set_xticks(x, [_label(m) for m in models], rotation=35, ha="right", rotation_mode="anchor", fontsize=8)
         ax.set_title(label)
         ax.grid(axis="y", alpha=0.3)
         if col == 0:
