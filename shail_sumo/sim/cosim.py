@@ -391,8 +391,7 @@ class CoSimulation:
             sl = rec.rows_at(f)
             fx, fy, ang, vids, rk = rec.row_front
             thr = self.config.match_threshold
-            kr = KEEP_ROUTE
-            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], (vids[i], "", -1, fx[i], fy[i], ang[i], kr, thr))
+            at = self._frame_moves[f] = (sl, set(rk[sl]), [(rk[i], (vids[i], "", -1, fx[i], fy[i], ang[i], KEEP_ROUTE, thr))
                                                            for i in range(sl.start, sl.stop)])
         self._rows, tracks, moves = at  # the frame's rows, for the rest of the step
         move = self.t.vehicle.moveToXY
@@ -629,10 +628,9 @@ class CoSimulation:
         for r, (v_free, v_next, best_gap, lead) in zip(group, leaders):
             v = r.v
             if best_gap != math.inf:
-                if vehicle.getLaneID(r.vid):  # SUMO's car-following models take the gap net of minGap (IDM's s0)
-                    v_next = vehicle.getFollowSpeed(r.vid, v, max(best_gap - r.min_gap, 0.0), lead, cfg.leader_decel)
-                else:  # placed off every lane (libsumo's getFollowSpeed needs one): same IDM in Python
-                    v_next = idm_speed(v, best_gap, lead, self.rec.vehicles[r.track_id].vtype)
+                # SUMO's car-following models take the gap net of minGap (IDM's s0); libsumo's
+                # getFollowSpeed needs a lane, which every placed vehicle has (KEEP_ROUTE)
+                v_next = vehicle.getFollowSpeed(r.vid, v, max(best_gap - r.min_gap, 0.0), lead, cfg.leader_decel)
                 # IDM's one-step speed can still close a gap that is already too short: never drive
                 # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
                 v_stop = math.sqrt(2.0 * cfg.stop_decel * max(best_gap - 0.3, 0.0)) + lead
@@ -679,16 +677,3 @@ def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, a
         rb = 0.5 * bl * np.abs(cb * ux + sb * uy) + 0.5 * bw * np.abs(-sb * ux + cb * uy)
         overlap &= dist < ra + rb - PENETRATION_TOL
     return overlap
-
-
-def idm_speed(v: float, gap: float, v_lead: float, vtype: dict[str, str], dt: float = DT) -> float:
-    """Next speed of the Intelligent Driver Model with a vType's parameters (bumper ``gap`` in m)."""
-    a = float(vtype.get("accel", 3.0))
-    b = float(vtype.get("decel", 2.5))
-    tau = float(vtype.get("tau", 0.5))
-    s0 = float(vtype.get("minGap", 3.0))
-    delta = float(vtype.get("delta", 4.0))
-    v0 = float(vtype.get("maxSpeed", 13.9)) * float(vtype.get("speedFactor", 1.0))
-    s_star = s0 + max(0.0, v * tau + v * (v - v_lead) / (2.0 * math.sqrt(a * b)))
-    acc = a * (1.0 - (v / v0) ** delta - (s_star / max(gap, 0.01)) ** 2)
-    return max(0.0, v + max(acc, -float(vtype.get("emergencyDecel", 9.0))) * dt)
