@@ -44,24 +44,25 @@ def _child(conn, fn: Callable, args: tuple) -> None:
     try:
         value = fn(*args)
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, whatever it is
-        from shail_sumo.errors import ShailSumoError
-
-        msg = str(exc) if isinstance(exc, ShailSumoError) else \
-            f"{type(exc).__name__}: {exc} ({traceback.extract_tb(exc.__traceback__)[-1].name})"
-        conn.send(Outcome(False, error=msg.splitlines()[0] if msg else type(exc).__name__))
+        conn.send(Outcome(False, error=_one_line(exc)))
     else:
         conn.send(Outcome(True, value))
     conn.close()
 
 
-def start_isolated(fn: Callable, *args: Any):
-    """Start ``fn(*args)`` in a forked child; returns ``(process, connection)`` for :func:`finish`."""
+def _spawn(target: Callable, *args: Any):
+    """A forked daemon child running ``target(send_end, *args)``; returns ``(process, receive_end)``."""
     ctx = mp.get_context("fork")
     recv, send = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_child, args=(send, fn, args), daemon=True)
+    proc = ctx.Process(target=target, args=(send, *args), daemon=True)
     proc.start()
     send.close()
     return proc, recv
+
+
+def start_isolated(fn: Callable, *args: Any):
+    """Start ``fn(*args)`` in a forked child; returns ``(process, connection)`` for :func:`finish`."""
+    return _spawn(_child, fn, args)
 
 
 def finish(proc, recv) -> Outcome:
@@ -128,9 +129,11 @@ def _worker(conn, setup: Callable, items: list) -> None:
 
 
 def _one_line(exc: BaseException) -> str:
+    """The project's own errors by their message; others by type, message and the function raising."""
     from shail_sumo.errors import ShailSumoError
 
-    msg = str(exc) if isinstance(exc, ShailSumoError) else f"{type(exc).__name__}: {exc}"
+    msg = str(exc) if isinstance(exc, ShailSumoError) else \
+        f"{type(exc).__name__}: {exc} ({traceback.extract_tb(exc.__traceback__)[-1].name})"
     return msg.splitlines()[0] if msg.strip() else type(exc).__name__
 
 
@@ -145,12 +148,8 @@ def run_in_worker(setup: Callable[[], Callable[[Any], Any]], items: Sequence,
 
     left = list(items)
     failed: dict[Any, str] = {}
-    ctx = mp.get_context("fork")
     while left:
-        recv, send = ctx.Pipe(duplex=False)
-        proc = ctx.Process(target=_worker, args=(send, setup, left), daemon=True)
-        proc.start()
-        send.close()
+        proc, recv = _spawn(_worker, setup, left)
         current = None
         try:
             while True:

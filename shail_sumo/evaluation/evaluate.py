@@ -19,7 +19,7 @@ from typing import Callable
 
 import numpy as np
 
-from shail_sumo.errors import ConfigError, InputError
+from shail_sumo.errors import ConfigError
 
 EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4}
 EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3)}
@@ -233,34 +233,25 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
     Episodes run in worker processes (:func:`_run_isolated_episodes`): an episode whose SUMO crashes
     is recorded as failed, with the reason, in ``failed_episodes.csv`` (recording, ego, reason) and
     left out of the metrics (with the expert's episode of that ego); the others go on in a fresh worker."""
+    from shail_sumo.envs.shail_env import EnvConfig
     from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
-    from shail_sumo.sim.data import load_recording
+    from shail_sumo.sim.data import load_recording, scenario_manifest
 
     rec = load_recording(cfg.scenario, cfg.recording)
-    from shail_sumo.envs.shail_env import EnvConfig
-    from shail_sumo.sim.data import scenario_manifest
-
     if cfg.test_recording is not None and cfg.tested_on is None:
         scene = scenario_manifest(cfg.scenario).get("scene", Path(cfg.scenario).name)
         cfg = replace(cfg, tested_on=f"{cfg.experiment} on {scene} {cfg.recording:03d}")
-
     egos = [int(e) for e in rec.egos(EnvConfig().min_ego_frames)][: cfg.max_egos]
-    if cfg.model in LEARNED:  # a missing or corrupt model is bad input, found before any episode runs
-        from shail_sumo.isolation import run_isolated
-
-        setup = _episode_runner(cfg, cfg.model)
-        check = run_isolated(lambda: setup() and None)
-        if not check.ok:
-            raise InputError(f"--run {cfg.run_dir}: {check.error}")
     if cfg.model in ("hail", "shail"):
         run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
         cfg = replace(cfg, label=options_label(run_cfg))
-    expert, failed = _run_isolated_episodes(cfg, "expert", egos, progress)
+    # the model's episodes first: a missing or corrupt model fails its worker's setup before any episode
+    policy, failed = _run_isolated_episodes(cfg, cfg.model, egos, progress)
     if cfg.model == "expert":
-        policy = expert
+        expert = policy
     else:
-        policy, failed_policy = _run_isolated_episodes(cfg, cfg.model, [e for e in egos if e in expert], progress)
-        failed.update(failed_policy)
+        expert, failed_expert = _run_isolated_episodes(cfg, "expert", [e for e in egos if e in policy], progress)
+        failed.update(failed_expert)
     kept = [e for e in egos if e in policy and e in expert]
     policy_eps = [policy[e][0] for e in kept]
     expert_eps = [expert[e][0] for e in kept]
