@@ -402,25 +402,25 @@ def _resume(run: Path) -> int:
             _train_with_status(run, lambda: train_gail(scenario, data, cfg, run, progress=advance, resume=True))
             save_run_config(run, experiment, scenario, cfg)
         else:
-            out: list = []
-            _train_with_status(run, lambda: out.append(train_hail(scenario, data, cfg, run, progress=advance,
-                                                                  resume=True)))
-            save_hail_config(run, experiment, scenario, cfg, out[0][2])
+            _, _, done = _train_with_status(run, lambda: train_hail(scenario, data, cfg, run, progress=advance,
+                                                                    resume=True))
+            save_hail_config(run, experiment, scenario, cfg, done)
     print(f"resumed and trained {model} to {cfg.total_steps} steps -> {run}")
     return 0
 
 
-def _train_with_status(run: Path, train: Callable) -> None:
-    """``train()``, with ``RUN/status`` ``running`` while it runs, ``done`` after, ``failed: <reason>``."""
+def _train_with_status(run: Path, train: Callable):
+    """``train()``'s value, with ``RUN/status`` ``running`` while it runs, ``done`` after, ``failed: <reason>``."""
     run.mkdir(parents=True, exist_ok=True)
     (run / "status").write_text("running\n")
     try:
-        train()
+        value = train()
     except BaseException as exc:
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         (run / "status").write_text(f"failed: {reason}\n")
         raise
     (run / "status").write_text("done\n")
+    return value
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -455,11 +455,9 @@ def cmd_train(args: argparse.Namespace) -> int:
         title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
         args.out.mkdir(parents=True, exist_ok=True)
         save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, 0)  # first: --resume reads it
-        out: list = []
         with _progress(title, hcfg.total_steps) as advance:
-            _train_with_status(args.out, lambda: out.append(train_hail(str(args.scenario), data, hcfg, args.out,
-                                                                       progress=advance)))
-        done = out[0][2]
+            _, _, done = _train_with_status(args.out, lambda: train_hail(str(args.scenario), data, hcfg, args.out,
+                                                                         progress=advance))
         save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, done)
         print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
         return 0

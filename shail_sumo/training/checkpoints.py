@@ -99,6 +99,24 @@ def restore_discriminator_and_rngs(run_dir: Path, disc) -> None:
     random.setstate(r["python"])
 
 
+def load_model(cls, run_dir: Path, env, disc):
+    """The checkpoint's SB3 model (``cls``: PPO, MaskablePPO) on ``env``, with ``disc`` and the global
+    RNGs restored (:func:`restore_discriminator_and_rngs`)."""
+    model = cls.load(Path(run_dir) / CHECKPOINT / "model.zip", env=env, device="cpu",
+                     tensorboard_log=str(Path(run_dir) / "tensorboard"))
+    restore_discriminator_and_rngs(run_dir, disc)
+    return model
+
+
+def finish_run(run_dir: Path, model, disc, steps: int, rollouts: int) -> None:
+    """The trained run's ``policy.zip`` and ``discriminator.pt``, and its last checkpoint."""
+    import torch
+
+    model.save(Path(run_dir) / "policy.zip")
+    torch.save(disc.net.state_dict(), Path(run_dir) / "discriminator.pt")
+    save_checkpoint(run_dir, model, disc, steps, rollouts)
+
+
 def dead_worker(venv) -> tuple[int, int] | None:
     """``(index, exit code)`` of the first dead process of a (wrapped) ``SubprocVecEnv``, or None."""
     inner = venv

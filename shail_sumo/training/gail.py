@@ -140,7 +140,9 @@ def _reward_wrapper(venv, disc: Discriminator):
     class GAILReward(VecEnvWrapper):
         """Replaces the env reward with the discriminator's (the env reward stays in ``info``)."""
 
-        last_infos: list = [None] * venv.num_envs  # per worker, the last step info it returned
+        def __init__(self, venv):
+            super().__init__(venv)
+            self.last_infos: list = [None] * venv.num_envs  # per worker, the last step info it returned
 
         def reset(self):
             self._obs = self.venv.reset()
@@ -210,9 +212,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
 
     torch.set_num_threads(1)
     if state:
-        model = PPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
-                         tensorboard_log=str(run_dir / "tensorboard"))
-        ck.restore_discriminator_and_rngs(run_dir, disc)
+        model = ck.load_model(PPO, run_dir, env, disc)
     else:
         model = PPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
                     learning_rate=cfg.learning_rate, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
@@ -229,9 +229,8 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
         ck.stop_on_dead_worker(env, model, disc, run_dir, at["steps"], at["rollouts"], exc)
     finally:
         ck.close_quietly(env)
-    model.save(run_dir / "policy.zip")
-    torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
-    ck.save_checkpoint(run_dir, model, disc, max(at["steps"], int(model.num_timesteps)), at["rollouts"])
+    last = int(model.num_timesteps) > at["steps"]  # the last rollout has no rollout start after it to count it
+    ck.finish_run(run_dir, model, disc, max(at["steps"], int(model.num_timesteps)), at["rollouts"] + last)
     return model, disc
 
 

@@ -247,7 +247,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     options = cfg.option_set()
     nominal = int(round(min(options.durations) / 0.1))
     ll_steps = [state["steps"] if state else 0]
-    rollouts = [state["rollouts"] if state else 0]
+    rollouts = state["rollouts"] if state else 0
 
     class OptionsCallback(BaseCallback):
         """Before each ``add``: the transition's discount gamma^duration; at a rollout's end: the
@@ -280,9 +280,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
 
     torch.set_num_threads(1)
     if state:
-        model = MaskablePPO.load(run_dir / "checkpoint" / "model.zip", env=env, device="cpu",
-                                 tensorboard_log=str(run_dir / "tensorboard"))
-        ck.restore_discriminator_and_rngs(run_dir, disc)
+        model = ck.load_model(MaskablePPO, run_dir, env, disc)
     else:
         model = MaskablePPO("MlpPolicy", env, n_steps=cfg.n_steps, batch_size=cfg.batch_size, n_epochs=cfg.n_epochs,
                             learning_rate=cfg.learning_rate, gamma=cfg.gamma ** nominal, gae_lambda=cfg.gae_lambda,
@@ -291,7 +289,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
                             tensorboard_log=str(run_dir / "tensorboard"),
                             policy_kwargs={"net_arch": {"pi": [cfg.hidden, cfg.hidden], "vf": [50, 50]},
                                            "activation_fn": torch.nn.Tanh})
-    saved = [ll_steps[0]]  # the low-level steps of the last consistent state (after a rollout's update)
+    saved = ll_steps[0]  # the low-level steps of the last consistent state (after a rollout's update)
     try:
         callbacks = CallbackList([OptionsCallback()] + ([callback] if callback is not None else []))
         first = state is None
@@ -299,17 +297,15 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
             model.learn(total_timesteps=cfg.n_steps * cfg.n_envs, callback=callbacks, tb_log_name=cfg.model.upper(),
                         reset_num_timesteps=first)
             first = False
-            saved[0] = ll_steps[0]
-            rollouts[0] += 1
-            if rollouts[0] % cfg.checkpoint_every == 0:
-                ck.save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
+            saved = ll_steps[0]
+            rollouts += 1
+            if rollouts % cfg.checkpoint_every == 0:
+                ck.save_checkpoint(run_dir, model, disc, saved, rollouts)
     except ck.PIPE_ERRORS as exc:  # a worker's pipe broke: which one died, and where
-        ck.stop_on_dead_worker(env, model, disc, run_dir, saved[0], rollouts[0], exc)
+        ck.stop_on_dead_worker(env, model, disc, run_dir, saved, rollouts, exc)
     finally:
         ck.close_quietly(env)
-    model.save(run_dir / "policy.zip")
-    torch.save(disc.net.state_dict(), run_dir / "discriminator.pt")
-    ck.save_checkpoint(run_dir, model, disc, ll_steps[0], rollouts[0])
+    ck.finish_run(run_dir, model, disc, ll_steps[0], rollouts)
     return model, disc, ll_steps[0]
 
 
