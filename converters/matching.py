@@ -35,12 +35,38 @@ class MatchConfig:
     step_cost: float = 0.3
     turnaround_cost: float = 25.0  # a U-turn must be clearly better than the alternatives
     cell: float = 4.0
+    #: a route that advances more than ``detour_ratio`` x the recorded travel + ``detour_slack`` metres
+    #: between two consecutive matched points makes a manoeuvre nobody drove there (a turnaround, a
+    #: loop): the route is cut at it and its longest well-matched part kept
+    detour_ratio: float = 1.3
+    detour_slack: float = 15.0
+    #: a missing link may become an inferred connection when the vehicle leaves its edge and enters
+    #: the next one within this many metres of their ends (and both ends meet at one junction)
+    link_reach: float = 12.0
 
     def __post_init__(self) -> None:
         from shail_sumo.errors import ConfigError
 
         if self.thin_spacing <= 0 or self.cell <= 0 or self.search_radius < 0:
             raise ConfigError("MatchConfig spacing, cell and radius must be positive; use lengths in metres > 0")
+        if self.detour_ratio < 1.0 or self.detour_slack < 0 or self.link_reach < 0:
+            raise ConfigError(f"MatchConfig detour_ratio {self.detour_ratio} must be >= 1 and detour_slack "
+                              f"{self.detour_slack}, link_reach {self.link_reach} >= 0; use e.g. 1.3, 15 m and 12 m")
+
+
+@dataclass(frozen=True)
+class MissingLink:
+    """Where a track leaves the network's connectivity: it was last on ``from_edge`` (lane ``from_lane``)
+    and next on ``to_edge``; ``xy`` are the recorded points in between (the lanes the vehicle used).
+    ``joinable`` when both edges meet at one junction and the vehicle left and entered them near their
+    ends, so a connection between them would carry what was driven."""
+
+    from_edge: str
+    from_lane: int
+    to_edge: str
+    to_lane: int
+    xy: np.ndarray = field(repr=False, compare=False)
+    joinable: bool = False
 
 
 @dataclass(frozen=True)
@@ -64,12 +90,14 @@ class MatchResult:
     in_lane_fraction: float  # of thinned points within their state's lanes (half width + 0.5 m)
     mean_offset: float  # mean distance outside the lanes (m)
     repaired_gaps: int
+    detours_cut: int = 0  # manoeuvres nobody drove cut out of the route (see MatchConfig.detour_ratio)
+    missing: tuple[MissingLink, ...] = ()  # where the track left the network's connectivity
 
     def quality(self) -> dict:
         return {
             "ok": self.ok, "reason": self.reason, "edges": len(self.edges),
             "in_lane_fraction": round(self.in_lane_fraction, 4), "mean_offset_m": round(self.mean_offset, 3),
-            "repaired_gaps": self.repaired_gaps,
+            "repaired_gaps": self.repaired_gaps, "detours_cut": self.detours_cut,
         }
 
 
@@ -94,6 +122,7 @@ class Matcher:
         n = len(states)
         succ_edges = net.successors()
         self.edge_succ = succ_edges
+        self._passage_len: dict[tuple[str, str], float] = {}
         trans = np.full((n, n), cfg.jump_cost)
         np.fill_diagonal(trans, 0.0)
         nxt: list[set[int]] = [set() for _ in range(n)]
@@ -242,13 +271,14 @@ class Matcher:
         in_lane = float(np.mean(outs_a <= 0.5)) * (len(outs) / len(point_states))
         # collapse to edges, cutting the track where no network path joins consecutive states;
         # the longest connected part (by points) becomes the route
-        segments: list[tuple[list[str], list[int], int]] = []  # (edges, point states, gaps repaired)
+        segments: list[tuple[list[str], list[tuple[int, int]], int]] = []  # (edges, (point, state), gaps)
         cur: list[str] = []
-        cur_states: list[int] = []
+        cur_states: list[tuple[int, int]] = []
         gaps = 0
         pending: str | None = None  # target of the junction passage the vehicle is in
+        missing: list[MissingLink] = []
 
-        def add(e: str) -> None:
+        def add(e: str, t: int) -> None:
             nonlocal cur, cur_states, gaps
             if cur and cur[-1] == e:
                 return
@@ -263,37 +293,139 @@ class Matcher:
                 cur.extend(path[1:])
                 gaps += 1
             else:
+                if cur_states:
+                    after = [(t2, point_states[t2]) for t2 in range(t, len(point_states)) if point_states[t2] >= 0]
+                    missing.append(self._missing_link(xy, cur_states, after))
                 segments.append((cur, cur_states, gaps))
                 cur, cur_states, gaps = [e], [], 0
 
-        for s in point_states:
+        for t, s in enumerate(point_states):
             if s < 0:
                 continue
             state = self.states[s]
             if pending is not None and not (state.to is not None and state.edge == cur[-1]) and state.edge != pending:
-                add(pending)  # left the passage: commit where it led
+                add(pending, t)  # left the passage: commit where it led
             if pending is not None and state.edge == pending:
                 pending = None
-            add(state.edge)
+            add(state.edge, t)
             # overlapping passages from one edge are told apart only by where the vehicle goes next
             pending = state.to
-            cur_states.append(s)
+            cur_states.append((t, s))
         if pending is not None:
-            add(pending)
+            add(pending, len(point_states))
         segments.append((cur, cur_states, gaps))
-        route, kept_states, gaps = max(segments, key=lambda g: len(g[1]))
+        # manoeuvres nobody drove (the route runs far further than the track between two points)
+        detours = 0
+        parts: list[tuple[list[str], list[tuple[int, int]], int]] = []
+        for edges_, pts_, gaps_ in segments:
+            pieces, cuts = self._cut_detours(edges_, pts_, xy)
+            detours += len(cuts)
+            for before, after in cuts:
+                missing.append(self._missing_link(xy, before, after))
+            parts.extend((e_, p_, gaps_) for e_, p_ in pieces)
+        route, kept, gaps = max(parts, key=lambda g: (self._covered(g[1], xy), len(g[1])))
+        kept_states = [st for _, st in kept]
         reason = ""
-        if len(segments) > 1:
-            dropped = sum(len(g[1]) for g in segments) - len(kept_states)
-            reason = f"partial: {dropped} of {len(idx)} points not joined to the route ({len(segments) - 1} cut)"
+        if len(parts) > 1:
+            dropped = sum(len(g[1]) for g in parts) - len(kept_states)
+            what = f"{len(segments) - 1} cut" + (f", {detours} detour{'s' if detours > 1 else ''} cut" if detours else "")
+            reason = f"partial: {dropped} of {len(idx)} points not joined to the route ({what})"
         if not route:
             return MatchResult(tr.track_id, (), False, "no edge matched", 0, 0.0, 0.0, in_lane, float(np.mean(outs_a)), 0)
-        point_states = kept_states
-        first_state = self.states[next(s for s in point_states if s >= 0)]
+        first_state = self.states[kept_states[0]] if kept_states else self.states[next(s for s in point_states if s >= 0)]
         depart_lane, depart_pos = self._depart(tr, first_state)
         arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
         return MatchResult(tr.track_id, tuple(route), True, reason, depart_lane, depart_pos, arrival_pos, in_lane,
-                           float(np.mean(outs_a)), gaps)
+                           float(np.mean(outs_a)), gaps, detours, tuple(missing))
+
+    # ----------------------------------------------------------------------------------------
+    def _junction_length(self, a: str, b: str) -> float:
+        """Length of the shortest junction passage from edge ``a`` to edge ``b`` (0 without one)."""
+        key = (a, b)
+        if key not in self._passage_len:
+            lens = [sum(self.net.internal[v].length for v in c.via) for c in self.net.connections
+                    if c.from_edge == a and c.to_edge == b]
+            self._passage_len[key] = min(lens) if lens else 0.0
+        return self._passage_len[key]
+
+    def _arcs(self, route: list[str], pts: list[tuple[int, int]], xy: np.ndarray) -> list[tuple[int, float]]:
+        """(route index, arc length along the route) of each matched point, found monotonically; a
+        point whose edge is not on the route after the previous point's gets index -1."""
+        cum = [0.0]
+        for k in range(len(route) - 1):
+            cum.append(cum[-1] + self.net.edges[route[k]][0].length + self._junction_length(route[k], route[k + 1]))
+        out = []
+        at = 0
+        for t, s in pts:
+            st = self.states[s]
+            try:
+                k = route.index(st.edge, at)
+            except ValueError:
+                out.append((-1, 0.0))
+                continue
+            at = k
+            length = self.net.edges[st.edge][0].length
+            pos = length if st.to is not None else self._position(st.edge, xy[t])[1]
+            out.append((k, cum[k] + pos))
+        return out
+
+    def _cut_detours(self, route: list[str], pts: list[tuple[int, int]], xy: np.ndarray
+                     ) -> tuple[list[tuple[list[str], list[tuple[int, int]]]], list[tuple[list[tuple[int, int]], list[tuple[int, int]]]]]:
+        """Split a connected route where it advances far further than the track between two matched
+        points; returns the parts (edges, points) and, per cut, the points before and after it."""
+        if len(pts) < 2:
+            return [(route, pts)], []
+        arcs = self._arcs(route, pts, xy)
+        travel = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+        cuts: list[int] = []  # index into pts where a new part starts
+        prev = None
+        for j, (k, a) in enumerate(arcs):
+            if k < 0 or self.states[pts[j][1]].to is not None:
+                continue  # points in a passage sit at its start: compare edge points only
+            if prev is not None:
+                pj, pk, pa = prev
+                driven = travel[pts[j][0]] - travel[pts[pj][0]]
+                if a - pa > self.cfg.detour_ratio * driven + self.cfg.detour_slack:
+                    cuts.append(j)
+            prev = (j, k, a)
+        if not cuts:
+            return [(route, pts)], []
+        parts, pairs = [], []
+        bounds = [0] + cuts + [len(pts)]
+        for lo, hi in zip(bounds[:-1], bounds[1:]):
+            ks = [arcs[j][0] for j in range(lo, hi) if arcs[j][0] >= 0]
+            if not ks:
+                continue
+            last = max(ks)
+            if self.states[pts[hi - 1][1]].to is not None and last + 1 < len(route):
+                last += 1  # ends inside a passage: keep where it leads
+            parts.append((route[min(ks) : last + 1], pts[lo:hi]))
+        for j in cuts:
+            pairs.append((pts[:j], pts[j:]))
+        return parts, pairs
+
+    @staticmethod
+    def _covered(pts: list[tuple[int, int]], xy: np.ndarray) -> float:
+        """Recorded travel between a part's first and last matched point."""
+        if len(pts) < 2:
+            return 0.0
+        a, b = pts[0][0], pts[-1][0]
+        return float(np.hypot(*np.diff(xy[a : b + 1], axis=0).T).sum())
+
+    def _missing_link(self, xy: np.ndarray, before: list[tuple[int, int]], after: list[tuple[int, int]]) -> MissingLink:
+        """The link a track needed between its last point on an edge before a break and its first point on
+        an edge after it (points inside junction passages do not count: they say where it was, not where
+        it went)."""
+        last_t, s = next(((t, s) for t, s in reversed(before) if self.states[s].to is None), before[-1])
+        next_t, s2 = next(((t, s) for t, s in after if self.states[s].to is None), after[0] if after else (last_t, s))
+        from_edge = self.states[s].edge
+        to_edge = self.states[s2].edge if self.states[s2].to is None else self.states[s2].to
+        from_lane, from_pos = self._position(from_edge, xy[last_t])
+        to_lane, to_pos = self._position(to_edge, xy[next_t])
+        reach = self.cfg.link_reach
+        joinable = (from_edge != to_edge and self.net.edge_to.get(from_edge) == self.net.edge_from.get(to_edge)
+                    and self.net.edges[from_edge][0].length - from_pos <= reach and to_pos <= reach)
+        return MissingLink(from_edge, from_lane, to_edge, to_lane, xy[last_t : next_t + 1].copy(), joinable)
 
     def _shortest(self, a: str, b: str, max_depth: int = 8) -> list[str] | None:
         prev = {a: None}

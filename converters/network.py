@@ -902,18 +902,63 @@ def _finish_net_file(build: NetworkBuild, net_path: Path) -> None:
     run time and the temporary input paths), so that a conversion is reproducible byte for byte and
     names no folder of the machine that ran it."""
     via = {(c["from"], c["to"], str(c["fromLane"]), str(c["toLane"])): c["via"] for c in build.connections if c["via"]}
+    inferred = {(c["from"], c["to"], str(c["fromLane"]), str(c["toLane"])) for c in build.connections if c.get("inferred")}
     root = etree.parse(str(net_path)).getroot()
     for el in root.iterfind("connection"):
         key = (el.get("from"), el.get("to"), el.get("fromLane"), el.get("toLane"))
         if key in via:
             etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in via[key])})
+        if key in inferred:
+            etree.SubElement(el, "param", {"key": "inferred", "value": "traffic"})
     # the root alone: the comment before it is left out
     net_path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8") + b"\n")
 
 
-def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False) -> tuple[NetworkBuild, list[str]]:
-    """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings."""
+@dataclass(frozen=True)
+class InferredConnection:
+    """A connection the map lacks, inferred from recorded traffic: a vehicle left lane ``from_lane`` of
+    ``from_edge`` at its end and entered ``to_lane`` of ``to_edge`` at its start through one junction.
+    ``xy`` are its recorded points in between (the internal lane's shape runs through them)."""
+
+    from_edge: str
+    from_lane: int
+    to_edge: str
+    to_lane: int
+    xy: np.ndarray = field(repr=False, compare=False)
+
+
+def add_inferred_connections(build: NetworkBuild, inferred: Sequence[InferredConnection]) -> list[dict]:
+    """Append ``inferred`` to the plan's connections (each once; both edges must meet at one junction);
+    returns the records for the manifest (``junction`` is the SUMO node)."""
+    have = {(c["from"], c["fromLane"], c["to"], c["toLane"]) for c in build.connections}
+    out = []
+    for ic in inferred:
+        key = (ic.from_edge, ic.from_lane, ic.to_edge, ic.to_lane)
+        a, b = build.edges.get(ic.from_edge), build.edges.get(ic.to_edge)
+        if key in have or a is None or b is None or a["to"] != b["from"]:
+            continue
+        if not (0 <= ic.from_lane < len(a["lanes"]) and 0 <= ic.to_lane < len(b["lanes"])):
+            continue
+        have.add(key)
+        start = np.asarray(a["lanes"][ic.from_lane]["shape"], float)[-1]
+        end = np.asarray(b["lanes"][ic.to_lane]["shape"], float)[0]
+        shape = np.vstack([start[None, :], np.asarray(ic.xy, float).reshape(-1, 2), end[None, :]])
+        build.connections.append({"from": ic.from_edge, "fromLane": ic.from_lane, "to": ic.to_edge,
+                                  "toLane": ic.to_lane, "shape": simplify_keep(shape, 0.05), "internal": True,
+                                  "from_lanelet": a["lanes"][ic.from_lane]["lanelet"], "via": [], "node": a["to"],
+                                  "inferred": True})
+        out.append({"from": ic.from_edge, "fromLane": ic.from_lane, "to": ic.to_edge, "toLane": ic.to_lane,
+                    "junction": a["to"]})
+    return out
+
+
+def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False,
+                  inferred: Sequence[InferredConnection] = ()) -> tuple[NetworkBuild, list[str]]:
+    """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
+    ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
+    they carry ``<param key="inferred" value="traffic"/>`` in the net."""
     build = build_network_plan(m, cfg)
+    add_inferred_connections(build, inferred)
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
     paths = write_plain_xml(build, prefix)
     try:

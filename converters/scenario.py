@@ -30,7 +30,7 @@ from lxml import etree
 from converters import CONVERTER_VERSION
 from converters.lanelet2 import Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
-from converters.network import NetworkConfig, build_network
+from converters.network import InferredConnection, NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, read_tracks
 from shail_sumo.errors import ConversionError, InputError
@@ -56,6 +56,9 @@ class ConvertRequest:
     matching: MatchConfig = MatchConfig()
     #: a defect of a regulatory element refuses the map (else it costs the member or element, with a warning)
     strict: bool = False
+    #: where tracks leave the network's connectivity from one edge's end to another's start at one
+    #: junction, add that connection (flagged in the manifest as inferred from traffic) and match again
+    infer_connections: bool = True
 
     def __post_init__(self) -> None:
         for n in self.recordings:
@@ -138,7 +141,13 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     net_path = work / f"{scene}.net.xml"
     build, warnings = build_network(lmap, net_path, req.network)
     net = read_sumo_net(net_path)
-    matcher = Matcher(net, req.matching) if recordings else None
+    results = _match_all(recordings, Matcher(net, req.matching), say, 0.3, 0.3) if recordings else {}
+    inferred, used_by = _inferred(results) if req.infer_connections else ([], {})
+    if inferred:
+        say("adding connections inferred from traffic", 0.6)
+        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred)
+        net = read_sumo_net(net_path)
+        results = _match_all(recordings, Matcher(net, req.matching), say, 0.6, 0.3)
     manifest: dict = {
         "format": "shail-sumo-scenario/1",
         "converter_version": CONVERTER_VERSION,
@@ -154,6 +163,11 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_skipped": dict(lmap.skipped),
             "map_warnings": list(lmap.warnings),
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
+            "inferred_connections": [
+                {"from": c["from"], "fromLane": c["fromLane"], "to": c["to"], "toLane": c["toLane"],
+                 "junction": c["node"], "source": "traffic",
+                 "tracks": used_by[(c["from"], c["fromLane"], c["to"], c["toLane"])]}
+                for c in build.connections if c.get("inferred")],
             "netconvert_warnings": warnings,
             "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},
         },
@@ -162,29 +176,55 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     if recordings:
         (work / "recordings").mkdir()
     for k, (n, rec) in enumerate(sorted(recordings.items())):
-        say(f"matching recording {n:03d}", 0.3 + 0.65 * k / len(recordings))
-        results = [matcher.match(tr) for tr in rec.tracks]
-        _check_fit(rec, results)
+        say(f"writing recording {n:03d}", 0.9 + 0.1 * k / len(recordings))
         tag = f"{n:03d}"
-        write_routes(rec, results, work / "recordings" / f"{tag}.rou.xml", net)
+        write_routes(rec, results[n], work / "recordings" / f"{tag}.rou.xml", net)
         write_tracks(rec, work / "recordings" / f"{tag}.tracks.npz")
         write_sumocfg(work / "recordings" / f"{tag}.sumocfg", net_path.name, f"{tag}.rou.xml", rec)
         manifest["sources"].append({"role": f"recording {tag}", "name": rec.path.name, "sha256": sha256(rec.path)})
-        matched = [r for r in results if r.ok]
+        matched = [r for r in results[n] if r.ok]
         manifest["recordings"][tag] = {
             "csv": rec.path.name,
             "routes": f"recordings/{tag}.rou.xml",
             "tracks": f"recordings/{tag}.tracks.npz",
             "sumocfg": f"recordings/{tag}.sumocfg",
             "counts": {"rows": rec.n_rows, "vehicle_tracks": len(rec.tracks), "matched": len(matched),
-                       "failed": len(results) - len(matched), "skipped_agents": dict(rec.skipped)},
+                       "failed": len(results[n]) - len(matched), "skipped_agents": dict(rec.skipped)},
             "time": {"start_s": rec.t_min, "end_s": rec.t_max},
-            "match_quality": {str(r.track_id): r.quality() for r in results},
+            "match_quality": {str(r.track_id): r.quality() for r in results[n]},
         }
     manifest["elapsed_s"] = round(time.perf_counter() - t0, 3)
     (work / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=False) + "\n")
     say("done", 1.0)
     return manifest
+
+
+def _match_all(recordings: dict[int, Recording], matcher: Matcher, say: Progress, at: float, span: float
+               ) -> dict[int, list[MatchResult]]:
+    """Match every track of every recording; a recording that does not fit the map is an input error."""
+    out = {}
+    for k, (n, rec) in enumerate(sorted(recordings.items())):
+        say(f"matching recording {n:03d}", at + span * k / len(recordings))
+        out[n] = [matcher.match(tr) for tr in rec.tracks]
+        _check_fit(rec, out[n])
+    return out
+
+
+def _inferred(results: dict[int, list[MatchResult]]) -> tuple[list[InferredConnection], dict[tuple, list[str]]]:
+    """Connections the tracks needed where they left the network's connectivity at one junction (from
+    one edge's end to another's start); the first track (by recording, then id) gives the shape.
+    Returns them and, per connection, the tracks ("NNN:id") that needed it."""
+    conns: dict[tuple, InferredConnection] = {}
+    used_by: dict[tuple, list[str]] = {}
+    for n in sorted(results):
+        for r in sorted(results[n], key=lambda r: r.track_id):
+            for ml in r.missing:
+                if not ml.joinable:
+                    continue
+                key = (ml.from_edge, ml.from_lane, ml.to_edge, ml.to_lane)
+                conns.setdefault(key, InferredConnection(ml.from_edge, ml.from_lane, ml.to_edge, ml.to_lane, ml.xy))
+                used_by.setdefault(key, []).append(f"{n:03d}:{r.track_id}")
+    return list(conns.values()), used_by
 
 
 def _jsonable(obj: object) -> object:

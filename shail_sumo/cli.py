@@ -28,6 +28,10 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, required=True, help="output scenario directory (replaced atomically)")
     p.add_argument("--strict", action="store_true", help="refuse a map with a defective regulatory element (by "
                                                          "default the member or element is dropped, with a warning)")
+    p.add_argument("--no-inferred-connections", dest="infer_connections", action="store_false",
+                   help="do not add connections the map lacks where recorded vehicles drove from one edge's end to "
+                        "another's start through a junction (by default they are added, listed in the manifest as "
+                        "inferred from traffic)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -62,7 +66,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
         else:
             numbers = parse_recordings(args.recordings)
         map_path, recs = recordings_from_root(root, args.scene, numbers)
-        req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict)
+        req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict,
+                             infer_connections=args.infer_connections)
     else:
         if args.recordings is not None:
             raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
@@ -75,7 +80,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
             if n in recs:
                 raise InputError(f"{path}: recording number {n:03d} given twice; name files vehicle_tracks_NNN.csv")
             recs[n] = path
-        req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict)
+        req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict,
+                             infer_connections=args.infer_connections)
     manifest = _run_with_progress(req, args.quiet)
     if not args.quiet:
         print_summary(manifest, args.out)
@@ -108,6 +114,9 @@ def print_summary(manifest: dict, out: Path) -> None:
               f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
     for w in net.get("map_warnings", [])[:5]:
         con.print(f"[yellow]map warning:[/] {w}")
+    for c in net.get("inferred_connections", []):
+        con.print(f"[cyan]inferred from traffic:[/] connection {c['from']}_{c['fromLane']} -> {c['to']}_{c['toLane']} "
+                  f"at junction {c['junction']} ({len(c['tracks'])} tracks drove it, the map has no lanelet for it)")
     if len(net.get("map_warnings", [])) > 5:
         con.print(f"[yellow]... {len(net['map_warnings']) - 5} more map warnings in manifest.json[/]")
     if manifest["recordings"]:
