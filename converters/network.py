@@ -144,15 +144,18 @@ class Unit:
         return self.centres.mean(axis=0)
 
 
-def build_units(m: LaneletMap, cfg: NetworkConfig) -> tuple[list[Unit], dict[int, tuple[int, int]]]:
-    """Bundle lanelets into units; returns the units and lanelet id -> (unit index, lane index)."""
+def build_units(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int] = frozenset()
+                ) -> tuple[list[Unit], dict[int, tuple[int, int]]]:
+    """Bundle lanelets into units; returns the units and lanelet id -> (unit index, lane index).
+    Lanelets in ``apart`` stay units of their own (neighbours whose lengths differ too much for one
+    SUMO edge, see :func:`_lanes_off_length`)."""
     left_of: dict[int, int] = {}  # lanelet -> lanelet on its left sharing the whole boundary
     by_right_way: dict[tuple[int, ...], int] = {}
     for lt in m.lanelets.values():
         by_right_way[lt.right.nodes] = lt.id
     for lt in m.lanelets.values():
         other = by_right_way.get(lt.left.nodes)
-        if other is not None and other != lt.id:
+        if other is not None and other != lt.id and lt.id not in apart and other not in apart:
             left_of[lt.id] = other
     has_right = set(left_of.values())
     units: list[Unit] = []
@@ -425,10 +428,39 @@ def _piece_keys(m: LaneletMap, units: list[Unit], pieces: list[list[Piece]], p: 
     return start, end
 
 
-def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig()) -> NetworkBuild:
-    """Compute units, junction runs, edges, nodes and connections (no I/O)."""
+def lane_length_tolerance(length: float) -> float:
+    """How far a lane's ``length`` may be from its shape's: max(0.5 m, 5 %)."""
+    return max(0.5, 0.05 * length)
+
+
+def _lanes_off_length(net_path: Path) -> set[int]:
+    """Lanelets of the compiled net's multi-lane edges where a lane's ``length`` (SUMO gives every lane
+    of an edge the same) is off its shape's length by more than :func:`lane_length_tolerance`."""
+    out: set[int] = set()
+    for e in etree.parse(str(net_path)).getroot().iterfind("edge"):
+        lanes = e.findall("lane")
+        if e.get("function", "normal") != "normal" or len(lanes) < 2:
+            continue
+        for ln in lanes:
+            pts = np.array([[float(v) for v in q.split(",")[:2]] for q in ln.get("shape").split()])
+            own = float(cumulative_length(pts)[-1])
+            if abs(own - float(ln.get("length"))) > lane_length_tolerance(own):
+                out.update(int(prm.get("value")) for x in lanes for prm in x.iterfind("param")
+                           if prm.get("key") == "lanelet")
+                break
+    return out
+
+
+def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig(), apart: frozenset[int] = frozenset()
+                       ) -> NetworkBuild:
+    """Compute units, junction runs, edges, nodes and connections (no I/O); lanelets in ``apart`` are
+    not bundled with their neighbours."""
+    return _plan(m, cfg, apart)
+
+
+def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int]) -> NetworkBuild:
     succ = lanelet_successors(m, cfg.successor_tolerance)
-    units, where = build_units(m, cfg)
+    units, where = build_units(m, cfg, apart)
     related: set[tuple[int, int]] = set()
     for lid, ss in succ.items():
         for s in ss:
@@ -910,6 +942,7 @@ def _finish_net_file(build: NetworkBuild, net_path: Path) -> None:
             etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in via[key])})
         if key in inferred:
             etree.SubElement(el, "param", {"key": "inferred", "value": "traffic"})
+    _own_internal_lengths(root)
     # the root alone: the comment before it is left out
     net_path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8") + b"\n")
 
@@ -952,20 +985,44 @@ def add_inferred_connections(build: NetworkBuild, inferred: Sequence[InferredCon
     return out
 
 
+def _own_internal_lengths(root: etree._Element) -> None:
+    """netconvert puts straight junction passages from one edge to the same next edge on one internal
+    edge and gives all its lanes their average length, however different their shapes (a passage drawn
+    out through a neighbouring lanelet and back). SUMO moves vehicles by ``length``, so each internal
+    lane of such an edge gets its own shape's length (lane changes never happen inside a junction)."""
+    for e in root.iterfind("edge"):
+        if e.get("function") != "internal":
+            continue
+        lanes = e.findall("lane")
+        if len(lanes) < 2:
+            continue
+        for ln in lanes:
+            pts = np.array([[float(v) for v in p.split(",")[:2]] for p in ln.get("shape").split()])
+            own = float(cumulative_length(pts)[-1]) if len(pts) > 1 else 0.0
+            if abs(own - float(ln.get("length"))) > 0.01:
+                ln.set("length", f"{max(own, 0.1):.2f}")
+
+
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False,
                   inferred: Sequence[InferredConnection] = ()) -> tuple[NetworkBuild, list[str]]:
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
     ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
     they carry ``<param key="inferred" value="traffic"/>`` in the net."""
-    build = build_network_plan(m, cfg)
-    add_inferred_connections(build, inferred)
+    apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
-    paths = write_plain_xml(build, prefix)
-    try:
-        warnings = run_netconvert(paths, net_path)
-        _finish_net_file(build, net_path)
-    finally:
-        if not keep_plain:
-            for p in paths.values():
-                p.unlink(missing_ok=True)
+    for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
+        build = build_network_plan(m, cfg, apart)
+        add_inferred_connections(build, inferred)
+        paths = write_plain_xml(build, prefix)
+        try:
+            warnings = run_netconvert(paths, net_path)
+        finally:
+            if not keep_plain:
+                for p in paths.values():
+                    p.unlink(missing_ok=True)
+        more = _lanes_off_length(net_path) - apart
+        if not more:
+            break
+        apart = apart | more
+    _finish_net_file(build, net_path)
     return build, warnings
