@@ -3,16 +3,22 @@
 
 The benchmark is deliberately independent of the converter: it never imports ``converters``. It reads
 the converter's *output* (``DIR/<scene>.net.xml`` with sumolib, ``DIR/recordings/NNN.rou.xml`` with
-lxml) and the dataset *input* (``ROOT/maps/<scene>.osm`` with lxml, the track CSVs with the csv module
-and numpy) and measures, per scene and recording:
+lxml) and the dataset *input* (``ROOT/maps/<scene>.osm`` with lxml, projected like Lanelet2 with pyproj;
+the track CSVs with the csv module and numpy) and measures, per scene and recording:
 
 1. route connectivity   - share of the CSV's vehicle tracks whose route has connected consecutive edges
 2. points in route lanes - share of recorded points lying within the lanes (and junction-internal lanes)
-                           of their track's route
-3. route length error   - |route length along lanes / recorded path length - 1| (median and p90)
+                           of their track's route: of all points (informative) and of the points inside
+                           some lanelet polygon of the map (target)
+3. route length error   - |route length along lanes / recorded path length - 1| (median and p90), and
+                           the routes more than 30 % longer than the recorded path; routes through a
+                           turnaround connection (informative)
 4. right of way         - every Lanelet2 ``right_of_way`` regulatory element is mirrored by link states
                            (yield lanelet -> minor links, right_of_way lanelet -> major links)
 5. conversion time      - optional wall time of ``shail-sumo convert-scenario`` pinned to one core
+6. lanes of the net     - every lane's length matches its shape's; every internal lane stays within its
+                           junction's lanelet polygons (grown by 1 m), except connections inferred from
+                           traffic (counted)
 
 Run ``python benchmarks/fidelity.py --help`` (or see ``benchmarks/README.md``). The process exits 0
 whenever the measurement itself ran, also when targets are missed; failures are marked in the table
@@ -70,6 +76,21 @@ EXPECTED_RIGHT_OF_WAY_COUNTS: dict[str, int] = {
 
 #: A point is inside a lane when its distance to the lane's centre line is <= width / 2 + this margin.
 LANE_MARGIN_M: float = 0.5
+#: Maximum 90th percentile of the relative route length error.
+LENGTH_ERROR_P90_TARGET: float = 0.10
+#: A route is "longer" when along-lane length / recorded length - 1 exceeds this; target: no such route.
+ROUTE_LONGER_LIMIT: float = 0.30
+#: Minimum share of the recorded points inside some lanelet of the map that lie within their route's lanes.
+POINTS_ON_MAP_TARGET: float = 0.99
+#: A lane's length may differ from its shape's length by max(this, LANE_LENGTH_TOLERANCE_REL * shape).
+LANE_LENGTH_TOLERANCE_M: float = 0.5
+LANE_LENGTH_TOLERANCE_REL: float = 0.05
+#: An internal lane may leave the union of its junction's lanelet polygons by at most this (m) ...
+INTERNAL_TOLERANCE_M: float = 1.0
+#: ... checked at points this far apart (m) along its shape.
+INTERNAL_STEP_M: float = 0.5
+#: Worst lanes kept in the report (lane length check).
+WORST_LANES_KEPT: int = 5
 #: Tracks whose recorded path is shorter than this are left out of the length metric (parked cars:
 #: the ratio of two near-zero lengths says nothing).
 MIN_PATH_LENGTH_M: float = 5.0
@@ -290,28 +311,77 @@ def _signed_area(poly: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
-def parse_lanelet_ends(osm_path: Path) -> dict[str, LaneletEnds]:
-    """Bound end points of every ``type=lanelet`` relation of a Lanelet2 OSM file.
+def _osm_root(osm_path: Path) -> Any:
+    """Parsed root element of a Lanelet2 OSM file."""
+    if not osm_path.is_file():
+        raise BenchmarkError(f"map {osm_path} not found")
+    return etree.parse(str(osm_path)).getroot()
 
-    Coordinates are a local equirectangular projection of lat/lon (enough for matching end points and
-    for the orientation sign). The left bound is reversed when it runs against the right bound; both are
-    reversed when the left bound then lies to the right (negative signed area of right + reversed left).
-    """
-    root = etree.parse(str(osm_path)).getroot()
-    lat0 = 0.0
-    nodes: dict[str, tuple[float, float]] = {}
-    for n in root.iter("node"):
-        nodes[n.get("id", "")] = (float(n.get("lat", "nan")), float(n.get("lon", "nan")))
-    if nodes:
-        lat0 = float(np.nanmean([v[0] for v in nodes.values()]))
+
+#: ``project(lat, lon) -> (N, 2)`` metric coordinates of arrays of latitudes and longitudes.
+Projection = Any
+
+
+def equirectangular_projection(lat0: float) -> Projection:
+    """Local equirectangular projection around latitude ``lat0`` (good for end matching, ~0.1 % off)."""
     kx = _EARTH_M_PER_DEG * math.cos(math.radians(lat0))
+
+    def project(lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
+        return np.column_stack([np.asarray(lon, dtype=float) * kx, np.asarray(lat, dtype=float) * _EARTH_M_PER_DEG])
+
+    return project
+
+
+def utm_projection(lat0: float = 0.0, lon0: float = 0.0) -> Projection:
+    """The dataset's (Lanelet2 ``UtmProjector``'s) metric frame: the WGS84 / UTM zone of the origin
+    (``EPSG:326<zone>`` north of the equator, ``327<zone>`` south), minus the origin's own UTM
+    coordinates. INTERACTION's origin is lat 0, lon 0 (``EPSG:32631``); x, y then equal the track CSV's
+    x, y and the converted net's."""
+    from pyproj import Transformer
+
+    zone = int(math.floor((lon0 + 180.0) / 6.0)) % 60 + 1
+    epsg = f"EPSG:{326 if lat0 >= 0.0 else 327}{zone:02d}"
+    fwd = Transformer.from_crs("EPSG:4326", epsg, always_xy=True)
+    ox, oy = fwd.transform(lon0, lat0)
+
+    def project(lat: np.ndarray, lon: np.ndarray) -> np.ndarray:
+        x, y = fwd.transform(np.asarray(lon, dtype=float), np.asarray(lat, dtype=float))
+        return np.column_stack([np.asarray(x, dtype=float) - ox, np.asarray(y, dtype=float) - oy])
+
+    return project
+
+
+def _osm_node_latlon(root: Any) -> tuple[list[str], np.ndarray]:
+    """Node ids and their ``(lat, lon)`` rows."""
+    ids: list[str] = []
+    rows: list[tuple[float, float]] = []
+    for n in root.iter("node"):
+        ids.append(n.get("id", ""))
+        rows.append((float(n.get("lat", "nan")), float(n.get("lon", "nan"))))
+    return ids, np.asarray(rows, dtype=float).reshape(-1, 2)
+
+
+def _osm_ways(root: Any, project: Projection, ids: list[str], latlon: np.ndarray) -> dict[str, np.ndarray]:
+    """``way id -> (K, 2)`` projected points of every way (unknown node refs skipped)."""
+    xy = project(latlon[:, 0], latlon[:, 1]) if len(ids) else np.zeros((0, 2))
+    pos = dict(zip(ids, xy))
     ways: dict[str, np.ndarray] = {}
     for w in root.iter("way"):
-        pts = [nodes[nd.get("ref", "")] for nd in w.findall("nd") if nd.get("ref", "") in nodes]
+        pts = [pos[nd.get("ref", "")] for nd in w.findall("nd") if nd.get("ref", "") in pos]
         if pts:
-            arr = np.asarray(pts, dtype=float)
-            ways[w.get("id", "")] = np.column_stack([arr[:, 1] * kx, arr[:, 0] * _EARTH_M_PER_DEG])
-    out: dict[str, LaneletEnds] = {}
+            ways[w.get("id", "")] = np.asarray(pts, dtype=float)
+    return ways
+
+
+def oriented_lanelet_bounds(root: Any, ways: dict[str, np.ndarray]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """``lanelet id -> (left, right)`` bound polylines of every ``type=lanelet`` relation, both in the
+    driving direction with the left bound to the left.
+
+    The left bound is reversed when it runs against the right bound; both are reversed when the left
+    bound then lies to the right (negative signed area of right + reversed left). Lanelets lacking a
+    bound way are left out.
+    """
+    out: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     for rel in root.iter("relation"):
         tags = {t.get("k"): t.get("v") for t in rel.findall("tag")}
         if tags.get("type") != "lanelet":
@@ -326,10 +396,36 @@ def parse_lanelet_ends(osm_path: Path) -> dict[str, LaneletEnds]:
             left = left[::-1]
         if _signed_area(np.vstack([right, left[::-1]])) < 0.0:
             left, right = left[::-1], right[::-1]
-        out[rel.get("id", "")] = LaneletEnds(
-            tuple(left[0]), tuple(left[-1]), tuple(right[0]), tuple(right[-1])
-        )
+        out[rel.get("id", "")] = (left, right)
     return out
+
+
+def parse_lanelet_ends(osm_path: Path) -> dict[str, LaneletEnds]:
+    """Bound end points of every ``type=lanelet`` relation of a Lanelet2 OSM file.
+
+    Coordinates are a local equirectangular projection of lat/lon (enough for matching end points and
+    for the orientation sign); the bounds are oriented by :func:`oriented_lanelet_bounds`.
+    """
+    root = _osm_root(osm_path)
+    ids, latlon = _osm_node_latlon(root)
+    lat0 = float(np.nanmean(latlon[:, 0])) if len(ids) else 0.0
+    ways = _osm_ways(root, equirectangular_projection(lat0), ids, latlon)
+    return {
+        ll: LaneletEnds(tuple(left[0]), tuple(left[-1]), tuple(right[0]), tuple(right[-1]))
+        for ll, (left, right) in oriented_lanelet_bounds(root, ways).items()
+    }
+
+
+def parse_lanelet_polygons(osm_path: Path, lat0: float = 0.0, lon0: float = 0.0) -> dict[str, np.ndarray]:
+    """``lanelet id -> (K, 2)`` polygon ring (left bound, then the right bound reversed; not closed)
+    of every ``type=lanelet`` relation, in the dataset's metric frame (:func:`utm_projection` of the
+    origin ``lat0, lon0``; INTERACTION: 0, 0), i.e. the frame of the track CSVs and the SUMO net."""
+    root = _osm_root(osm_path)
+    ids, latlon = _osm_node_latlon(root)
+    ways = _osm_ways(root, utm_projection(lat0, lon0), ids, latlon)
+    return {
+        ll: np.vstack([left, right[::-1]]) for ll, (left, right) in oriented_lanelet_bounds(root, ways).items()
+    }
 
 
 def lanelet_successors(
@@ -390,6 +486,93 @@ def distances_to_polyline(points: np.ndarray, shape: Sequence[Sequence[float]]) 
         return np.full(len(points), np.inf)
     d, _ = point_segment_distances(points, a, b)
     return d.min(axis=1)
+
+
+def points_in_ring(points: np.ndarray, ring: np.ndarray) -> np.ndarray:
+    """Boolean mask ``(N,)``: point inside the polygon ``ring`` (``(K, 2)``, not closed; even-odd rule).
+    Points exactly on the boundary may fall either way (the checks using it add a tolerance)."""
+    pts = np.asarray(points, dtype=float)
+    r = np.asarray(ring, dtype=float)[:, :2]
+    if len(pts) == 0 or len(r) < 3:
+        return np.zeros(len(pts), dtype=bool)
+    xa, ya = r[:, 0][None, :], r[:, 1][None, :]
+    xb, yb = np.roll(r[:, 0], -1)[None, :], np.roll(r[:, 1], -1)[None, :]
+    inside = np.zeros(len(pts), dtype=bool)
+    chunk = max(1, 2_000_000 // len(r))
+    for s in range(0, len(pts), chunk):
+        px, py = pts[s : s + chunk, 0:1], pts[s : s + chunk, 1:2]
+        straddles = (ya > py) != (yb > py)
+        dy = np.where(yb != ya, yb - ya, 1.0)
+        x_cross = xa + (py - ya) * (xb - xa) / dy
+        inside[s : s + chunk] = (np.count_nonzero(straddles & (px < x_cross), axis=1) % 2) == 1
+    return inside
+
+
+def _ring_bbox(ring: np.ndarray) -> np.ndarray:
+    """``[xmin, ymin, xmax, ymax]`` of a ring."""
+    r = np.asarray(ring, dtype=float)
+    return np.r_[r.min(axis=0)[:2], r.max(axis=0)[:2]]
+
+
+def points_in_polygons(points: np.ndarray, polygons: dict[str, np.ndarray] | Sequence[np.ndarray]) -> np.ndarray:
+    """Boolean mask ``(N,)``: point inside at least one of the polygons (no tolerance). A bounding box
+    test selects the candidate points of each polygon first."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    rings = list(polygons.values()) if isinstance(polygons, dict) else list(polygons)
+    inside = np.zeros(len(pts), dtype=bool)
+    for ring in rings:
+        if len(ring) < 3:
+            continue
+        x0, y0, x1, y1 = _ring_bbox(ring)
+        cand = np.flatnonzero(
+            ~inside & (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
+        )
+        if len(cand):
+            inside[cand[points_in_ring(pts[cand], ring)]] = True
+    return inside
+
+
+def distance_outside_polygons(points: np.ndarray, rings: Sequence[np.ndarray]) -> np.ndarray:
+    """Per point: 0 inside any ring, else the distance to the nearest ring boundary (``inf`` without
+    rings). A point is within ``d`` of the union of the rings grown by ``d`` exactly when this is <= d."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    out = np.full(len(pts), np.inf)
+    if not len(pts):
+        return out
+    inside = points_in_polygons(pts, rings)
+    for ring in rings:
+        r = np.asarray(ring, dtype=float)[:, :2]
+        if len(r) == 0:
+            continue
+        a, b = r, np.roll(r, -1, axis=0)
+        d, _ = point_segment_distances(pts, a, b)
+        out = np.minimum(out, d.min(axis=1))
+    out[inside] = 0.0
+    return out
+
+
+def densify_polyline(shape: Sequence[Sequence[float]], step: float) -> np.ndarray:
+    """The polyline's points plus points every ``step`` metres (at most) along each segment."""
+    pts = np.asarray(shape, dtype=float)
+    if pts.ndim != 2 or len(pts) == 0:
+        return np.zeros((0, 2))
+    pts = pts[:, :2]
+    if len(pts) < 2:
+        return pts
+    out = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        n = max(1, int(math.ceil(float(np.linalg.norm(b - a)) / step)))
+        t = np.arange(1, n + 1, dtype=float)[:, None] / n
+        out.append(a[None, :] + t * (b - a)[None, :])
+    return np.vstack(out)
+
+
+def polyline_length(shape: Sequence[Sequence[float]]) -> float:
+    """Length of a polyline (x, y only)."""
+    pts = np.asarray(shape, dtype=float)
+    if len(pts) < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(pts[:, :2], axis=0), axis=1).sum())
 
 
 def recorded_path_length(points: np.ndarray) -> float:
@@ -683,16 +866,139 @@ def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.n
     return max(0.0, float(s[-1] - s[0]))
 
 
-def route_length_error(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
-    """``|route length along lanes / recorded path length - 1|``; ``None`` when the recorded path is
-    shorter than ``MIN_PATH_LENGTH_M`` or the route has no known edge."""
+def route_length_error_signed(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
+    """``route length along lanes / recorded path length - 1`` (positive: the route is longer than the
+    recorded path); ``None`` when the recorded path is shorter than ``MIN_PATH_LENGTH_M`` or the route
+    has no known edge."""
     recorded = recorded_path_length(points)
     if recorded < MIN_PATH_LENGTH_M:
         return None
     along = route_length_along_lanes(index, edges, points)
     if along is None:
         return None
-    return abs(along / recorded - 1.0)
+    return along / recorded - 1.0
+
+
+def route_length_error(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
+    """``|route length along lanes / recorded path length - 1|``; ``None`` when the recorded path is
+    shorter than ``MIN_PATH_LENGTH_M`` or the route has no known edge."""
+    signed = route_length_error_signed(index, edges, points)
+    return None if signed is None else abs(signed)
+
+
+def route_turnaround(index: NetIndex, edges: Sequence[str]) -> bool:
+    """Whether a connection between two consecutive route edges is a turnaround (direction ``t``)."""
+    return any(
+        c.getDirection() == "t" for a, b in zip(edges[:-1], edges[1:]) for c in index.connections(a, b)
+    )
+
+
+# --------------------------------------------------------------------------------------------------
+# Scene-level lane checks: lane lengths, internal lanes inside their junction's lanelets
+# --------------------------------------------------------------------------------------------------
+
+
+def lane_length_tolerance(shape_length: float) -> float:
+    """Largest accepted ``|length - shape length|`` of a lane: max(0.5 m, 5 %)."""
+    return max(LANE_LENGTH_TOLERANCE_M, LANE_LENGTH_TOLERANCE_REL * shape_length)
+
+
+def lanes_off_length(net: Any) -> tuple[int, list[tuple[str, float, float]]]:
+    """``(lanes, [(lane id, length, shape length), ...])``: every lane of the net (normal and internal)
+    and those whose ``length`` differs from their shape's polyline length by more than
+    :func:`lane_length_tolerance`, worst (largest difference) first. Same rule as ``lane_lengths.py``."""
+    n = 0
+    bad: list[tuple[str, float, float]] = []
+    for edge in net.getEdges(withInternal=True):
+        for lane in edge.getLanes():
+            n += 1
+            own = polyline_length(lane.getShape())
+            if abs(lane.getLength() - own) > lane_length_tolerance(own):
+                bad.append((lane.getID(), float(lane.getLength()), own))
+    return n, sorted(bad, key=lambda b: -abs(b[1] - b[2]))
+
+
+def _lanelet_ids(value: str | None) -> list[str]:
+    """Lanelet ids of a ``lanelet`` / ``via`` param (separated by spaces, commas or semicolons)."""
+    if value is None:
+        return []
+    return [ll for ll in re.split(r"[\s,;]+", str(value).strip()) if ll]
+
+
+def is_inferred(connection: Any) -> bool:
+    """Whether the converter inferred this connection from recorded traffic (param ``inferred``)."""
+    return connection.getParam("inferred") is not None
+
+
+@dataclass
+class InternalLaneCheck:
+    """Internal lanes against the lanelet polygons of their junction (see :func:`check_internal_lanes`)."""
+
+    internal_lanes: int = 0  # internal lanes checked (of connections the map has lanelets for)
+    outside: list[dict[str, Any]] = field(default_factory=list)  # worst first
+    inferred_connections: list[str] = field(default_factory=list)  # "from_lane->to_lane@junction"
+    unchecked_lanes: int = 0  # internal lanes that only inferred connections use
+
+
+def check_internal_lanes(
+    index: NetIndex,
+    polygons: dict[str, np.ndarray],
+    tolerance: float = INTERNAL_TOLERANCE_M,
+    step: float = INTERNAL_STEP_M,
+) -> InternalLaneCheck:
+    """Every internal lane's shape, densified every ``step`` m, against the union of its junction's
+    lanelet polygons grown by ``tolerance``.
+
+    A junction's lanelets: for every connection at the junction (from a non-internal edge ending there),
+    the lanelets of its from-lane and to-lane (lane param ``lanelet``) and those it passes inside
+    (connection param ``via``). The internal lanes of a connection are its via chain. A lane is outside
+    when some point lies more than ``tolerance`` outside every one of those polygons. Internal lanes used
+    only by inferred connections (param ``inferred``: the converter added them from recorded traffic,
+    where the map has no lanelet) are not checked; the inferred connections are listed.
+    """
+    res = InternalLaneCheck()
+    junction_lanelets: dict[str, set[str]] = {}
+    lane_uses: dict[str, dict[str, Any]] = {}  # internal lane id -> lane, junction, connections
+    for edge in index.net.getEdges(withInternal=False):
+        jid = edge.getToNode().getID()
+        for lane in edge.getLanes():
+            for conn in lane.getOutgoing():
+                lls = junction_lanelets.setdefault(jid, set())
+                lls.update(_lanelet_ids(conn.getFromLane().getParam("lanelet")))
+                lls.update(_lanelet_ids(conn.getToLane().getParam("lanelet")))
+                lls.update(_lanelet_ids(conn.getParam("via")))
+                inferred = is_inferred(conn)
+                label = f"{conn.getFromLane().getID()}->{conn.getToLane().getID()}"
+                if inferred:
+                    res.inferred_connections.append(f"{label}@{jid}")
+                for il in index.via_chain(conn):
+                    use = lane_uses.setdefault(il.getID(), {"lane": il, "junction": jid, "held": [], "inferred": []})
+                    use["inferred" if inferred else "held"].append(label)
+    for lid in sorted(lane_uses):
+        use = lane_uses[lid]
+        if not use["held"]:
+            res.unchecked_lanes += 1
+            continue
+        res.internal_lanes += 1
+        jid = use["junction"]
+        rings = [polygons[ll] for ll in sorted(junction_lanelets.get(jid, ())) if ll in polygons]
+        pts = densify_polyline(use["lane"].getShape(), step)
+        if not rings:
+            res.outside.append({"lane": lid, "junction": jid, "connections": use["held"],
+                                "max_outside_m": None, "reason": "no lanelet polygon of the junction in the map"})
+            continue
+        dist = distance_outside_polygons(pts, rings)
+        worst = float(dist.max()) if len(dist) else 0.0
+        if worst > tolerance:
+            k = int(dist.argmax())
+            res.outside.append({
+                "lane": lid, "junction": jid, "connections": use["held"],
+                "max_outside_m": round(worst, 3), "at": [round(float(pts[k, 0]), 2), round(float(pts[k, 1]), 2)],
+                "points_outside": int((dist > tolerance).sum()), "points": int(len(pts)),
+                "lanelets": sorted(ll for ll in junction_lanelets.get(jid, ()) if ll in polygons),
+            })
+    res.outside.sort(key=lambda d: -(math.inf if d["max_outside_m"] is None else d["max_outside_m"]))
+    return res
 
 
 # --------------------------------------------------------------------------------------------------
@@ -912,14 +1218,31 @@ class RecordingMetrics:
     length_unmeasured: int = 0
     length_error_median: float | None = None
     length_error_p90: float | None = None
+    # tracks whose route along lanes is more than ROUTE_LONGER_LIMIT longer: id -> signed error
+    routes_longer: dict[str, float] = field(default_factory=dict)
+    routes_longer_count: int = 0
+    # informative: tracks whose route uses a turnaround connection (direction "t")
+    turnaround_routes: list[str] = field(default_factory=list)
+    turnaround_count: int = 0
+    # the in-lanes measure on the map: points inside some lanelet polygon of the map (no tolerance) ...
+    points_on_map: int = 0
+    # ... of those, within their route's lanes (the rule of points_inside)
+    points_on_map_inside: int = 0
+    points_on_map_share: float | None = None
     error: str | None = None
     seconds: float = 0.0
 
 
 def measure_recording(
-    index: NetIndex, tracks: dict[int, np.ndarray], routes: dict[int, list[str]] | None, recording: int
+    index: NetIndex,
+    tracks: dict[int, np.ndarray],
+    routes: dict[int, list[str]] | None,
+    recording: int,
+    polygons: dict[str, np.ndarray] | None = None,
 ) -> RecordingMetrics:
-    """Metrics 1-3 for one recording. ``routes=None`` means the route file is missing (all tracks fail)."""
+    """Metrics 1-3 for one recording. ``routes=None`` means the route file is missing (all tracks fail).
+    ``polygons`` (the map's lanelet polygons, :func:`parse_lanelet_polygons`) give the points-on-map
+    measure; without them it stays unmeasured (``None``)."""
     t0 = time.perf_counter()
     res = RecordingMetrics(recording=recording, tracks=len(tracks))
     routes = routes if routes is not None else {}
@@ -944,17 +1267,29 @@ def measure_recording(
         res.points_inside += int(inside.sum())
         res.points_inside_fixed_width += int((centre <= FIXED_HALF_WIDTH_M + LANE_MARGIN_M).sum())
         per_track_inside[key] = float(inside.mean()) if len(pts) else 1.0
+        if polygons is not None:
+            on_map = points_in_polygons(pts, polygons)
+            res.points_on_map += int(on_map.sum())
+            res.points_on_map_inside += int((on_map & inside).sum())
+        if route_turnaround(index, edges):
+            res.turnaround_routes.append(key)
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
             res.length_skipped_short += 1
             continue
-        err = route_length_error(index, edges, pts)
-        if err is None:
+        signed = route_length_error_signed(index, edges, pts)
+        if signed is None:
             res.length_unmeasured += 1
         else:
-            res.length_errors[key] = round(err, 6)
+            res.length_errors[key] = round(abs(signed), 6)
+            if signed > ROUTE_LONGER_LIMIT:
+                res.routes_longer[key] = round(signed, 6)
     res.connected_share = _percent(res.connected, res.tracks)
     res.points_share = _percent(res.points_inside, res.points_total)
     res.points_share_fixed_width = _percent(res.points_inside_fixed_width, res.points_total)
+    if polygons is not None:
+        res.points_on_map_share = _percent(res.points_on_map_inside, res.points_on_map)
+    res.turnaround_count = len(res.turnaround_routes)
+    res.routes_longer_count = len(res.routes_longer)
     worst = sorted(per_track_inside.items(), key=lambda kv: kv[1])[:10]
     res.worst_point_tracks = {k: round(v, 4) for k, v in worst if v < 1.0}
     if res.length_errors:
@@ -990,6 +1325,15 @@ class SceneReport:
     error: str | None = None
     lane_width_median: float | None = None  # non-internal lanes of the net (diagnostic)
     lane_width_max: float | None = None
+    lanes: int = 0  # all lanes of the net, internal ones included
+    lanes_off_length: int = 0  # of those, length off the shape's by more than max(0.5 m, 5 %)
+    lanes_off_length_worst: list[dict[str, Any]] = field(default_factory=list)
+    internal_lanes: int = 0  # internal lanes checked against their junction's lanelets
+    internal_outside: int = 0  # of those, leaving the lanelets grown by INTERNAL_TOLERANCE_M
+    internal_outside_lanes: list[dict[str, Any]] = field(default_factory=list)  # worst first
+    inferred_connections: int = 0  # connections inferred from traffic (not held to the rule)
+    inferred_connection_list: list[str] = field(default_factory=list)
+    internal_unchecked: int = 0  # internal lanes of inferred connections only
 
     @property
     def right_of_way_passed(self) -> int:
@@ -1027,7 +1371,7 @@ def measure_scene(
     recordings: Sequence[int],
     conversion: ConversionResult | None = None,
 ) -> SceneReport:
-    """Measure metrics 1-4 for one scene (and attach a conversion result when given).
+    """Measure metrics 1-4 and the lane checks (6) for one scene (and attach a conversion result when given).
 
     Raises :class:`BenchmarkError` only when the map's right_of_way count contradicts the known count;
     a missing network or route file is recorded in the report.
@@ -1048,6 +1392,20 @@ def measure_scene(
         return report
     successors = lanelet_successors(parse_lanelet_ends(osm))
     report.right_of_way = [check_right_of_way(index, el, successors) for el in elements]
+    polygons = parse_lanelet_polygons(osm)
+    report.lanes, off = lanes_off_length(index.net)
+    report.lanes_off_length = len(off)
+    report.lanes_off_length_worst = [
+        {"lane": lid, "length": round(length, 3), "shape_length": round(own, 3)}
+        for lid, length, own in off[:WORST_LANES_KEPT]
+    ]
+    internal = check_internal_lanes(index, polygons)
+    report.internal_lanes = internal.internal_lanes
+    report.internal_outside = len(internal.outside)
+    report.internal_outside_lanes = internal.outside[:10]
+    report.inferred_connections = len(internal.inferred_connections)
+    report.inferred_connection_list = internal.inferred_connections
+    report.internal_unchecked = internal.unchecked_lanes
     widths = [lane.getWidth() for e in index.net.getEdges(withInternal=False) for lane in e.getLanes()]
     if widths:
         report.lane_width_median = float(np.median(widths))
@@ -1061,7 +1419,7 @@ def measure_scene(
             continue
         rou = scenario_dir / "recordings" / f"{rec:03d}.rou.xml"
         routes = load_routes(rou) if rou.is_file() else None
-        metrics = measure_recording(index, tracks, routes, rec)
+        metrics = measure_recording(index, tracks, routes, rec, polygons)
         if routes is None:
             metrics.error = f"route file {rou} missing"
         report.recordings.append(metrics)
@@ -1121,20 +1479,31 @@ def recording_failures(scene: str, m: RecordingMetrics) -> list[str]:
     target = CONNECTIVITY_TARGETS.get(scene, DEFAULT_CONNECTIVITY_TARGET)
     if m.connected_share is None or m.connected_share < target:
         fails.append("connectivity")
-    if m.points_share is None or m.points_share < POINTS_IN_LANES_TARGET:
-        fails.append("points")
+    # points_share (all points, POINTS_IN_LANES_TARGET) is informative: points off every lanelet of the
+    # map cannot be in any lane; the target is on the points inside the map's lanelets
+    if m.points_on_map_share is None or m.points_on_map_share < POINTS_ON_MAP_TARGET:
+        fails.append("points on map")
     if m.length_error_median is None or m.length_error_median > LENGTH_ERROR_MEDIAN_TARGET:
         fails.append("length")
+    if m.length_error_p90 is None or m.length_error_p90 > LENGTH_ERROR_P90_TARGET:
+        fails.append("length p90")
+    if m.routes_longer_count > 0:
+        fails.append("longer")
     return fails
 
 
 def scene_failures(report: SceneReport) -> list[str]:
-    """Names of the scene-level targets missed: right of way, conversion (time / exit code), errors."""
+    """Names of the scene-level targets missed: right of way, lane lengths, internal lanes outside their
+    junction's lanelets, conversion (time / exit code), errors."""
     fails: list[str] = []
     if report.error:
         fails.append(report.error)
     if report.right_of_way_expected and report.right_of_way_passed < report.right_of_way_expected:
         fails.append("right-of-way")
+    if report.lanes_off_length > 0:
+        fails.append("lane length")
+    if report.internal_outside > 0:
+        fails.append("internal outside")
     conv = report.conversion
     if conv is not None:
         if conv.returncode != 0:
@@ -1160,8 +1529,17 @@ def report_to_json(reports: Sequence[SceneReport]) -> dict[str, Any]:
         "targets": {
             "connectivity": CONNECTIVITY_TARGETS,
             "connectivity_default": DEFAULT_CONNECTIVITY_TARGET,
-            "points_in_lanes": POINTS_IN_LANES_TARGET,
+            "points_in_lanes (informative)": POINTS_IN_LANES_TARGET,
+            "points_on_map": POINTS_ON_MAP_TARGET,
             "length_error_median": LENGTH_ERROR_MEDIAN_TARGET,
+            "length_error_p90": LENGTH_ERROR_P90_TARGET,
+            "routes_longer_than_limit": 0,
+            "route_longer_limit": ROUTE_LONGER_LIMIT,
+            "lanes_off_length": 0,
+            "lane_length_tolerance": {"m": LANE_LENGTH_TOLERANCE_M, "relative": LANE_LENGTH_TOLERANCE_REL},
+            "internal_outside": 0,
+            "internal_tolerance_m": INTERNAL_TOLERANCE_M,
+            "internal_step_m": INTERNAL_STEP_M,
             "conversion_seconds": CONVERSION_TIME_TARGETS,
             "lane_margin_m": LANE_MARGIN_M,
             "fixed_half_width_m (informative points_share_fixed_width)": FIXED_HALF_WIDTH_M,
@@ -1178,14 +1556,14 @@ def _fmt_pct(x: float | None) -> str:
 
 
 def print_report(reports: Sequence[SceneReport]) -> None:
-    """Print the summary table and a table of right-of-way elements (rich)."""
+    """Print the summary table, a table of the nets' lane checks and one of right-of-way elements (rich)."""
     from rich.console import Console
     from rich.table import Table
 
-    console = Console(width=shutil.get_terminal_size((200, 24)).columns if sys.stdout.isatty() else 200)
+    console = Console(width=shutil.get_terminal_size((240, 24)).columns if sys.stdout.isatty() else 240)
     table = Table(title="Scenario fidelity")
-    for col in ("scene", "rec", "tracks", "connected", "points in lanes", "len err med / p90",
-                "right of way", "convert", "verdict"):
+    for col in ("scene", "rec", "tracks", "connected", "points in lanes", "points on map", "len err med / p90",
+                "longer >30 %", "turnarounds", "right of way", "convert", "verdict"):
         table.add_column(col, justify="left" if col in ("scene", "verdict") else "right")
     for rep in reports:
         sfails = scene_failures(rep)
@@ -1204,7 +1582,7 @@ def print_report(reports: Sequence[SceneReport]) -> None:
             fails = list(sfails) + (recording_failures(rep.scene, m) if m is not None else [])
             verdict = "[green]PASS[/green]" if not fails else "[red]FAIL " + ", ".join(fails) + "[/red]"
             if m is None:
-                table.add_row(rep.scene, "—", "—", "—", "—", "—", row_txt, conv_txt, verdict)
+                table.add_row(rep.scene, "—", "—", "—", "—", "—", "—", "—", "—", row_txt, conv_txt, verdict)
                 continue
             length = (
                 "—" if m.length_error_median is None
@@ -1213,9 +1591,33 @@ def print_report(reports: Sequence[SceneReport]) -> None:
             table.add_row(
                 rep.scene, f"{m.recording:03d}", str(m.tracks),
                 f"{_fmt_pct(m.connected_share)} ({m.connected}/{m.tracks})",
-                _fmt_pct(m.points_share), length, row_txt, conv_txt, verdict,
+                _fmt_pct(m.points_share),
+                f"{_fmt_pct(m.points_on_map_share)} ({m.points_on_map_inside}/{m.points_on_map})",
+                length, str(m.routes_longer_count), str(m.turnaround_count), row_txt, conv_txt, verdict,
             )
     console.print(table)
+    lane_table = Table(title="Lanes of the net")
+    for col in ("scene", "lanes off length", "internal outside", "inferred connections", "worst"):
+        lane_table.add_column(col, justify="left" if col in ("scene", "worst") else "right")
+    for rep in reports:
+        if rep.lanes == 0:
+            continue
+        worst: list[str] = [
+            f"{w['lane']} {w['length']:.2f}/{w['shape_length']:.2f} m" for w in rep.lanes_off_length_worst[:3]
+        ]
+        for o in rep.internal_outside_lanes[:3]:
+            by = "no lanelets" if o["max_outside_m"] is None else f"{o['max_outside_m']:.2f} m out"
+            worst.append(f"{o['lane']}@{o['junction']} {by}")
+        off_txt = f"{rep.lanes_off_length}/{rep.lanes}"
+        out_txt = f"{rep.internal_outside}/{rep.internal_lanes}"
+        lane_table.add_row(
+            rep.scene,
+            f"[red]{off_txt}[/red]" if rep.lanes_off_length else off_txt,
+            f"[red]{out_txt}[/red]" if rep.internal_outside else out_txt,
+            str(rep.inferred_connections), "; ".join(worst) or "—",
+        )
+    if lane_table.row_count:
+        console.print(lane_table)
     row_table = Table(title="Right-of-way elements")
     for col in ("scene", "element", "junction", "result"):
         row_table.add_column(col)

@@ -23,6 +23,9 @@ from types import ModuleType
 
 import numpy as np
 import pytest
+import sumolib
+from lxml import etree
+from pyproj import Transformer
 
 from shail_sumo.sumo_home import sumo_binary
 
@@ -113,6 +116,80 @@ def index(net_path: Path) -> object:
 def _line(x0: float, x1: float, y: float = LANE_Y, step: float = 1.0) -> np.ndarray:
     xs = np.arange(x0, x1 + 1e-9, step)
     return np.column_stack([xs, np.full_like(xs, y)])
+
+
+# The dataset's frame: WGS84 / UTM 31N minus the UTM coordinates of lat 0, lon 0 (written out here
+# independently of the benchmark, to make OSM nodes at chosen metric positions).
+_UTM_FWD = Transformer.from_crs("EPSG:4326", "EPSG:32631", always_xy=True)
+_UTM_INV = Transformer.from_crs("EPSG:32631", "EPSG:4326", always_xy=True)
+_E0, _N0 = _UTM_FWD.transform(0.0, 0.0)
+
+
+def _latlon(x: float, y: float) -> tuple[float, float]:
+    lon, lat = _UTM_INV.transform(x + _E0, y + _N0)
+    return float(lat), float(lon)
+
+
+def _rect(x0: float, y0: float, x1: float, y1: float) -> np.ndarray:
+    """The polygon ring the benchmark gives an east-bound rectangular lanelet: left bound (north side,
+    west to east), then the right bound (south side) reversed."""
+    return np.array([[x0, y1], [x1, y1], [x1, y0], [x0, y0]], dtype=float)
+
+
+def _osm_rect_lanelets(rects: dict[str, tuple[float, float, float, float]], extra: str = "") -> str:
+    """An OSM map whose lanelets are east-bound rectangles ``id -> (x0, y0, x1, y1)`` in the dataset's
+    metric frame (left bound the north side, right bound the south side), plus ``extra`` XML."""
+    out = ["<osm>"]
+    nid, wid = 1, 1_000_000
+    for ll, (x0, y0, x1, y1) in rects.items():
+        ids = []
+        for x, y in ((x0, y1), (x1, y1), (x0, y0), (x1, y0)):
+            lat, lon = _latlon(x, y)
+            out.append(f'<node id="{nid}" lat="{lat:.12f}" lon="{lon:.12f}"/>')
+            ids.append(nid)
+            nid += 1
+        out.append(f'<way id="{wid}"><nd ref="{ids[0]}"/><nd ref="{ids[1]}"/></way>')
+        out.append(f'<way id="{wid + 1}"><nd ref="{ids[2]}"/><nd ref="{ids[3]}"/></way>')
+        out.append(f'<relation id="{ll}"><member type="way" ref="{wid}" role="left"/>'
+                   f'<member type="way" ref="{wid + 1}" role="right"/><tag k="type" v="lanelet"/></relation>')
+        wid += 2
+    out.append(extra)
+    out.append("</osm>")
+    return "".join(out)
+
+
+def _covering_rects(net_path: Path, grow: float = 10.0) -> dict[str, tuple[float, float, float, float]]:
+    """Per lanelet of the net: the bounding box of its lanes' shapes grown by ``grow`` (covers the
+    junctions at its ends)."""
+    net = sumolib.net.readNet(str(net_path))
+    boxes: dict[str, list[float]] = {}
+    for edge in net.getEdges():
+        for lane in edge.getLanes():
+            pts = np.asarray(lane.getShape())
+            b = [*(pts.min(axis=0) - grow), *(pts.max(axis=0) + grow)]
+            old = boxes.get(lane.getParam("lanelet"))
+            boxes[lane.getParam("lanelet")] = b if old is None else [
+                min(old[0], b[0]), min(old[1], b[1]), max(old[2], b[2]), max(old[3], b[3])]
+    return {ll: tuple(b) for ll, b in boxes.items()}
+
+
+def _net_variant(
+    src: Path,
+    dst: Path,
+    lengths: dict[str, float] | None = None,
+    conn_params: dict[tuple[str, str], dict[str, str]] | None = None,
+) -> Path:
+    """A copy of a net.xml with some lanes' ``length`` replaced and params added to connections
+    (``(from edge, to edge) -> {key: value}``)."""
+    tree = etree.parse(str(src))
+    for lane in tree.getroot().iter("lane"):
+        if lengths and lane.get("id") in lengths:
+            lane.set("length", f"{lengths[lane.get('id')]:.2f}")
+    for conn in tree.getroot().iter("connection"):
+        for key, value in (conn_params or {}).get((conn.get("from"), conn.get("to")), {}).items():
+            etree.SubElement(conn, "param", key=key, value=value)
+    tree.write(str(dst))
+    return dst
 
 
 # ------------------------------------------------------------------ inputs
@@ -225,6 +302,52 @@ def test_lanelet_ends_orientation_and_successors(tmp_path: Path) -> None:
     assert succ["1"] == ["2"] and succ["3"] == ["2"] and succ["2"] == [] and succ["4"] == []
 
 
+def test_lanelet_polygons_in_the_dataset_frame(tmp_path: Path) -> None:
+    # lanelet 7: east-bound, 1 km from the origin, its left way stored backwards; lanelet 8 west-bound
+    # (both ways stored eastwards, its right bound is the north side); a relation of another type
+    pos = {1: (1000.0, 1000.0), 2: (1040.0, 1000.0), 3: (1000.0, 1003.5), 4: (1040.0, 1003.5),
+           5: (1000.0, 1007.0), 6: (1040.0, 1007.0)}
+    out = ["<osm>"]
+    for k, (x, y) in pos.items():
+        lat, lon = _latlon(x, y)
+        out.append(f'<node id="{k}" lat="{lat:.12f}" lon="{lon:.12f}"/>')
+    for w, nds in {11: [1, 2], 12: [4, 3], 13: [3, 4], 14: [5, 6]}.items():
+        out.append(f'<way id="{w}">' + "".join(f'<nd ref="{n}"/>' for n in nds) + "</way>")
+    out.append('<relation id="7"><member type="way" ref="12" role="left"/><member type="way" ref="11" '
+               'role="right"/><tag k="type" v="lanelet"/></relation>')
+    out.append('<relation id="8"><member type="way" ref="13" role="left"/><member type="way" ref="14" '
+               'role="right"/><tag k="type" v="lanelet"/><tag k="subtype" v="road"/></relation>')
+    out.append('<relation id="9"><member type="way" ref="11" role="left"/><member type="way" ref="14" '
+               'role="right"/><tag k="type" v="multipolygon"/></relation></osm>')
+    osm = tmp_path / "utm.osm"
+    osm.write_text("".join(out))
+    polys = fb.parse_lanelet_polygons(osm)
+    assert sorted(polys) == ["7", "8"]
+    np.testing.assert_allclose(polys["7"], _rect(1000.0, 1000.0, 1040.0, 1003.5), atol=1e-3)
+    # west-bound: left bound = south side (1040 -> 1000), right bound = north side, reversed
+    np.testing.assert_allclose(polys["8"], [[1040, 1003.5], [1000, 1003.5], [1000, 1007], [1040, 1007]], atol=1e-3)
+    # the equirectangular frame of parse_lanelet_ends is metres off out here: not good enough for polygons
+    ends = fb.parse_lanelet_ends(osm)
+    assert abs(ends["7"].right_start[1] - 1000.0) > 1.0
+
+
+def test_points_in_polygons_even_odd_and_bbox() -> None:
+    square = _rect(0.0, 0.0, 10.0, 10.0)
+    ell = np.array([[20, 0], [30, 0], [30, 4], [24, 4], [24, 10], [20, 10]], dtype=float)  # concave L
+    pts = np.array([[5, 5], [-1, 5], [10.5, 5], [22, 8], [27, 8], [27, 2], [25, -0.01], [50, 50]], dtype=float)
+    inside = fb.points_in_polygons(pts, {"a": square, "b": ell})
+    assert inside.tolist() == [True, False, False, True, False, True, False, False]
+    assert not fb.points_in_polygons(pts, {}).any()
+    assert fb.points_in_ring(pts[:1], square)[0] and not fb.points_in_ring(pts[:1], ell)[0]
+    # distance outside: 0 inside, else to the nearest boundary (the L's notch corner for (27, 8))
+    d = fb.distance_outside_polygons(pts, [square, ell])
+    np.testing.assert_allclose(d[:6], [0.0, 1.0, 0.5, 0.0, 3.0, 0.0])
+    assert np.isinf(fb.distance_outside_polygons(pts[:1], [])).all()
+    dense = fb.densify_polyline([(0.0, 0.0), (1.2, 0.0), (1.2, 0.1)], 0.5)
+    assert len(dense) == 1 + 3 + 1 and np.all(np.linalg.norm(np.diff(dense, axis=0), axis=1) <= 0.5 + 1e-12)
+    np.testing.assert_allclose(dense[-1], [1.2, 0.1])
+
+
 # ------------------------------------------------------------------ geometry
 
 
@@ -333,6 +456,27 @@ def test_route_length_through_turn_uses_internal_chain(index: object) -> None:
     assert along == pytest.approx(expected, abs=1e-6)
 
 
+def test_signed_route_length_error(index: object) -> None:
+    # the recorded path cuts the left turn WX -> XN with a chord: the route along lanes is longer
+    (left,) = index.connections("WX", "XN")
+    turn = sum(float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum())
+               for lane in index.via_chain(left))
+    wx = np.asarray(index.edge("WX").getLanes()[0].getShape())
+    xn = np.asarray(index.edge("XN").getLanes()[0].getShape())
+    pts = np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+    along = np.linalg.norm(wx[-1] - wx[0]) + turn + np.linalg.norm(xn[-1] - xn[0])
+    recorded = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
+    signed = fb.route_length_error_signed(index, ["WX", "XN"], pts)
+    assert signed == pytest.approx(along / recorded - 1.0, abs=1e-6) and signed > 0.0
+    assert fb.route_length_error(index, ["WX", "XN"], pts) == pytest.approx(signed)
+    # a zig-zag track is longer than its route: negative, and the absolute variant keeps its sign off
+    zig = _line(10.0, 190.0)
+    zig[:, 1] += np.where(np.arange(len(zig)) % 2 == 0, 0.5, -0.5)
+    assert fb.route_length_error_signed(index, ROUTE_MAIN, zig) == pytest.approx(1.0 / np.sqrt(2.0) - 1.0, abs=1e-3)
+    assert fb.route_length_error(index, ROUTE_MAIN, zig) == pytest.approx(1.0 - 1.0 / np.sqrt(2.0), abs=1e-3)
+    assert fb.route_length_error_signed(index, ROUTE_MAIN, _line(10.0, 12.0)) is None
+
+
 def test_choose_lane_on_multi_lane_edge(index: object) -> None:
     wide = index.edge("wide")
     upper = _line(5.0, 95.0, y=98.4)
@@ -434,6 +578,134 @@ def test_right_of_way_reports_the_failure_closest_to_holding(index: object) -> N
     assert res.junction == "J" and res.reason.startswith("priority connection not major")
 
 
+# ------------------------------------------------------------------ turnarounds, lane checks
+
+
+@pytest.fixture(scope="module")
+def turn_index(tmp_path_factory: pytest.TempPathFactory) -> object:
+    """A two-way road A <-> B whose dead ends netconvert closes with turnarounds (direction ``t``)."""
+    d = tmp_path_factory.mktemp("fidelity_turn")
+    (d / "t.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="100" y="0"/></nodes>')
+    (d / "t.edg.xml").write_text(
+        "<edges>\n" + _edge("AB", "A", "B", 1, ["601"]) + _edge("BA", "B", "A", 1, ["602"]) + "</edges>\n"
+    )
+    out = d / "turn.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", str(d / "t.nod.xml"), "-e", str(d / "t.edg.xml"), "-o", str(out),
+         "--offset.disable-normalization", "true"],
+        check=True, capture_output=True,
+    )
+    return fb.NetIndex.read(out)
+
+
+def test_route_turnaround(index: object, turn_index: object) -> None:
+    (conn,) = turn_index.connections("AB", "BA")
+    assert conn.getDirection() == "t"
+    assert fb.route_turnaround(turn_index, ["AB", "BA"])
+    assert fb.route_turnaround(turn_index, ["BA", "AB", "BA"])
+    assert not fb.route_turnaround(turn_index, ["AB"])
+    assert not fb.route_turnaround(index, ROUTE_MAIN) and not fb.route_turnaround(index, ["WX", "XN"])
+    assert not fb.route_turnaround(index, ["WX", "XW"])  # no connection at all (built without turnarounds)
+    tracks = {7: np.vstack([_line(10.0, 95.0, y=-1.6), _line(10.0, 95.0, y=1.6)[::-1]]), 8: _line(10.0, 95.0, y=-1.6)}
+    m = fb.measure_recording(turn_index, tracks, {7: ["AB", "BA"], 8: ["AB"]}, 0)
+    assert m.turnaround_routes == ["7"] and m.turnaround_count == 1
+
+
+def test_lanes_off_length(tmp_path: Path, net_path: Path) -> None:
+    net = sumolib.net.readNet(str(net_path), withInternal=True)
+    n, bad = fb.lanes_off_length(net)
+    assert n == sum(len(e.getLanes()) for e in net.getEdges(withInternal=True)) and n > 12
+    assert bad == []  # netconvert's straight lanes and junction lanes match their shapes
+    own = {lane.getID(): float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum())
+           for e in net.getEdges(withInternal=True) for lane in e.getLanes()}
+    assert own["wide_0"] == pytest.approx(100.0) and own[":J_1_0"] == pytest.approx(11.2)
+    # in_a: 0.4 m longer (within 0.5 m); main_out (92.8 m): 6 m longer (more than 5 %); wide_0: 4.9 %
+    # longer (within 5 %); the internal :J_1_0 (11.2 m): 0.8 m longer (more than 0.56 m)
+    lengths = {"in_a_0": own["in_a_0"] + 0.4, "main_out_0": own["main_out_0"] + 6.0,
+               "wide_0": own["wide_0"] * 1.049, ":J_1_0": own[":J_1_0"] + 0.8}
+    variant = _net_variant(net_path, tmp_path / "len.net.xml", lengths=lengths)
+    n2, bad2 = fb.lanes_off_length(sumolib.net.readNet(str(variant), withInternal=True))
+    assert n2 == n
+    assert [b[0] for b in bad2] == ["main_out_0", ":J_1_0"]  # worst first
+    assert bad2[0][1] == pytest.approx(lengths["main_out_0"], abs=0.01)
+    assert bad2[0][2] == pytest.approx(own["main_out_0"])
+    assert fb.lane_length_tolerance(4.0) == 0.5 and fb.lane_length_tolerance(100.0) == pytest.approx(5.0)
+
+
+def _junction_polygons(**extra: np.ndarray) -> dict[str, np.ndarray]:
+    """Lanelet polygons around the test net's lanes, with a gap at J: 101 ends at x = 95.5 (the straight
+    internal lane :J_1_0 runs from x = 96 to 107.2 at y = -1.6), 102 starts at x = 107.5; the side road
+    201 stops 0.8 m south of J; the T-junction's lanelets (501-505) have no polygon."""
+    polys = {
+        "101": _rect(0.0, -3.2, 95.5, 0.0),
+        "102": _rect(107.5, -3.2, 200.0, 0.0),
+        "201": _rect(100.0, -100.0, 103.2, -8.0),
+    }
+    polys.update(extra)
+    return polys
+
+
+def test_internal_lanes_outside_their_junction(tmp_path: Path, net_path: Path) -> None:
+    # the straight passage at J runs inside lanelet 150 (connection param via)
+    variant = _net_variant(net_path, tmp_path / "via.net.xml", conn_params={("in_b", "main_out"): {"via": "150"}})
+    idx = fb.NetIndex.read(variant)
+    n_internal = sum(len(e.getLanes()) for e in idx.net.getEdges(withInternal=True) if e.getFunction() == "internal")
+
+    def flagged(polys: dict[str, np.ndarray], index: object = idx) -> dict[str, object]:
+        return {o["lane"]: o for o in fb.check_internal_lanes(index, polys).outside}
+
+    # 150 absent from the map: the passage's middle is about 6 m from 101 and 102
+    res = fb.check_internal_lanes(idx, _junction_polygons())
+    assert res.internal_lanes == n_internal and res.inferred_connections == [] and res.unchecked_lanes == 0
+    out = {o["lane"]: o for o in res.outside}
+    assert ":J_1_0" in out and out[":J_1_0"]["junction"] == "J" and out[":J_1_0"]["max_outside_m"] > 5.0
+    assert ":K_0_0" not in out  # inside 101
+    assert out[":X_2_0"]["max_outside_m"] is None  # the T-junction has no lanelet polygon at all
+    # 150 covers the passage's x-range but lies 0.9 m north of its centre line: within the 1 m margin
+    near = _junction_polygons(**{"150": _rect(95.0, LANE_Y + 0.9, 108.0, 5.0)})
+    assert ":J_1_0" not in flagged(near)
+    # 1.5 m north: out by 1.5 m
+    far = _junction_polygons(**{"150": _rect(95.0, LANE_Y + 1.5, 108.0, 5.0)})
+    assert flagged(far)[":J_1_0"]["max_outside_m"] == pytest.approx(1.5, abs=1e-6)
+    # 150 is not a lanelet of junction K or X: covering them with it does not count there
+    big = _junction_polygons(**{"150": _rect(-50.0, -50.0, 300.0, 450.0)})
+    assert ":J_1_0" not in flagged(big) and ":X_2_0" in flagged(big)
+    # the same passage as a connection inferred from traffic is not held to the rule, but counted
+    inferred = fb.NetIndex.read(_net_variant(
+        net_path, tmp_path / "inf.net.xml", conn_params={("in_b", "main_out"): {"inferred": "traffic"}}))
+    res = fb.check_internal_lanes(inferred, _junction_polygons())
+    assert res.inferred_connections == ["in_b_0->main_out_0@J"]
+    assert res.internal_lanes == n_internal - 1 and res.unchecked_lanes == 1
+    assert ":J_1_0" not in {o["lane"] for o in res.outside}
+
+
+def test_measure_recording_points_on_map_and_longer_routes(index: object) -> None:
+    polys = _junction_polygons(**{"150": _rect(95.0, -3.2, 108.0, 0.0)})
+    tracks = {
+        1: _line(10.0, 190.0),                                               # on the map, in its lanes
+        # cuts the T-junction's left turn with a straight line: route 35 % longer; off the map
+        2: np.column_stack([np.linspace(70.0, 101.6, 40), np.linspace(298.4, 330.0, 40)]),
+        # on main, then one point on the side road (on the map, off the route's lanes), one off the map
+        4: np.vstack([_line(10.0, 50.0), [[101.6, -50.0], [150.0, 40.0]]]),
+    }
+    routes = {1: ROUTE_MAIN, 2: ["WX", "XN"], 4: ROUTE_MAIN}
+    m = fb.measure_recording(index, tracks, routes, 0, polys)
+    n1, n4 = len(tracks[1]), len(tracks[4])
+    assert m.points_total == n1 + 40 + n4
+    assert (m.points_on_map, m.points_on_map_inside) == (n1 + n4 - 1, n1 + n4 - 2)
+    assert m.points_on_map_share == pytest.approx((n1 + n4 - 2) / (n1 + n4 - 1))
+    assert m.points_share < m.points_on_map_share  # the all-points measure also counts track 2's chord
+    assert set(m.routes_longer) == {"2"} and m.routes_longer_count == 1
+    assert m.routes_longer["2"] == pytest.approx(m.length_errors["2"]) and m.routes_longer["2"] > 0.30
+    assert m.turnaround_count == 0
+    fails = fb.recording_failures("DR_USA_Roundabout_FT", m)
+    assert "longer" in fails and "points on map" not in fails
+    # without the map's polygons the measure is missing, which fails its target
+    bare = fb.measure_recording(index, {1: tracks[1]}, {1: ROUTE_MAIN}, 0)
+    assert bare.points_on_map_share is None and "points on map" in fb.recording_failures("X", bare)
+    assert "longer" not in fb.recording_failures("X", bare) and "length p90" not in fb.recording_failures("X", bare)
+
+
 # ------------------------------------------------------------------ per recording and CLI
 
 
@@ -475,14 +747,15 @@ def test_cli_end_to_end(tmp_path: Path, net_path: Path) -> None:
     scene = "Tiny"
     root = tmp_path / "root"
     (root / "maps").mkdir(parents=True)
-    (root / "maps" / f"{scene}.osm").write_text(
-        '<osm><relation id="9"><member type="relation" ref="101" role="right_of_way"/>'
+    (root / "maps" / f"{scene}.osm").write_text(_osm_rect_lanelets(
+        _covering_rects(net_path),
+        '<relation id="9"><member type="relation" ref="101" role="right_of_way"/>'
         '<member type="relation" ref="201" role="yield"/>'
         '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation>'
         '<relation id="8"><member type="relation" ref="201" role="right_of_way"/>'
         '<member type="relation" ref="101" role="yield"/>'
-        '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation></osm>'
-    )
+        '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation>',
+    ))
     tdir = root / "recorded_trackfiles" / scene
     tdir.mkdir(parents=True)
     rows = ["track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width"]
@@ -505,9 +778,22 @@ def test_cli_end_to_end(tmp_path: Path, net_path: Path) -> None:
     (s,) = rep["scenes"]
     (r,) = s["recordings"]
     assert r["tracks"] == 1 and r["connected_share"] == 1.0 and r["points_share"] == 1.0
-    assert r["length_error_median"] == pytest.approx(0.0, abs=1e-6)
+    assert r["points_on_map"] == len(_line(10.0, 190.0)) and r["points_on_map_share"] == 1.0
+    assert r["length_error_median"] == pytest.approx(0.0, abs=1e-6) and r["routes_longer_count"] == 0
+    assert r["turnaround_routes"] == [] and r["failures"] == []
+    assert s["lanes"] > 12 and s["lanes_off_length"] == 0 and s["internal_lanes"] == 8
+    assert s["internal_outside"] == 0 and s["inferred_connections"] == 0
     assert s["right_of_way_passed"] == 1 and s["right_of_way_expected"] == 2
     assert s["failures"] == ["right-of-way"] and rep["passed"] is False
+    assert rep["targets"]["points_on_map"] == 0.99 and rep["targets"]["length_error_p90"] == 0.10
+    # a map with only lanelet 101 (x <= 95): every internal lane but K's (at x = 50) is outside
+    (root / "maps" / f"{scene}.osm").write_text(_osm_rect_lanelets({"101": (0.0, -3.2, 95.0, 0.0)}))
+    assert fb.main(["--data-root", str(root), "--scene", scene, "--scenario", str(scen), "--json", str(out)]) == 0
+    (s,) = json.loads(out.read_text())["scenes"]
+    assert s["internal_lanes"] == 8 and s["internal_outside"] == 7 and "internal outside" in s["failures"]
+    assert ":K_0_0" not in {o["lane"] for o in s["internal_outside_lanes"]}
+    assert s["recordings"][0]["points_on_map_share"] == 1.0  # the points on lanelet 101 are all in lanes
+    assert s["recordings"][0]["points_on_map"] < s["recordings"][0]["points_total"]
     assert fb.main(["--data-root", str(root), "--scene", scene]) == 2  # neither --scenario nor --convert
 
 
@@ -515,11 +801,12 @@ def test_all_mode_with_a_stand_in_converter(tmp_path: Path, net_path: Path, monk
     """``--all`` converts every map of the data root (via the CLI, here a stand-in script) and measures it."""
     root = tmp_path / "root"
     (root / "maps").mkdir(parents=True)
-    osm = ('<osm><relation id="9"><member type="relation" ref="101" role="right_of_way"/>'
-           '<member type="relation" ref="201" role="yield"/>'
-           '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation></osm>')
+    rects = _covering_rects(net_path)
+    osm = _osm_rect_lanelets(rects, '<relation id="9"><member type="relation" ref="101" role="right_of_way"/>'
+                             '<member type="relation" ref="201" role="yield"/>'
+                             '<tag k="type" v="regulatory_element"/><tag k="subtype" v="right_of_way"/></relation>')
     (root / "maps" / "WithTracks.osm").write_text(osm)
-    (root / "maps" / "MapOnly.osm").write_text("<osm/>")
+    (root / "maps" / "MapOnly.osm").write_text(_osm_rect_lanelets(rects))
     tdir = root / "recorded_trackfiles" / "WithTracks"
     tdir.mkdir(parents=True)
     rows = ["track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width"]
