@@ -670,10 +670,16 @@ def _emit(
                 continue
             for k_lane, lid in enumerate(u.lanelets):
                 for to_piece, to_lane, pts, via in _trace(m, units, where, pieces, succ, ui, p.index, lid, k_lane):
-                    shape = np.vstack([u.centres[k_lane, p.last][None, :]] + pts +
-                                      [units[to_piece.unit].centres[to_lane, to_piece.first][None, :]])
+                    start = u.centres[k_lane, p.last]
+                    end = units[to_piece.unit].centres[to_lane, to_piece.first]
+                    internal = bool(pts)
+                    if not pts and p.index == len(lst) - 1 and to_piece.index == 0:
+                        tail = u.centres[k_lane, max(p.first, p.last - 4)]
+                        if _is_u_turn(start - tail, units[to_piece.unit].centres[to_lane, min(to_piece.last, to_piece.first + 4)] - end):
+                            pts, internal = [_u_turn(start, end, start - tail)], True
+                    shape = np.vstack([start[None, :]] + pts + [end[None, :]])
                     connections.append({"from": p.edge_id, "fromLane": k_lane, "to": to_piece.edge_id,
-                                        "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": bool(pts),
+                                        "toLane": to_lane, "shape": simplify_keep(shape, 0.02), "internal": internal,
                                         "from_lanelet": lid, "via": via, "node": edges[p.edge_id]["to"]})
     if junction_lane_changes:
         connections += _lane_change_passages(m, edges, connections)
@@ -684,6 +690,29 @@ def _emit(
         centre = pts.mean(axis=0)
         nodes[nid] = {"x": float(centre[0]), "y": float(centre[1]), "kind": node_kind[nid], "points": pts}
     return NetworkBuild(units, where, pieces, node_of, edges, connections, nodes, row_out, succ)
+
+
+#: How far a dead-end U-turn reaches beyond the end of its lanelets (m): its internal lane stays within
+#: 1 m of them, where netconvert's own U-turn bulges 1.3-2.7 m out.
+U_TURN_BULGE = 0.8
+
+
+def _is_u_turn(d_in: np.ndarray, d_out: np.ndarray) -> bool:
+    """Whether leaving along ``d_in`` and going on along ``d_out`` is a U-turn (opposite directions)."""
+    n_in, n_out = float(np.hypot(*d_in)), float(np.hypot(*d_out))
+    return n_in > 1e-6 and n_out > 1e-6 and float(np.dot(d_in, d_out)) / (n_in * n_out) < -0.7
+
+
+def _u_turn(start: np.ndarray, end: np.ndarray, heading: np.ndarray, n: int = 9) -> np.ndarray:
+    """Inner points of a flat half ellipse from ``start`` to ``end`` (a dead-end U-turn) that reaches
+    ``U_TURN_BULGE`` beyond them along ``heading``."""
+    across = end - start
+    half = float(np.hypot(*across)) / 2.0
+    e = across / max(2.0 * half, 1e-9)
+    d = heading / max(float(np.hypot(*heading)), 1e-9)
+    mid = (start + end) / 2.0
+    th = np.linspace(0.0, np.pi, n)[1:-1]
+    return mid - half * np.cos(th)[:, None] * e + U_TURN_BULGE * np.sin(th)[:, None] * d
 
 
 def _lane_change_passages(m: LaneletMap, edges: dict[str, dict], connections: list[dict]) -> list[dict]:

@@ -247,3 +247,27 @@ def _dense(xy: np.ndarray, step: float = 0.05) -> np.ndarray:
         n = max(1, int(math.dist(a, b) / step))
         out += [a + (b - a) * k / n for k in range(1, n + 1)]
     return np.array(out)
+
+
+def test_dead_end_u_turns_stay_within_a_metre_of_their_lanelets(tmp_path: Path) -> None:
+    """netconvert's own U-turn at a dead end bulges 1.3-2.7 m beyond the lanelets (measured on the
+    shared maps); ours is a flat half ellipse that reaches U_TURN_BULGE (< 1 m) beyond their end."""
+    from converters.network import U_TURN_BULGE
+
+    m, a, b = two_way_road()
+    net_path = tmp_path / "two_way.net.xml"
+    build_network(read_lanelet_map(m.write(tmp_path)), net_path)
+    net = sumolib.net.readNet(str(net_path), withInternal=True)
+    shapes = {}
+    for e in net.getEdges(withInternal=False):
+        for conns in e.getOutgoing().values():
+            for c in conns:
+                if c.getDirection() == "t":
+                    shapes[(c.getFrom().getID(), c.getTo().getID())] = np.array(net.getLane(c.getViaLaneID()).getShape())
+    assert set(shapes) == {(str(a), str(b)), (str(b), str(a))}
+    east, west = shapes[(str(a), str(b))], shapes[(str(b), str(a))]
+    assert 100.0 + 0.5 * U_TURN_BULGE < east[:, 0].max() <= 100.0 + 1.0  # beyond the east end, by less than 1 m
+    assert -1.0 <= west[:, 0].min() < -0.5 * U_TURN_BULGE
+    for sh in (east, west):
+        assert np.all(np.abs(sh[:, 1]) <= W + 1.0)
+        assert sh[0, 1] * sh[-1, 1] < 0  # from one lane to the other
