@@ -31,7 +31,7 @@ import subprocess
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 from lxml import etree
@@ -1033,15 +1033,19 @@ def _own_internal_lengths(root: etree._Element) -> None:
 
 
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False,
-                  inferred: Sequence[InferredConnection] = ()) -> tuple[NetworkBuild, list[str]]:
+                  inferred: Sequence[InferredConnection] = (), lanes: "Callable[[NetworkBuild], None] | None" = None
+                  ) -> tuple[NetworkBuild, list[str]]:
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
     ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
-    they carry ``<param key="inferred" value="traffic"/>`` in the net."""
+    they carry ``<param key="inferred" value="traffic"/>`` in the net. ``lanes`` may move the plan's
+    lane and passage shapes before it is written (the ``traffic`` lane geometry)."""
     apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
     for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
         build = build_network_plan(m, cfg, apart)
         add_inferred_connections(build, inferred)
+        if lanes is not None:
+            lanes(build)
         paths = write_plain_xml(build, prefix)
         try:
             warnings = run_netconvert(paths, net_path)

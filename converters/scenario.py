@@ -32,8 +32,12 @@ from converters.lanelet2 import Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
 from converters.network import InferredConnection, NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
-from converters.tracks import Recording, read_tracks
+from converters.tracks import Recording, Track, read_tracks
+from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes
 from shail_sumo.errors import ConversionError, InputError
+
+#: Lane centre-line geometries (``ConvertRequest.lane_geometry``).
+LANE_GEOMETRIES = ("lanelet", "traffic")
 
 #: A recording fits its map when at least this share of its (thinned) points lies in the matched lanes.
 MIN_FIT_FRACTION = 0.5
@@ -59,11 +63,20 @@ class ConvertRequest:
     #: where tracks leave the network's connectivity from one edge's end to another's start at one
     #: junction, add that connection (flagged in the manifest as inferred from traffic) and match again
     infer_connections: bool = True
+    #: lane centre lines: ``lanelet`` (the lanelets' centre lines) or ``traffic`` (where the recorded
+    #: traffic drives, see :mod:`converters.traffic_lanes`; needs recordings)
+    lane_geometry: str = "lanelet"
+    traffic: TrafficLaneConfig = TrafficLaneConfig()
 
     def __post_init__(self) -> None:
         for n in self.recordings:
             if not 0 <= n <= 999:
                 raise InputError(f"recording number {n} is outside 0-999; use 3-digit recording numbers")
+        if self.lane_geometry not in LANE_GEOMETRIES:
+            raise InputError(f"lane geometry {self.lane_geometry!r} is unknown; use one of {', '.join(LANE_GEOMETRIES)}")
+        if self.lane_geometry == "traffic" and not self.recordings:
+            raise InputError("lane geometry 'traffic' fits lanes to recorded traffic and needs recordings; "
+                             "give --recordings (or --tracks), or use --lane-geometry lanelet")
 
     @property
     def scene_name(self) -> str:
@@ -141,13 +154,21 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     net_path = work / f"{scene}.net.xml"
     build, warnings = build_network(lmap, net_path, req.network)
     net = read_sumo_net(net_path)
-    results = _match_all(recordings, Matcher(net, req.matching), say, 0.3, 0.3) if recordings else {}
+    results = _match_all(recordings, Matcher(net, req.matching), say, 0.3, 0.2) if recordings else {}
     inferred, used_by = _inferred(results) if req.infer_connections else ([], {})
     if inferred:
-        say("adding connections inferred from traffic", 0.6)
+        say("adding connections inferred from traffic", 0.5)
         build, warnings = build_network(lmap, net_path, req.network, inferred=inferred)
         net = read_sumo_net(net_path)
-        results = _match_all(recordings, Matcher(net, req.matching), say, 0.6, 0.3)
+        results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2)
+    fit = LaneFit()
+    if req.lane_geometry == "traffic":
+        say("fitting lanes to the recorded traffic", 0.7)
+        fit = fit_lanes(build, _routed(recordings, results), req.traffic)
+        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred,
+                                        lanes=lambda b: apply_lanes(b, fit, req.traffic))
+        net = read_sumo_net(net_path)
+        results = _match_all(recordings, Matcher(net, req.matching), say, 0.75, 0.15)
     manifest: dict = {
         "format": "shail-sumo-scenario/1",
         "converter_version": CONVERTER_VERSION,
@@ -162,6 +183,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_counts": lmap.counts(),
             "map_skipped": dict(lmap.skipped),
             "map_warnings": list(lmap.warnings),
+            "lane_geometry": {"kind": req.lane_geometry, **fit.manifest()},
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "inferred_connections": [
                 {"from": c["from"], "fromLane": c["fromLane"], "to": c["to"], "toLane": c["toLane"],
@@ -207,6 +229,15 @@ def _match_all(recordings: dict[int, Recording], matcher: Matcher, say: Progress
         say(f"matching recording {n:03d}", at + span * k / len(recordings))
         out[n] = [matcher.match(tr) for tr in rec.tracks]
         _check_fit(rec, out[n])
+    return out
+
+
+def _routed(recordings: dict[int, Recording], results: dict[int, list[MatchResult]]) -> list[tuple[Track, tuple[str, ...]]]:
+    """Each matched track with its route."""
+    out = []
+    for n, rec in sorted(recordings.items()):
+        by_id = {tr.track_id: tr for tr in rec.tracks}
+        out += [(by_id[r.track_id], r.edges) for r in results[n] if r.ok]
     return out
 
 

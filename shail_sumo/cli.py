@@ -32,6 +32,9 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
                    help="do not add connections the map lacks where recorded vehicles drove from one edge's end to "
                         "another's start through a junction (by default they are added, listed in the manifest as "
                         "inferred from traffic)")
+    p.add_argument("--lane-geometry", choices=("lanelet", "traffic"), default="lanelet",
+                   help="lane centre lines on the lanelets' centre lines (lanelet, default) or where the recorded "
+                        "traffic drives within each lanelet (traffic; needs recordings)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -67,7 +70,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
             numbers = parse_recordings(args.recordings)
         map_path, recs = recordings_from_root(root, args.scene, numbers)
         req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict,
-                             infer_connections=args.infer_connections)
+                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry)
     else:
         if args.recordings is not None:
             raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
@@ -81,7 +84,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
                 raise InputError(f"{path}: recording number {n:03d} given twice; name files vehicle_tracks_NNN.csv")
             recs[n] = path
         req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict,
-                             infer_connections=args.infer_connections)
+                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry)
     manifest = _run_with_progress(req, args.quiet)
     if not args.quiet:
         print_summary(manifest, args.out)

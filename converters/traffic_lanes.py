@@ -1,0 +1,298 @@
+"""Lanes where the recorded traffic drives (the ``traffic`` lane geometry of ``convert-scenario``).
+
+INTERACTION lanelets can be far wider than a lane (FT's ring: 8-18 m) and people do not drive on their
+centre lines (FT: 3-7 m inside them), so lanes on lanelet centre lines make routes longer than what was
+driven. Given a network plan (lanelet geometry) and the tracks matched on it, this module moves lanes
+to the traffic without touching the network's topology (edges, junctions, connections stay):
+
+* **edge lanes**: a recorded point counts for a lane of an edge on its track's route when it lies
+  within the lanelet's band there, projects inside the lane and follows its direction (within
+  ``heading_tol_deg``); of an edge's lanes, the nearest. Per lane, the median lateral offset from the
+  centre line in bins of ``bin_length``, and a polynomial of degree ``degree`` through those medians
+  (held constant beyond the traffic). Lanes with fewer than ``min_points`` points or ``min_tracks``
+  tracks keep their centre line. The offset is limited so that a lane of ``min_width`` stays inside
+  its lanelet, and the lane's width becomes the lanelet's minus twice the offset: the lane never
+  leaves its lanelet. Where lanes join road to road (no junction between), their end offsets are
+  blended to a common value over ``end_blend``.
+* **junction passages**: the recorded paths between leaving a lane and entering the next, of every
+  track that drove that connection (at least ``min_tracks``), resampled to ``samples`` points by arc
+  length; their point-wise median is the passage's shape. Every passage, fitted or not, is pinned to
+  the moved lane ends (the displacement blended linearly along it).
+
+Everything is a pure function of the plan and the tracks; the manifest records what was fitted.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Iterable, Sequence
+
+import numpy as np
+
+from converters.geometry import cumulative_length, project_onto_polyline, simplify_keep
+from converters.tracks import Track
+from shail_sumo.checks import check_number
+from shail_sumo.errors import ConfigError
+
+if TYPE_CHECKING:
+    from converters.network import NetworkBuild
+
+LaneKey = tuple[str, int]  # (edge id, lane index)
+PassageKey = tuple[str, int, str, int]  # (from edge, from lane, to edge, to lane)
+
+
+@dataclass(frozen=True)
+class TrafficLaneConfig:
+    """How lanes are fitted to the recorded traffic (metres, degrees, counts)."""
+
+    bin_length: float = 2.0
+    degree: int = 3
+    min_points: int = 30
+    min_tracks: int = 3
+    min_width: float = 3.0
+    heading_tol_deg: float = 45.0
+    spacing: float = 0.5  # resampling of lane shapes and thinning of recorded points
+    samples: int = 24  # points of a fitted junction passage
+    end_blend: float = 5.0
+
+    def __post_init__(self) -> None:
+        for name in ("bin_length", "min_width", "spacing", "end_blend"):
+            check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0.0, hint="use a positive length")
+        for name in ("degree", "min_points", "min_tracks"):
+            check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0, strict=False,
+                         hint="use a non-negative count")
+        if not 0.0 < self.heading_tol_deg <= 90.0:
+            raise ConfigError(f"TrafficLaneConfig.heading_tol_deg={self.heading_tol_deg!r} must be in (0, 90]; "
+                              "use an angle in degrees, e.g. 45")
+        if self.samples < 3:
+            raise ConfigError(f"TrafficLaneConfig.samples={self.samples!r} must be >= 3; use e.g. 24")
+
+
+@dataclass(frozen=True)
+class LaneFit:
+    """What was fitted: per edge lane its offset profile (normalised arc, metres) and the point and
+    track counts; per junction passage its median traffic path and track count."""
+
+    lanes: dict[LaneKey, tuple[np.ndarray, np.ndarray, int, int]] = field(default_factory=dict)
+    passages: dict[PassageKey, tuple[np.ndarray, int]] = field(default_factory=dict)
+
+    def manifest(self) -> dict:
+        return {
+            "lanes": {f"{e}_{k}": {"points": p, "tracks": t, "max_offset_m": round(float(np.abs(off).max()), 3)}
+                      for (e, k), (_, off, p, t) in sorted(self.lanes.items())},
+            "passages": {f"{a}_{i}->{b}_{j}": {"tracks": n} for (a, i, b, j), (_, n) in sorted(self.passages.items())},
+        }
+
+
+# ---- geometry helpers ---------------------------------------------------------------------------------
+def _resample(xy: np.ndarray, n: int) -> np.ndarray:
+    """``n`` points evenly spaced by arc length along a polyline."""
+    xy = np.asarray(xy, float)
+    s = cumulative_length(xy)
+    if s[-1] <= 0:
+        return np.repeat(xy[:1], n, axis=0)
+    u = np.linspace(0.0, s[-1], n)
+    return np.column_stack([np.interp(u, s, xy[:, 0]), np.interp(u, s, xy[:, 1])])
+
+
+def _normals(xy: np.ndarray, half_window: int = 4) -> np.ndarray:
+    """Unit normals towards the left, from the tangent averaged over +-``half_window`` samples."""
+    d = np.gradient(xy, axis=0)
+    if len(d) > 2 * half_window + 1:
+        pad = np.vstack([np.repeat(d[:1], half_window, 0), d, np.repeat(d[-1:], half_window, 0)])
+        k = np.ones(2 * half_window + 1)
+        d = np.column_stack([np.convolve(pad[:, 0], k, "valid"), np.convolve(pad[:, 1], k, "valid")])
+    d = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)[:, None]
+    return np.column_stack([-d[:, 1], d[:, 0]])
+
+
+def _pin(xy: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """Move a polyline's ends onto ``start`` and ``end``, the displacement blended along its arc."""
+    xy = np.asarray(xy, float)
+    s = cumulative_length(xy)
+    u = (s / s[-1])[:, None] if s[-1] > 0 else np.linspace(0.0, 1.0, len(xy))[:, None]
+    return xy + (1.0 - u) * (start - xy[0]) + u * (end - xy[-1])
+
+
+@dataclass
+class _Lane:
+    dense: np.ndarray  # (n, 2) lane centre line every ``spacing``
+    s: np.ndarray
+    normal: np.ndarray
+    width: np.ndarray  # lanelet width along it
+
+
+def _lanes(build: "NetworkBuild", spacing: float) -> dict[LaneKey, _Lane]:
+    out = {}
+    for eid, e in build.edges.items():
+        u = build.units[e["unit"]]
+        piece = next(p for p in build.pieces[e["unit"]] if p.edge_id == eid)
+        for k, ln in enumerate(e["lanes"]):
+            shape = np.asarray(ln["shape"], float)
+            n = max(3, int(math.ceil(cumulative_length(shape)[-1] / spacing)) + 1)
+            dense = _resample(shape, n)
+            w = u.widths[k, piece.first : piece.last + 1]
+            width = np.interp(np.linspace(0, 1, n), np.linspace(0, 1, len(w)), w)
+            out[(eid, k)] = _Lane(dense, cumulative_length(dense), _normals(dense), width)
+    return out
+
+
+def _thin(xy: np.ndarray, spacing: float) -> np.ndarray:
+    keep = [0]
+    for i in range(1, len(xy)):
+        if math.dist(xy[i], xy[keep[-1]]) >= spacing:
+            keep.append(i)
+    return np.array(keep, dtype=int)
+
+
+# ---- fitting --------------------------------------------------------------------------------------------
+def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]]],
+              cfg: TrafficLaneConfig = TrafficLaneConfig()) -> LaneFit:
+    """Fit lane offsets and junction passages to the tracks, each with its matched route (edge ids of
+    ``build``)."""
+    lanes = _lanes(build, cfg.spacing)
+    internal = {(c["from"], c["fromLane"], c["to"], c["toLane"]) for c in build.connections if c["internal"]}
+    cos_tol = math.cos(math.radians(cfg.heading_tol_deg))
+    lane_pts: dict[LaneKey, list[tuple[np.ndarray, np.ndarray, int]]] = defaultdict(list)
+    passage_paths: dict[PassageKey, list[np.ndarray]] = defaultdict(list)
+    for n_tr, (tr, route) in enumerate(routed):
+        xy_all = np.column_stack([tr.x, tr.y])
+        keep = _thin(xy_all, cfg.spacing)
+        xy, psi = xy_all[keep], np.asarray(tr.psi)[keep]
+        head = np.column_stack([np.cos(psi), np.sin(psi)])
+        on_edge: list[tuple[int, int, int]] = []  # (point, route index, lane)
+        for ri, eid in enumerate(route):
+            best = np.full(len(xy), np.inf)
+            best_k = np.full(len(xy), -1)
+            best_off = np.zeros(len(xy))
+            best_u = np.zeros(len(xy))
+            for k in range(len(build.edges[eid]["lanes"])):
+                ln = lanes[(eid, k)]
+                d, s, seg = project_onto_polyline(xy, ln.dense)
+                j = np.clip(np.searchsorted(ln.s, s), 0, len(ln.s) - 1)
+                length = ln.s[-1]
+                ok = (d <= ln.width[j] / 2.0) & (s > cfg.spacing) & (s < length - cfg.spacing)
+                tangent = np.column_stack([ln.normal[j, 1], -ln.normal[j, 0]])
+                ok &= np.einsum("ij,ij->i", head, tangent) >= cos_tol
+                ok &= d < best
+                centre = np.column_stack([np.interp(s, ln.s, ln.dense[:, 0]), np.interp(s, ln.s, ln.dense[:, 1])])
+                off = np.einsum("ij,ij->i", xy - centre, ln.normal[j])
+                best = np.where(ok, d, best)
+                best_k = np.where(ok, k, best_k)
+                best_off = np.where(ok, off, best_off)
+                best_u = np.where(ok, s / max(length, 1e-9), best_u)
+            for k in np.unique(best_k[best_k >= 0]):
+                sel = best_k == k
+                lane_pts[(eid, int(k))].append((best_u[sel], best_off[sel], n_tr))  # tracks of several recordings share ids
+            on_edge += [(int(i), ri, int(best_k[i])) for i in np.flatnonzero(best_k >= 0)]
+        # junction passages: from the last point on route edge i to the first on edge i + 1
+        by_ri: dict[int, list[tuple[int, int]]] = defaultdict(list)
+        for i, ri, k in sorted(on_edge):
+            by_ri[ri].append((i, k))
+        for ri in range(len(route) - 1):
+            if not by_ri.get(ri) or not by_ri.get(ri + 1):
+                continue
+            (i0, k0), (i1, k1) = max(by_ri[ri]), min(by_ri[ri + 1])
+            key = (route[ri], k0, route[ri + 1], k1)
+            if key in internal and i1 > i0:
+                passage_paths[key].append(xy[i0 : i1 + 1])
+    fit = LaneFit()
+    for key, parts in lane_pts.items():
+        n_tracks = len({t for _, _, t in parts})
+        u = np.concatenate([p[0] for p in parts])
+        off = np.concatenate([p[1] for p in parts])
+        if len(u) < cfg.min_points or n_tracks < cfg.min_tracks:
+            continue
+        ln = lanes[key]
+        grid = ln.s / max(ln.s[-1], 1e-9)
+        prof = _profile(grid, u, off, ln.s[-1], cfg)
+        fit.lanes[key] = (grid, _limit(prof, ln.width, cfg.min_width), len(u), n_tracks)
+    _blend_road_joins(build, lanes, fit, cfg)
+    for key, paths in passage_paths.items():
+        if len(paths) >= cfg.min_tracks:
+            stack = np.stack([_resample(p, cfg.samples) for p in paths])
+            fit.passages[key] = (np.median(stack, axis=0), len(paths))
+    return fit
+
+
+def _profile(grid: np.ndarray, u: np.ndarray, off: np.ndarray, length: float, cfg: TrafficLaneConfig) -> np.ndarray:
+    """Median offsets per bin along the lane, then a polynomial through them (held beyond the traffic)."""
+    n_bins = max(1, int(math.ceil(length / cfg.bin_length)))
+    b = np.minimum((u * n_bins).astype(int), n_bins - 1)
+    centres = (np.arange(n_bins) + 0.5) / n_bins
+    med = np.array([np.median(off[b == k]) if np.count_nonzero(b == k) >= 3 else np.nan for k in range(n_bins)])
+    good = ~np.isnan(med)
+    if not good.any():
+        return np.full_like(grid, float(np.median(off)))
+    deg = min(cfg.degree, int(good.sum()) - 1)
+    if deg <= 0:
+        return np.full_like(grid, float(np.median(med[good])))
+    coef = np.polyfit(centres[good], med[good], deg)
+    return np.polyval(coef, np.clip(grid, centres[good].min(), centres[good].max()))
+
+
+def _limit(off: np.ndarray, width: np.ndarray, min_width: float) -> np.ndarray:
+    room = np.maximum(0.0, (width - min_width) / 2.0)
+    return np.clip(off, -room, room)
+
+
+def _blend_road_joins(build: "NetworkBuild", lanes: dict[LaneKey, _Lane], fit: LaneFit, cfg: TrafficLaneConfig) -> None:
+    """Lanes that continue road to road (a connection without junction passage) meet at one offset."""
+    joins = [(c["from"], c["fromLane"], c["to"], c["toLane"]) for c in build.connections if not c["internal"]]
+    target: dict[tuple[LaneKey, int], float] = {}
+    for a, i, b, j in joins:
+        fa, fb = fit.lanes.get((a, i)), fit.lanes.get((b, j))
+        if fa is None and fb is None:
+            continue
+        va = fa[1][-1] if fa else 0.0
+        vb = fb[1][0] if fb else 0.0
+        room = min(max(0.0, (lanes[(a, i)].width[-1] - cfg.min_width) / 2.0),
+                   max(0.0, (lanes[(b, j)].width[0] - cfg.min_width) / 2.0))
+        mean = float(np.clip((va + vb) / 2.0, -room, room))
+        target[((a, i), 1)] = mean
+        target[((b, j), 0)] = mean
+    for (key, end), value in sorted(target.items()):
+        ln = lanes[key]
+        grid, off, pts, trk = fit.lanes.get(key, (ln.s / max(ln.s[-1], 1e-9), np.zeros(len(ln.s)), 0, 0))
+        dist = ln.s if end == 0 else ln.s[-1] - ln.s
+        span = min(cfg.end_blend, ln.s[-1] / 2.0)
+        w = np.clip(1.0 - dist / max(span, 1e-9), 0.0, 1.0)
+        w = w * w * (3.0 - 2.0 * w)
+        off = off + w * (value - off[0 if end == 0 else -1])
+        fit.lanes[key] = (grid, off, pts, trk)
+
+
+# ---- applying ---------------------------------------------------------------------------------------------
+def apply_lanes(build: "NetworkBuild", fit: LaneFit, cfg: TrafficLaneConfig = TrafficLaneConfig()) -> None:
+    """Move the plan's lanes and junction passages onto the fitted traffic (in place)."""
+    if not fit.lanes and not fit.passages:
+        return
+    lanes = _lanes(build, cfg.spacing)
+    moved: dict[LaneKey, np.ndarray] = {}
+    for eid, e in build.edges.items():
+        dense_all = []
+        for k, ln in enumerate(e["lanes"]):
+            lane = lanes[(eid, k)]
+            f = fit.lanes.get((eid, k))
+            if f is None:
+                dense = lane.dense
+            else:
+                grid, off = f[0], f[1]
+                d = np.interp(lane.s / max(lane.s[-1], 1e-9), grid, off)
+                dense = lane.dense + d[:, None] * lane.normal
+                ln["width"] = float(max(cfg.min_width if lane.width.mean() >= cfg.min_width else lane.width.mean(),
+                                        np.mean(lane.width - 2.0 * np.abs(d))))
+            moved[(eid, k)] = dense
+            ln["shape"] = simplify_keep(dense, 0.02)
+            dense_all.append(_resample(dense, 64))
+        e["shape"] = simplify_keep(np.mean(dense_all, axis=0), 0.02)
+    for c in build.connections:
+        if not c["internal"]:
+            continue
+        start = moved[(c["from"], c["fromLane"])][-1]
+        end = moved[(c["to"], c["toLane"])][0]
+        f = fit.passages.get((c["from"], c["fromLane"], c["to"], c["toLane"]))
+        shape = f[0] if f is not None and not c.get("inferred") else np.asarray(c["shape"], float)
+        c["shape"] = simplify_keep(_pin(shape, start, end), 0.02)
