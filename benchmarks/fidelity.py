@@ -1443,16 +1443,19 @@ def find_cli() -> str:
 
 
 def run_conversion(
-    scene: str, data_root: Path, recordings: Sequence[int], out_dir: Path, timeout_s: float = 600.0
+    scene: str, data_root: Path, recordings: Sequence[int], out_dir: Path, timeout_s: float = 600.0,
+    extra_args: Sequence[str] = (),
 ) -> ConversionResult:
     """Run ``taskset -c 0 shail-sumo convert-scenario ...`` into ``out_dir`` and time it (wall clock).
 
-    Without ``taskset`` the run is not pinned (``pinned=False``). With no recordings, ``--recordings`` is
-    left out (map-only scene). A CLI that does not exist yet gives a non-zero return code, not an error.
+    Without ``taskset`` the run is not pinned (``pinned=False``). With no recordings, ``--recordings`` and
+    ``extra_args`` (options about recorded traffic, e.g. ``--lane-geometry traffic``) are left out
+    (map-only scene). A CLI that does not exist yet gives a non-zero return code, not an error.
     """
     cmd = [find_cli(), "convert-scenario", "--scene", scene, "--data-root", str(data_root), "--out", str(out_dir)]
     if recordings:
         cmd[6:6] = ["--recordings", format_recordings(recordings)]
+        cmd += list(extra_args)
     taskset = shutil.which("taskset")
     if taskset:
         cmd = [taskset, "-c", "0", *cmd]
@@ -1651,6 +1654,8 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--all", action="store_true", help="convert and measure every scene of the data root")
     p.add_argument("--work", type=Path, help="output folder of --all (one sub-folder per scene)")
     p.add_argument("--json", type=Path, help="write the JSON report here")
+    p.add_argument("--convert-args", default="", help="extra convert-scenario options for scenes with recordings, "
+                                                      "e.g. '--lane-geometry traffic'")
     return p
 
 
@@ -1678,7 +1683,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.work.mkdir(parents=True, exist_ok=True)
             for scene, recs in _scenes_for_all(data_root):
                 out = args.work / scene  # the converter replaces it
-                conv = run_conversion(scene, data_root, recs, out)
+                conv = run_conversion(scene, data_root, recs, out, extra_args=args.convert_args.split())
                 reports.append(measure_scene(scene, data_root, out if conv.returncode == 0 else None, recs, conv))
                 if conv.returncode != 0:
                     reports[-1].error = "conversion failed"
@@ -1692,7 +1697,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 conv = None
                 scenario = args.scenario
                 if args.convert:
-                    conv = run_conversion(args.scene, data_root, recs, Path(tmp) / args.scene)
+                    conv = run_conversion(args.scene, data_root, recs, Path(tmp) / args.scene,
+                                          extra_args=args.convert_args.split())
                     if scenario is None:
                         scenario = Path(tmp) / args.scene if conv.returncode == 0 else None
                 reports.append(measure_scene(args.scene, data_root, scenario, recs, conv))

@@ -43,6 +43,8 @@ class MatchConfig:
     #: a missing link may become an inferred connection when the vehicle leaves its edge and enters
     #: the next one within this many metres of their ends (and both ends meet at one junction)
     link_reach: float = 12.0
+    #: a turn across opposite lanes mid-road (see MissingLink.turned) of at most this much travel
+    turn_reach: float = 30.0
 
     def __post_init__(self) -> None:
         from shail_sumo.errors import ConfigError
@@ -67,6 +69,11 @@ class MissingLink:
     to_lane: int
     xy: np.ndarray = field(repr=False, compare=False)
     joinable: bool = False
+    from_pos: float = 0.0  # where the track left from_edge and entered to_edge (m along their lanes)
+    to_pos: float = 0.0
+    #: the two lanes run opposite ways there and the track turned from one onto the other nearby
+    #: (a U-turn across the road, or a turn across the opposite lane into a driveway)
+    turned: bool = False
 
 
 @dataclass(frozen=True)
@@ -380,14 +387,17 @@ class Matcher:
         cuts: list[int] = []  # index into pts where a new part starts
         prev = None
         for j, (k, a) in enumerate(arcs):
-            if k < 0 or self.states[pts[j][1]].to is not None:
-                continue  # points in a passage sit at its start: compare edge points only
-            if prev is not None:
+            if k < 0:
+                continue
+            in_passage = self.states[pts[j][1]].to is not None
+            if prev is not None and (not cuts or cuts[-1] <= prev[0]):
                 pj, pk, pa = prev
                 driven = travel[pts[j][0]] - travel[pts[pj][0]]
+                # a point in a passage sits at the passage's start: its arc is a lower bound
                 if a - pa > self.cfg.detour_ratio * driven + self.cfg.detour_slack:
                     cuts.append(j)
-            prev = (j, k, a)
+            if not in_passage:  # compare against edge points only
+                prev = (j, k, a)
         if not cuts:
             return [(route, pts)], []
         parts, pairs = [], []
@@ -425,7 +435,25 @@ class Matcher:
         reach = self.cfg.link_reach
         joinable = (from_edge != to_edge and self.net.edge_to.get(from_edge) == self.net.edge_from.get(to_edge)
                     and self.net.edges[from_edge][0].length - from_pos <= reach and to_pos <= reach)
-        return MissingLink(from_edge, from_lane, to_edge, to_lane, xy[last_t : next_t + 1].copy(), joinable)
+        turned = False
+        if not joinable and from_edge != to_edge:
+            da = self._lane_direction(from_edge, from_lane, from_pos)
+            db = self._lane_direction(to_edge, to_lane, to_pos)
+            seg = xy[last_t : next_t + 1]
+            travel = float(np.hypot(*np.diff(seg, axis=0).T).sum()) if len(seg) > 1 else 0.0
+            turned = (float(np.dot(da, db)) < -0.7 and travel <= self.cfg.turn_reach
+                      and float(np.hypot(*(xy[next_t] - xy[last_t]))) <= self.cfg.link_reach)
+        return MissingLink(from_edge, from_lane, to_edge, to_lane, xy[last_t : next_t + 1].copy(), joinable,
+                           from_pos, to_pos, turned)
+
+    def _lane_direction(self, edge: str, lane: int, pos: float) -> np.ndarray:
+        """Unit driving direction of a lane at ``pos`` metres along it."""
+        shape = self.net.edges[edge][lane].shape
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+        length = self.net.edges[edge][lane].length
+        k = int(np.clip(np.searchsorted(s, pos * s[-1] / max(length, 1e-9)) - 1, 0, len(shape) - 2))
+        d = shape[k + 1] - shape[k]
+        return d / max(float(np.hypot(*d)), 1e-9)
 
     def _shortest(self, a: str, b: str, max_depth: int = 8) -> list[str] | None:
         prev = {a: None}

@@ -359,7 +359,9 @@ def _split_road(u: Unit, first: int, last: int, cfg: NetworkConfig) -> list[tupl
     return out
 
 
-def _make_pieces(units: list[Unit], cfg: NetworkConfig) -> list[list[Piece]]:
+def _make_pieces(units: list[Unit], cfg: NetworkConfig, cuts: dict[int, set[int]] | None = None) -> list[list[Piece]]:
+    """Junction runs and road pieces of every unit; road runs are also cut at the samples in ``cuts``
+    (unit -> samples: where traffic turned round mid-road, see :class:`MidRoadTurn`)."""
     pieces: list[list[Piece]] = []
     for ui, u in enumerate(units):
         lst: list[Piece] = []
@@ -371,9 +373,27 @@ def _make_pieces(units: list[Unit], cfg: NetworkConfig) -> list[list[Piece]]:
                 a = first - 1 if first > 0 else first
                 b = last + 1 if last < len(u.s) - 1 else last
                 for p0, p1 in _split_road(u, a, b, cfg):
-                    lst.append(Piece(ui, len(lst), p0, p1, False))
+                    at = sorted(c for c in (cuts or {}).get(ui, ()) if p0 < c < p1)
+                    for q0, q1 in zip([p0] + at, at + [p1]):
+                        lst.append(Piece(ui, len(lst), q0, q1, False))
         pieces.append(lst)
     return pieces
+
+
+def _join_cuts(pieces: list[list[Piece]], joins: Sequence[tuple[int, int, int, int]], uf: "_UnionFind") -> list[tuple[int, int, int, int]]:
+    """Make the road-piece boundaries at two cut samples one node; returns the joins that took effect as
+    (unit a, piece of a ending there, unit b, piece of b starting there)."""
+    out = []
+    for ua, sa, ub, sb in joins:
+        pa = next((p for p in pieces[ua] if not p.junction and p.last == sa and p.index + 1 < len(pieces[ua])
+                   and not pieces[ua][p.index + 1].junction), None)
+        pb = next((p for p in pieces[ub] if not p.junction and p.last == sb and p.index + 1 < len(pieces[ub])
+                   and not pieces[ub][p.index + 1].junction), None)
+        if pa is None or pb is None:
+            continue
+        uf.union(("S", ua, pa.index), ("S", ub, pb.index))
+        out.append((ua, pa.index, ub, pb.index + 1))
+    return out
 
 
 def _assign_nodes(
@@ -451,14 +471,14 @@ def _lanes_off_length(net_path: Path) -> set[int]:
     return out
 
 
-def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig(), apart: frozenset[int] = frozenset()
-                       ) -> NetworkBuild:
+def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig(), apart: frozenset[int] = frozenset(),
+                       turns: Sequence[MidRoadTurn] = ()) -> NetworkBuild:
     """Compute units, junction runs, edges, nodes and connections (no I/O); lanelets in ``apart`` are
-    not bundled with their neighbours."""
-    return _plan(m, cfg, apart)
+    not bundled with their neighbours; ``turns`` cut roads and join them where traffic turned mid-road."""
+    return _plan(m, cfg, apart, turns)
 
 
-def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int]) -> NetworkBuild:
+def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Sequence["MidRoadTurn"] = ()) -> NetworkBuild:
     succ = lanelet_successors(m, cfg.successor_tolerance)
     units, where = build_units(m, cfg, apart)
     related: set[tuple[int, int]] = set()
@@ -473,15 +493,30 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int]) -> NetworkBu
         units[b].mark[j] = True
     for u in units:
         _pad_and_close(u, cfg)
+    cuts: dict[int, set[int]] = defaultdict(set)
+    joins: list[tuple[int, int, int, int]] = []
+    for t in turns:  # mid-road turns: both roads cut where the traffic turned, at one node
+        if t.from_lanelet not in where or t.to_lanelet not in where:
+            continue
+        ua, ub = where[t.from_lanelet][0], where[t.to_lanelet][0]
+        sa = int(round(t.from_t * (len(units[ua].s) - 1)))
+        sb = int(round(t.to_t * (len(units[ub].s) - 1)))
+        if ua == ub or units[ua].mark[sa] or units[ub].mark[sb]:
+            continue
+        cuts[ua].add(sa)
+        cuts[ub].add(sb)
+        joins.append((ua, sa, ub, sb))
 
     for _ in range(4):  # grow junctions until every right-of-way element meets at one junction
-        pieces = _make_pieces(units, cfg)
+        pieces = _make_pieces(units, cfg, cuts)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
+        _join_cuts(pieces, joins, uf)
         changed = _enforce_right_of_way(m, units, where, pieces, uf, succ, cfg)
         if not changed:
             break
-    pieces = _make_pieces(units, cfg)
+    pieces = _make_pieces(units, cfg, cuts)
     uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
+    _join_cuts(pieces, joins, uf)
     # self-loops (a road piece starting and ending at one junction) become part of that junction
     for _ in range(3):
         loop = False
@@ -494,9 +529,25 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int]) -> NetworkBu
                         loop = True
         if not loop:
             break
-        pieces = _make_pieces(units, cfg)
+        pieces = _make_pieces(units, cfg, cuts)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-    return _emit(m, units, where, pieces, uf, succ, cfg.junction_lane_changes)
+        _join_cuts(pieces, joins, uf)
+    done = _join_cuts(pieces, joins, _UnionFind())  # (which joins took effect; uf is already joined)
+    build = _emit(m, units, where, pieces, uf, succ, cfg.junction_lane_changes)
+    if turns:
+        by_piece = {(e["unit"], e["piece"]): eid for eid, e in build.edges.items()}
+        wanted = {(where[t.from_lanelet][0], where[t.to_lanelet][0]): t for t in turns
+                  if t.from_lanelet in where and t.to_lanelet in where}
+        extra = []
+        for ua, ka, ub, kb in done:
+            t = wanted.get((ua, ub))
+            if t is not None and (ua, ka) in by_piece and (ub, kb) in by_piece:
+                extra.append(InferredConnection(by_piece[(ua, ka)], where[t.from_lanelet][1], by_piece[(ub, kb)],
+                                                where[t.to_lanelet][1], t.xy))
+        add_inferred_connections(build, extra)
+        for ic in extra:  # the joined node spans both roads: a junction with its own shape
+            build.nodes[build.edges[ic.from_edge]["to"]]["kind"] = "junction"
+    return build
 
 
 def _road_ends(units: list[Unit], pieces: list[list[Piece]], m: LaneletMap, uf: _UnionFind, ui: int) -> list[tuple[Piece, object]]:
@@ -977,6 +1028,20 @@ def _finish_net_file(build: NetworkBuild, net_path: Path) -> None:
 
 
 @dataclass(frozen=True)
+class MidRoadTurn:
+    """Recorded traffic turned from lanelet ``from_lanelet`` (at normalised position ``from_t`` of its
+    unit) onto ``to_lanelet`` (at ``to_t``) in the middle of both, e.g. a U-turn across a two-way road.
+    Both roads are cut there at one node and a connection inferred from traffic added between them;
+    ``xy`` are the recorded points of the turn."""
+
+    from_lanelet: int
+    from_t: float
+    to_lanelet: int
+    to_t: float
+    xy: np.ndarray = field(repr=False, compare=False)
+
+
+@dataclass(frozen=True)
 class InferredConnection:
     """A connection the map lacks, inferred from recorded traffic: a vehicle left lane ``from_lane`` of
     ``from_edge`` at its end and entered ``to_lane`` of ``to_edge`` at its start through one junction.
@@ -1033,8 +1098,8 @@ def _own_internal_lengths(root: etree._Element) -> None:
 
 
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False,
-                  inferred: Sequence[InferredConnection] = (), lanes: "Callable[[NetworkBuild], None] | None" = None
-                  ) -> tuple[NetworkBuild, list[str]]:
+                  inferred: Sequence[InferredConnection] = (), lanes: "Callable[[NetworkBuild], None] | None" = None,
+                  turns: Sequence[MidRoadTurn] = ()) -> tuple[NetworkBuild, list[str]]:
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
     ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
     they carry ``<param key="inferred" value="traffic"/>`` in the net. ``lanes`` may move the plan's
@@ -1042,7 +1107,7 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
     for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
-        build = build_network_plan(m, cfg, apart)
+        build = build_network_plan(m, cfg, apart, turns)
         add_inferred_connections(build, inferred)
         if lanes is not None:
             lanes(build)

@@ -30,7 +30,7 @@ from lxml import etree
 from converters import CONVERTER_VERSION
 from converters.lanelet2 import Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
-from converters.network import InferredConnection, NetworkConfig, build_network
+from converters.network import InferredConnection, MidRoadTurn, NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, Track, read_tracks
 from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes
@@ -156,16 +156,17 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     net = read_sumo_net(net_path)
     results = _match_all(recordings, Matcher(net, req.matching), say, 0.3, 0.2) if recordings else {}
     inferred, used_by = _inferred(results) if req.infer_connections else ([], {})
-    if inferred:
+    turns, turned_by = _turns(results, build, net) if req.infer_connections else ([], {})
+    if inferred or turns:
         say("adding connections inferred from traffic", 0.5)
-        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred)
+        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns)
         net = read_sumo_net(net_path)
         results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2)
     fit = LaneFit()
     if req.lane_geometry == "traffic":
         say("fitting lanes to the recorded traffic", 0.7)
         fit = fit_lanes(build, _routed(recordings, results), req.traffic)
-        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred,
+        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns,
                                         lanes=lambda b: apply_lanes(b, fit, req.traffic))
         net = read_sumo_net(net_path)
         results = _match_all(recordings, Matcher(net, req.matching), say, 0.75, 0.15)
@@ -185,11 +186,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_warnings": list(lmap.warnings),
             "lane_geometry": {"kind": req.lane_geometry, **fit.manifest()},
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
-            "inferred_connections": [
-                {"from": c["from"], "fromLane": c["fromLane"], "to": c["to"], "toLane": c["toLane"],
-                 "junction": c["node"], "source": "traffic",
-                 "tracks": used_by[(c["from"], c["fromLane"], c["to"], c["toLane"])]}
-                for c in build.connections if c.get("inferred")],
+            "inferred_connections": _inferred_records(build, used_by, turned_by),
             "netconvert_warnings": warnings,
             "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},
         },
@@ -238,6 +235,49 @@ def _routed(recordings: dict[int, Recording], results: dict[int, list[MatchResul
     for n, rec in sorted(recordings.items()):
         by_id = {tr.track_id: tr for tr in rec.tracks}
         out += [(by_id[r.track_id], r.edges) for r in results[n] if r.ok]
+    return out
+
+
+def _turns(results: dict[int, list[MatchResult]], build, net: SumoNet) -> tuple[list[MidRoadTurn], dict[tuple[int, int], list[str]]]:
+    """Where tracks turned across opposite lanes mid-road (``MissingLink.turned``): per pair of lanelets,
+    one turn at the median of the tracks' positions, shaped by the first track (by recording, id).
+    Returns them and the tracks ("NNN:id") per (from lanelet, to lanelet)."""
+    def where(edge: str, lane: int, pos: float) -> tuple[int, float]:
+        e = build.edges[edge]
+        u = build.units[e["unit"]]
+        piece = next(p for p in build.pieces[e["unit"]] if p.edge_id == edge)
+        f = min(max(pos / max(net.edges[edge][lane].length, 1e-9), 0.0), 1.0)
+        return e["lanes"][lane]["lanelet"], (piece.first + f * (piece.last - piece.first)) / (len(u.s) - 1)
+
+    found: dict[tuple[int, int], list[tuple[float, float, np.ndarray]]] = {}
+    by: dict[tuple[int, int], list[str]] = {}
+    for n in sorted(results):
+        for r in sorted(results[n], key=lambda r: r.track_id):
+            for ml in r.missing:
+                if not ml.turned or ml.from_edge not in build.edges or ml.to_edge not in build.edges:
+                    continue
+                la, ta = where(ml.from_edge, ml.from_lane, ml.from_pos)
+                lb, tb = where(ml.to_edge, ml.to_lane, ml.to_pos)
+                found.setdefault((la, lb), []).append((ta, tb, ml.xy))
+                by.setdefault((la, lb), []).append(f"{n:03d}:{r.track_id}")
+    turns = [MidRoadTurn(la, float(np.median([t[0] for t in v])), lb, float(np.median([t[1] for t in v])), v[0][2])
+             for (la, lb), v in sorted(found.items())]
+    return turns, by
+
+
+def _inferred_records(build, used_by: dict[tuple, list[str]], turned_by: dict[tuple[int, int], list[str]]) -> list[dict]:
+    """The manifest's list of connections inferred from traffic, with the tracks that drove them."""
+    out = []
+    for c in build.connections:
+        if not c.get("inferred"):
+            continue
+        key = (c["from"], c["fromLane"], c["to"], c["toLane"])
+        lanelets = (build.edges[c["from"]]["lanes"][c["fromLane"]]["lanelet"],
+                    build.edges[c["to"]]["lanes"][c["toLane"]]["lanelet"])
+        mid_road = key not in used_by
+        out.append({"from": c["from"], "fromLane": c["fromLane"], "to": c["to"], "toLane": c["toLane"],
+                    "junction": c["node"], "source": "traffic", "kind": "mid-road turn" if mid_road else "junction",
+                    "tracks": turned_by.get(lanelets, []) if mid_road else used_by[key]})
     return out
 
 

@@ -271,3 +271,28 @@ def test_dead_end_u_turns_stay_within_a_metre_of_their_lanelets(tmp_path: Path) 
     for sh in (east, west):
         assert np.all(np.abs(sh[:, 1]) <= W + 1.0)
         assert sh[0, 1] * sh[-1, 1] < 0  # from one lane to the other
+
+
+def test_a_u_turn_mid_road_becomes_a_connection_inferred_from_traffic(tmp_path: Path) -> None:
+    """Converted with the track, both sides of the road are cut where the car turned round, at one node,
+    and the turn it drove joins them (a connection inferred from traffic, kind 'mid-road turn'): the
+    whole track is routed, as long as it was driven."""
+    m, a, b = two_way_road()
+    manifest, out, driven = _convert(tmp_path, m, u_turn_mid_road(), infer=True)
+    (ic,) = manifest["network"]["inferred_connections"]
+    assert ic["kind"] == "mid-road turn" and ic["tracks"] == ["000:1"]
+    assert ic["from"].startswith(f"{a}#") and ic["to"].startswith(f"{b}#")
+    q = manifest["recordings"]["000"]["match_quality"]["1"]
+    assert q["ok"] and q["reason"] == "" and q["detours_cut"] == 0
+    route = _route(out / "recordings" / "000.rou.xml")
+    assert route == [ic["from"], ic["to"]]
+    net = sumolib.net.readNet(str(out / "two_way.net.xml"), withInternal=True)
+    node = net.getEdge(ic["from"]).getToNode()
+    assert node.getID() == net.getEdge(ic["to"]).getFromNode().getID() == ic["junction"]
+    assert 45.0 < node.getCoord()[0] < 55.0  # where the car turned (x = 50)
+    tr = read_tracks(tmp_path / "vehicle_tracks_000.csv").tracks[0]
+    xy = np.column_stack([tr.x, tr.y])
+    assert abs(route_length(net, route, xy) / driven - 1.0) <= 0.10
+    # the roads still run through: straight on along each side of the cut
+    assert net.getEdge(ic["from"]).getConnections(net.getEdge(f"{a}#1"))
+    assert net.getEdge(f"{b}#0").getConnections(net.getEdge(ic["to"]))
