@@ -111,7 +111,7 @@ MAJOR_LINK_STATES: frozenset[str] = frozenset({"M"})
 #: Scenes and recordings measured by ``--all`` when their CSVs are present.
 ALL_SCENES: dict[str, list[int]] = {
     "DR_USA_Roundabout_FT": [0, 1, 2, 3, 4],
-    "DR_USA_Roundabout_EP": [0],
+    "DR_USA_Roundabout_EP": [0, 1, 2, 3, 4],
     "DR_USA_Intersection_EP0": [0],
     "DR_USA_Intersection_MA": [0],
 }

@@ -161,7 +161,10 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
         say("adding connections inferred from traffic", 0.5)
         build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns)
         net = read_sumo_net(net_path)
-        results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2)
+        # connections added at junctions keep every edge: only the tracks that left the network's
+        # connectivity are matched again; mid-road turns cut edges (new ids): all are
+        again = None if turns else {(n, r.track_id) for n, rs in results.items() for r in rs if r.missing}
+        results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2, results, again)
     fit = LaneFit()
     if req.lane_geometry == "traffic":
         say("fitting lanes to the recorded traffic", 0.7)
@@ -218,13 +221,18 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
     return manifest
 
 
-def _match_all(recordings: dict[int, Recording], matcher: Matcher, say: Progress, at: float, span: float
+def _match_all(recordings: dict[int, Recording], matcher: Matcher, say: Progress, at: float, span: float,
+               before: dict[int, list[MatchResult]] | None = None, only: set[tuple[int, int]] | None = None
                ) -> dict[int, list[MatchResult]]:
-    """Match every track of every recording; a recording that does not fit the map is an input error."""
+    """Match every track of every recording (with ``only``: those (recording, track id), keeping the
+    rest of ``before``); a recording that does not fit the map is an input error."""
     out = {}
     for k, (n, rec) in enumerate(sorted(recordings.items())):
         say(f"matching recording {n:03d}", at + span * k / len(recordings))
-        out[n] = [matcher.match(tr) for tr in rec.tracks]
+        if only is None or before is None:
+            out[n] = [matcher.match(tr) for tr in rec.tracks]
+        else:
+            out[n] = [matcher.match(tr) if (n, tr.track_id) in only else r for tr, r in zip(rec.tracks, before[n])]
         _check_fit(rec, out[n])
     return out
 
