@@ -75,3 +75,25 @@ def test_gail_same_seed_same_policy(tmp_path: Path) -> None:
     other = GAILConfig(total_steps=256, n_envs=2, n_steps=64, batch_size=64, n_epochs=2, disc_updates=3, seed=4)
     model, _ = train_gail(str(SYNTHETIC_SCENARIO), expert, other, tmp_path / "c")
     assert not all(torch.equal(p, q) for p, q in zip(model.policy.parameters(), params[0]))
+
+
+def test_training_logs_the_share_of_episodes_without_a_collision() -> None:
+    from shail_sumo.training.gail import count_episode_ends, log_episode_ends
+
+    ends = {"episodes": 0, "collision_free": 0}
+    count_episode_ends({"dones": [False, True], "infos": [{"ego_collision": True}, {"ego_collision": False}]}, ends)
+    count_episode_ends({"dones": [True, True], "infos": [{"ego_collision": True}, {}]}, ends)
+    count_episode_ends({}, ends)  # a callback without rollout locals counts nothing
+    assert ends == {"episodes": 3, "collision_free": 2}
+    logged: dict[str, float] = {}
+
+    class Logger:
+        def record(self, key: str, value: float) -> None:
+            logged[key] = value
+
+    log_episode_ends(Logger(), ends)
+    assert logged == {"train/collision_free": 2 / 3, "train/episodes": 3}
+    assert ends == {"episodes": 0, "collision_free": 0}
+    logged.clear()
+    log_episode_ends(Logger(), ends)  # no episode ended in a rollout: no share, a count of 0
+    assert logged == {"train/episodes": 0}

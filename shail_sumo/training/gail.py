@@ -189,9 +189,11 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
     at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}
+    ends = {"episodes": 0, "collision_free": 0}
 
     class DiscriminatorUpdate(BaseCallback):
         def _on_step(self) -> bool:
+            count_episode_ends(self.locals, ends)
             return True
 
         def _on_rollout_start(self) -> None:  # the previous rollout's PPO update is done: a consistent state
@@ -207,6 +209,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
             for k, v in disc.update(obs, act).items():
                 self.logger.record(f"gail/{k}", v)
             self.logger.record("gail/mean_reward", float(buf.rewards.mean()))
+            log_episode_ends(self.logger, ends)
             if progress is not None:
                 progress(min(int(self.num_timesteps), cfg.total_steps), cfg.total_steps)
 
@@ -250,4 +253,26 @@ def gail_agent(model):
         return float(np.clip(np.asarray(a).reshape(-1)[0], -1.0, 1.0))
 
     return act
+
+
+def count_episode_ends(local_vars: dict, ends: dict[str, int]) -> None:
+    """Count the training episodes that ended at this step, and those that ended without the ego in a
+    collision (SB3's rollout locals ``dones`` and ``infos``)."""
+    dones, infos = local_vars.get("dones"), local_vars.get("infos")
+    if dones is None or infos is None:
+        return
+    for done, info in zip(dones, infos):
+        if done:
+            ends["episodes"] += 1
+            ends["collision_free"] += not info.get("ego_collision", False)
+
+
+def log_episode_ends(logger, ends: dict[str, int]) -> None:
+    """``train/collision_free``: the share of the rollout's finished training episodes without an ego
+    collision (training episodes are cut at 20 s, so it is not the evaluation's success), and
+    ``train/episodes``; then reset the counts."""
+    if ends["episodes"]:
+        logger.record("train/collision_free", ends["collision_free"] / ends["episodes"])
+    logger.record("train/episodes", ends["episodes"])
+    ends.update(episodes=0, collision_free=0)
 

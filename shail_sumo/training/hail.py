@@ -35,7 +35,7 @@ from shail_sumo.errors import ConfigError
 from shail_sumo.features.option_safety import PredictorConfig
 from shail_sumo.features.options import OptionSet
 from shail_sumo.training.expert_data import ExpertData
-from shail_sumo.training.gail import check_adversarial_config
+from shail_sumo.training.gail import check_adversarial_config, count_episode_ends, log_episode_ends
 
 #: the safety predictors a run can use (the ablations' variants included)
 PREDICTORS = {
@@ -248,12 +248,14 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     nominal = int(round(min(options.durations) / 0.1))
     ll_steps = [state["steps"] if state else 0]
     rollouts = state["rollouts"] if state else 0
+    ends = {"episodes": 0, "collision_free": 0}
 
     class OptionsCallback(BaseCallback):
         """Before each ``add``: the transition's discount gamma^duration; at a rollout's end: the
         discriminator's update, logs and progress."""
 
         def _on_step(self) -> bool:
+            count_episode_ends(self.locals, ends)
             d = env.last_durations
             ll_steps[0] += int(d.sum())
             buf = self.model.rollout_buffer
@@ -274,6 +276,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
             for i, name in enumerate(options.names()):
                 self.logger.record(f"options/masked_{name.split(' ')[0]}", float(st["masked"][i] / n))
             self.logger.record("options/low_level_steps", ll_steps[0])
+            log_episode_ends(self.logger, ends)
             st.update(decisions=0, aborted=0, overridden=0, masked=np.zeros_like(st["masked"]))
             if progress is not None:
                 progress(min(ll_steps[0], cfg.total_steps), cfg.total_steps)

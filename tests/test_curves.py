@@ -1,0 +1,71 @@
+"""Training curves from TensorBoard logs (``shail_sumo.evaluation.curves``), on hand-written logs."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shail_sumo.errors import InputError
+from shail_sumo.evaluation.curves import curves_figure, read_scalars, run_curves
+
+
+def _run(folder: Path, model: str, seed: int, rewards: list[float], ll_per_step: int | None = None,
+         free: list[float] | None = None, files: int = 2) -> Path:
+    """A run directory with config.json and TensorBoard scalars logged at steps 100, 200, ... over
+    ``files`` event files (as SB3 writes several)."""
+    from torch.utils.tensorboard import SummaryWriter
+
+    folder.mkdir(parents=True)
+    cfg = {"model": model, "experiment": "A", "seed": seed}
+    if model in ("hail", "shail"):
+        cfg["options_env"] = {"options": {"family": "smooth", "speeds": [0, 1, 2, 4, 6, 8, 10]}, "predictor": "fixed",
+                              "early_termination": True}
+    (folder / "config.json").write_text(json.dumps(cfg))
+    chunks = np.array_split(np.arange(len(rewards)), files)
+    for c, idx in enumerate(chunks):
+        w = SummaryWriter(str(folder / "tensorboard" / f"{model.upper()}_1"), filename_suffix=f".{c}")
+        for k in idx:
+            step = 100 * (k + 1)
+            w.add_scalar("gail/mean_reward", rewards[k], step)
+            if ll_per_step:
+                w.add_scalar("options/low_level_steps", step * ll_per_step, step)
+            if free is not None:
+                w.add_scalar("train/collision_free", free[k], step)
+        w.close()
+    return folder
+
+
+def test_scalars_are_read_from_every_event_file_in_step_order(tmp_path: Path) -> None:
+    run = _run(tmp_path / "g", "gail", 1, [1.0, 2.0, 3.0, 4.0], files=3)
+    got = read_scalars(run, ["gail/mean_reward", "train/collision_free"])
+    assert list(got) == ["gail/mean_reward"]  # a tag nobody logged is left out
+    steps, values = got["gail/mean_reward"]
+    assert steps.tolist() == [100, 200, 300, 400] and values.tolist() == [1.0, 2.0, 3.0, 4.0]
+
+
+def test_options_runs_are_drawn_against_low_level_steps(tmp_path: Path) -> None:
+    run = _run(tmp_path / "s", "shail", 1, [1.0, 2.0, 3.0], ll_per_step=5, free=[0.5, 0.6, 0.7])
+    exp, row, curves = run_curves(run)
+    assert (exp, row) == ("A", "shail-smooth")
+    x, y = curves["gail/mean_reward"]
+    assert x.tolist() == [500, 1000, 1500] and y.tolist() == [1.0, 2.0, 3.0]
+    assert curves["train/collision_free"][1].tolist() == pytest.approx([0.5, 0.6, 0.7])
+
+
+def test_curves_figure_groups_seeds(tmp_path: Path) -> None:
+    runs = [_run(tmp_path / f"g{s}", "gail", s, [s * 1.0, s + 1.0, s + 2.0]) for s in (1, 2, 3)]
+    runs.append(_run(tmp_path / "h1", "hail", 1, [0.5, 0.6, 0.7], ll_per_step=5, free=[0.2, 0.3, 0.4]))
+    out = curves_figure(runs, tmp_path / "fig" / "curves.png")
+    assert out.is_file() and out.stat().st_size > 10_000
+
+
+def test_a_folder_without_logs_is_bad_input(tmp_path: Path) -> None:
+    (tmp_path / "r").mkdir()
+    (tmp_path / "r" / "config.json").write_text(json.dumps({"model": "gail", "experiment": "A"}))
+    with pytest.raises(InputError, match="no TensorBoard logs"):
+        run_curves(tmp_path / "r")
+    with pytest.raises(InputError, match="no config.json"):
+        run_curves(tmp_path)
