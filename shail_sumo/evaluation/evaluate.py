@@ -172,42 +172,48 @@ def _episode_runner(cfg: EvalConfig, model: str) -> Callable:
     in the worker, and returns ``ego -> (EpisodeRecord, decision rows)``."""
 
     def setup():
-        from shail_sumo.envs.shail_env import ShailSumoEnv
-
-        env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
-                           ego_driver="sumo" if model == "sumo" else "path")
-        rec = cfg.recording
-        if model == "expert":
-            return lambda ego: run_episode(env, _expert_agent, ego, rec)
-        if model == "idm":
-            agent = _idm_agent()
-            return lambda ego: run_episode(env, agent, ego, rec)
-        if model == "sumo":  # SUMO drives the ego: the action is ignored
-            return lambda ego: run_episode(env, lambda e, o, i: 0.0, ego, rec)
-        if model in ("hail", "shail"):
-            from shail_sumo.policies.loading import load_sb3_model, require_action_space
-            from shail_sumo.training.hail import make_options_env
-
-            run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
-            sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
-            require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "options")
-            opt_env = make_options_env(env, **run_cfg["options_env"])
-            return lambda ego: run_option_episode(opt_env, sb3, ego, rec)
-        if model == "gail":
-            from shail_sumo.policies.loading import load_sb3_model, require_action_space
-            from shail_sumo.training.gail import gail_agent
-
-            sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
-            require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "continuous")
-            agent = gail_agent(sb3)
-            return lambda ego: run_episode(env, agent, ego, rec)
-        from shail_sumo.policies.bc import GaussianMLPPolicy
-        from shail_sumo.training.bc import bc_agent
-
-        agent = bc_agent(GaussianMLPPolicy.load(Path(cfg.run_dir) / "policy.pt"))
-        return lambda ego: run_episode(env, agent, ego, rec)
+        return episode_setup(cfg, model)[1]
 
     return setup
+
+
+def episode_setup(cfg: EvalConfig, model: str) -> tuple:
+    """In this process: the low-level env of ``cfg`` and ``ego -> (EpisodeRecord, decision rows)``
+    running one deterministic episode of ``model`` (loaded from ``cfg.run_dir`` for learned ones)."""
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
+                       ego_driver="sumo" if model == "sumo" else "path")
+    rec = cfg.recording
+    if model == "expert":
+        return env, lambda ego: run_episode(env, _expert_agent, ego, rec)
+    if model == "idm":
+        agent = _idm_agent()
+        return env, lambda ego: run_episode(env, agent, ego, rec)
+    if model == "sumo":  # SUMO drives the ego: the action is ignored
+        return env, lambda ego: run_episode(env, lambda e, o, i: 0.0, ego, rec)
+    if model in ("hail", "shail"):
+        from shail_sumo.policies.loading import load_sb3_model, require_action_space
+        from shail_sumo.training.hail import make_options_env
+
+        run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
+        sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+        require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "options")
+        opt_env = make_options_env(env, **run_cfg["options_env"])
+        return env, lambda ego: run_option_episode(opt_env, sb3, ego, rec)
+    if model == "gail":
+        from shail_sumo.policies.loading import load_sb3_model, require_action_space
+        from shail_sumo.training.gail import gail_agent
+
+        sb3 = load_sb3_model(Path(cfg.run_dir) / "policy.zip")
+        require_action_space(sb3, Path(cfg.run_dir) / "policy.zip", "continuous")
+        agent = gail_agent(sb3)
+        return env, lambda ego: run_episode(env, agent, ego, rec)
+    from shail_sumo.policies.bc import GaussianMLPPolicy
+    from shail_sumo.training.bc import bc_agent
+
+    agent = bc_agent(GaussianMLPPolicy.load(Path(cfg.run_dir) / "policy.pt"))
+    return env, lambda ego: run_episode(env, agent, ego, rec)
 
 
 def _run_isolated_episodes(cfg: EvalConfig, model: str, egos: list[int], progress=None) -> tuple[dict, dict]:
