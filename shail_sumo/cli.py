@@ -136,48 +136,20 @@ def print_summary(manifest: dict, out: Path) -> None:
 
 
 def _add_demo(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("demo", help="convert the embedded synthetic roundabout, replay one recording headless and "
-                                    "evaluate the Expert, IDM and SUMO driver on some of its egos")
-    p.add_argument("--out", type=Path, default=None, help="scenario directory (default: a temporary one)")
-    p.add_argument("--recording", type=int, default=0)
-    p.add_argument("--egos", type=int, default=20, help="egos of experiment A's test recording to evaluate (0: skip)")
+    p = sub.add_parser("demo", help="the whole pipeline on the embedded synthetic roundabout: convert, train GAIL and "
+                                    "SHAIL briefly, evaluate them against the Expert, IDM and the SUMO driver, the "
+                                    "table, figures and one rendered episode")
+    p.add_argument("--out", type=Path, default=Path("demo_out"), help="output folder (default: demo_out)")
+    p.add_argument("--steps", type=int, default=30_000, help="training steps of GAIL and SHAIL (default 30000)")
+    p.add_argument("--egos", type=int, default=20, help="test egos of experiment A evaluated (default 20)")
+    p.add_argument("--seed", type=int, default=1)
     p.set_defaults(func=cmd_demo)
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    import tempfile
+    from shail_sumo.demo import run_demo
 
-    from converters.scenario import ConvertRequest, recordings_from_root
-    from shail_sumo.paths import SYNTHETIC_ROOT, SYNTHETIC_SCENE
-    from shail_sumo.replay import replay_headless
-
-    with tempfile.TemporaryDirectory() as tmp:
-        out = args.out or Path(tmp) / SYNTHETIC_SCENE
-        map_path, recs = recordings_from_root(SYNTHETIC_ROOT, SYNTHETIC_SCENE, [0, 1, 2, 3, 4])
-        manifest = _run_with_progress(ConvertRequest(map_path, out, recs, scene=SYNTHETIC_SCENE), False)
-        print_summary(manifest, out)
-        stats = replay_headless(out, args.recording)
-        from rich.console import Console
-        from rich.table import Table
-
-        t = Table(title=f"headless SUMO replay of recording {args.recording:03d}")
-        t.add_column("quantity")
-        t.add_column("value", justify="right")
-        for k, v in stats.items():
-            t.add_row(k, str(v))
-        Console().print(t)
-        if args.egos > 0:
-            from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
-            from shail_sumo.evaluation.table import collect, render
-
-            runs = []
-            for model in ("expert", "idm", "sumo"):
-                run = Path(tmp) / f"eval_A_{model}"
-                evaluate(EvalConfig(str(out), "A", model, max_egos=args.egos), run)
-                runs.append(run)
-            print(f"\nexperiment A on the synthetic scene, first {args.egos} test egos, reactive traffic on:")
-            print(render(collect(runs), "md"), end="")
-    return 0
+    return run_demo(args.out, steps=args.steps, egos=args.egos, seed=args.seed)
 
 
 def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
@@ -552,6 +524,77 @@ def cmd_safety_figure(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_curves(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("curves", help="training curves of gail/hail/shail runs from their TensorBoard logs: per model "
+                                      "and experiment, mean and 2 sigma over seeds")
+    p.add_argument("runs", type=Path, nargs="+", help="training run directories (shail-sumo train --out)")
+    p.add_argument("--out", type=Path, required=True, help="PNG file")
+    p.set_defaults(func=cmd_curves)
+
+
+def cmd_curves(args: argparse.Namespace) -> int:
+    from shail_sumo.evaluation.curves import curves_figure
+
+    print(curves_figure(args.runs, args.out))
+    return 0
+
+
+def _add_render(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("render", help="one ego's episode driven by several models side by side on the map: a PNG "
+                                      "strip of frames and a GIF (options models: executed and masked options)")
+    p.add_argument("--scenario", type=Path, required=True, help="converted scenario directory")
+    p.add_argument("--recording", type=int, default=0)
+    p.add_argument("--ego", type=int, required=True, help="track id of the ego")
+    p.add_argument("--models", default="expert,idm", help="baselines to draw: expert, idm, sumo (comma separated; "
+                                                          "'' for none)")
+    p.add_argument("--run", type=Path, action="append", default=[], help="a training run to draw (repeatable)")
+    p.add_argument("--out", type=Path, required=True, help="the GIF (the strip goes beside it as .png)")
+    p.set_defaults(func=cmd_render)
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    from shail_sumo.errors import InputError
+    from shail_sumo.evaluation.render import render_models
+
+    if not (args.scenario / "manifest.json").is_file():
+        raise InputError(f"--scenario {args.scenario}: no manifest.json; pass a directory written by convert-scenario")
+    models = [m for m in args.models.split(",") if m]
+    if not models and not args.run:
+        raise InputError("nothing to draw: give --models and/or --run")
+    png, gif = render_models(args.scenario, args.recording, args.ego, models, args.run, args.out)
+    print(f"{png}\n{gif}")
+    return 0
+
+
+def _add_sweep(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sweep", help="run experiments x models x seeds (training, evaluation, the table) as Ray "
+                                     "tasks; again: skip what is done, resume what was interrupted",
+                       description="shail-sumo sweep --config CONFIG.toml --out OUT [--address ADDR] [--cpus N], "
+                                   "or shail-sumo sweep --status OUT. The config format and OUT's layout: "
+                                   "shail_sumo/training/sweep.py (e.g. scenarios/paper.toml).")
+    what = p.add_mutually_exclusive_group(required=True)
+    what.add_argument("--config", type=Path, help="the sweep's TOML file, e.g. scenarios/paper.toml")
+    what.add_argument("--status", type=Path, metavar="OUT", help="print the state of every run of the sweep in OUT")
+    p.add_argument("--out", type=Path, help="the sweep's directory (with --config)")
+    p.add_argument("--address", default=None, help="a running Ray cluster (host:port, or auto); default: a local "
+                                                   "Ray started for this sweep")
+    p.add_argument("--cpus", type=int, default=None, help="CPUs of the local Ray (default: all of this machine's)")
+    p.set_defaults(func=cmd_sweep)
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from shail_sumo.errors import InputError
+    from shail_sumo.training.sweep import print_status, run_sweep
+
+    if args.status is not None:
+        if args.out or args.address or args.cpus is not None:
+            raise InputError("--status OUT only reads OUT; leave out --out, --address and --cpus")
+        return print_status(args.status)
+    if args.out is None:
+        raise InputError("sweep --config needs --out DIR (the sweep's directory)")
+    return run_sweep(args.config, args.out, address=args.address, cpus=args.cpus)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="shail-sumo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -562,6 +605,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_train(sub)
     _add_table(sub)
     _add_safety_figure(sub)
+    _add_curves(sub)
+    _add_render(sub)
+    _add_sweep(sub)
     return parser
 
 

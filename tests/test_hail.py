@@ -167,6 +167,10 @@ def test_options_labels_name_the_variant() -> None:
     assert options_label(grid) == "shail-smooth-11speeds"
     grid["options_env"]["options"]["speeds"] = [0.0, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0]
     assert options_label(grid) == "shail-smooth"
+    grid["hail"] = {"total_steps": 2_000_000}  # a budget other than the tables' 1 M names its row
+    assert options_label(grid) == "shail-smooth-2M"
+    grid["hail"] = {"total_steps": 1_000_000}
+    assert options_label(grid) == "shail-smooth"
 
 
 def test_run_configs_build_their_options_env() -> None:

@@ -115,8 +115,8 @@ def run_episodes(env, agent: Agent, egos: list[int], recording: int, progress=No
 
 def options_label(run_config: dict) -> str:
     """``hail-constant``, ``shail-smooth``, ``shail-constant-no_tail``, ``shail-constant-reference``,
-    ``shail-constant-no_early_termination``, ``shail-smooth-11speeds`` (a speed set other than the paper's):
-    the table row of a HAIL/SHAIL run."""
+    ``shail-constant-no_early_termination``, ``shail-smooth-11speeds`` (a speed set other than the paper's),
+    ``shail-smooth-2M`` (a budget other than 1 M low-level steps): the table row of a HAIL/SHAIL run."""
     env = run_config["options_env"]
     label = f"{run_config['model']}-{env['options']['family']}"
     from shail_sumo.features.options import OptionSet
@@ -128,6 +128,9 @@ def options_label(run_config: dict) -> str:
         label += f"-{env['predictor']}"
     if env["predictor"] and not env["early_termination"]:
         label += "-no_early_termination"
+    steps = run_config.get("hail", {}).get("total_steps", 1_000_000)
+    if steps != 1_000_000:  # the table's rows are 1 M low-level steps unless they say otherwise
+        label += f"-{steps / 1e6:g}M"
     return label
 
 
