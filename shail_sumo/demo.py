@@ -1,6 +1,6 @@
 """``make demo`` / ``shail-sumo demo``: the whole pipeline on the embedded synthetic roundabout.
 
-Convert the scene (map + five recordings), replay one recording headless in SUMO, train GAIL and
+Convert the scene (map + five recordings), replay recording 000 headless in SUMO, train GAIL and
 SHAIL for a short budget on experiment A's training recording, evaluate them against the Expert and
 IDM (and the SUMO driver) on the first test egos, print the table, and write the table, its figure,
 the training curves, SHAIL's safety-layer figure and one rendered episode into ``OUT``
@@ -45,6 +45,7 @@ def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1) -> i
     t0 = time.perf_counter()
     _run("convert the synthetic roundabout", ["convert-scenario", "--scene", SYNTHETIC_SCENE, "--data-root",
                                               str(SYNTHETIC_ROOT), "--out", str(scen)], log)
+    _replay(scen, log)
     runs = {"gail": out / "runs" / "gail_A", "shail": out / "runs" / "shail_A"}
     _run(f"train GAIL ({steps} steps)", ["train", "--model", "gail", "--experiment", "A", "--scenario", str(scen),
                                          "--seed", str(seed), "--steps", str(steps), "--out", str(runs["gail"])], log)
@@ -74,6 +75,25 @@ def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1) -> i
         t.add_row(step, f"{sec:.1f}")
     Console().print(t)
     return 0
+
+
+def _replay(scenario: Path, log: list[tuple[str, float]]) -> None:
+    """Recording 000 replayed headless by the SUMO binary, with SUMO's own statistics."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from shail_sumo.replay import replay_headless
+
+    Console().rule("[bold]replay recording 000 headless in SUMO")
+    t0 = time.perf_counter()
+    stats = replay_headless(scenario, 0)
+    log.append(("replay recording 000 headless", time.perf_counter() - t0))
+    t = Table(title="headless SUMO replay of recording 000")
+    t.add_column("quantity")
+    t.add_column("value", justify="right")
+    for k, v in stats.items():
+        t.add_row(k, str(v))
+    Console().print(t)
 
 
 def _an_ego(eval_dir: Path) -> int:

@@ -115,12 +115,18 @@ def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
 
 
-def test_demo_converts_replays_and_evaluates(tmp_path: Path) -> None:
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "demo", "--out", str(tmp_path / "syn"), "--egos", "3"],
-                          capture_output=True, text=True, cwd=REPO, timeout=600)
+def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> None:
+    """The whole demo with the smallest budgets (make demo runs it with the defaults)."""
+    out = tmp_path / "demo"
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "demo", "--out", str(out), "--steps", "2048",
+                           "--egos", "2"], capture_output=True, text=True, cwd=REPO, timeout=1200)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert (tmp_path / "syn" / "manifest.json").is_file()
+    assert (out / "scenario" / "manifest.json").is_file()
     assert "headless SUMO replay of recording 000" in proc.stdout
     rows = [line for line in proc.stdout.splitlines() if line.startswith("| A |")]
-    assert [r.split("|")[2].strip() for r in rows] == ["Expert", "IDM", "SUMO"]
+    assert [r.split("|")[2].strip() for r in rows] == ["Expert", "IDM", "SUMO", "GAIL", "SHAIL (smooth)"]
     assert rows[0].split("|")[3].strip() == "100.0"  # the expert never crashes on these egos
+    for fig in ("results.png", "training_curves.png", "shail_safety.png"):
+        assert (out / "figures" / fig).stat().st_size > 10_000, fig
+    assert list((out / "figures").glob("episode_ego*.gif")) and (out / "table.json").is_file()
+    assert "everything is in" in " ".join(proc.stdout.split())
