@@ -124,7 +124,7 @@ def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> Non
     assert (out / "scenario" / "manifest.json").is_file()
     assert "headless SUMO replay of recording 000" in proc.stdout
     rows = [line for line in proc.stdout.splitlines() if line.startswith("| A |")]
-    assert [r.split("|")[2].strip() for r in rows] == ["Expert", "IDM", "SUMO", "GAIL", "SHAIL (smooth)"]
+    assert [r.split("|")[2].strip() for r in rows] == ["Expert", "IDM", "SUMO", "GAIL", "SHAIL (smooth, 2048)"]
     assert rows[0].split("|")[3].strip() == "100.0"  # the expert never crashes on these egos
     for fig in ("results.png", "training_curves.png", "shail_safety.png"):
         assert (out / "figures" / fig).stat().st_size > 10_000, fig

@@ -142,7 +142,8 @@ def test_cli_trains_and_evaluates_hail_and_shail(tmp_path: Path) -> None:
     from shail_sumo.evaluation.table import collect, render
 
     md = render(collect([tmp_path / "eval_shail", tmp_path / "eval_hail"]))
-    assert md.index("| A | HAIL (constant) |") < md.index("| A | SHAIL (smooth) |")
+    # 300-step runs: their rows name the budget (the tables' rows are 1 M steps)
+    assert md.index("| A | HAIL (constant, 300) |") < md.index("| A | SHAIL (smooth, 300) |")
     png = tmp_path / "safety.png"
     assert main(["safety-figure", str(tmp_path / "eval_shail"), "--scenario", str(SYNTHETIC_SCENARIO),
                  "--out", str(png)]) == 0
@@ -169,6 +170,8 @@ def test_options_labels_name_the_variant() -> None:
     assert options_label(grid) == "shail-smooth"
     grid["hail"] = {"total_steps": 2_000_000}  # a budget other than the tables' 1 M names its row
     assert options_label(grid) == "shail-smooth-2M"
+    grid["hail"] = {"total_steps": 30_000}
+    assert options_label(grid) == "shail-smooth-30k"
     grid["hail"] = {"total_steps": 1_000_000}
     assert options_label(grid) == "shail-smooth"
 

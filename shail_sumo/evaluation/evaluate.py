@@ -128,9 +128,10 @@ def options_label(run_config: dict) -> str:
         label += f"-{env['predictor']}"
     if env["predictor"] and not env["early_termination"]:
         label += "-no_early_termination"
-    steps = run_config.get("hail", {}).get("total_steps", 1_000_000)
+    steps = int(run_config.get("hail", {}).get("total_steps", 1_000_000))
     if steps != 1_000_000:  # the table's rows are 1 M low-level steps unless they say otherwise
-        label += f"-{steps / 1e6:g}M"
+        label += "-" + (f"{steps / 1e6:g}M" if steps >= 1_000_000 else f"{steps / 1e3:g}k" if steps >= 10_000
+                        else str(steps))
     return label
 
 
