@@ -516,7 +516,7 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
             break
     pieces = _make_pieces(units, cfg, cuts)
     uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-    _join_cuts(pieces, joins, uf)
+    done = _join_cuts(pieces, joins, uf)
     # self-loops (a road piece starting and ending at one junction) become part of that junction
     for _ in range(3):
         loop = False
@@ -531,8 +531,7 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
             break
         pieces = _make_pieces(units, cfg, cuts)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
-        _join_cuts(pieces, joins, uf)
-    done = _join_cuts(pieces, joins, _UnionFind())  # (which joins took effect; uf is already joined)
+        done = _join_cuts(pieces, joins, uf)
     build = _emit(m, units, where, pieces, uf, succ, cfg.junction_lane_changes)
     if turns:
         by_piece = {(e["unit"], e["piece"]): eid for eid, e in build.edges.items()}
