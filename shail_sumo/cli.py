@@ -253,8 +253,11 @@ def _export_fcd_many(args: argparse.Namespace, factory: Callable) -> int:
 
 
 def _add_evaluate(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("evaluate", help="evaluate a model on every test ego of an experiment (A: FT 000, B: FT 004)")
-    p.add_argument("--experiment", choices=("A", "B"), default="A")
+    p = sub.add_parser("evaluate", help="evaluate a model on every test ego of an experiment (A: FT 000, B: FT 004, "
+                                        "C: recording 004 of the --scenario given), or on any recordings of any scene")
+    p.add_argument("--experiment", choices=("A", "B", "C"), default="A",
+                   help="A: test FT 000; B: test FT 004; C (trained on 000-003 of several scenes): test 004 of "
+                        "--scenario; with --recordings: the experiment the model was trained for")
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--model", choices=("expert", "idm", "sumo"))
     src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train)")
@@ -262,9 +265,12 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--no-reactive", action="store_true")
     p.add_argument("--max-egos", type=int, default=None, help="evaluate only the first N test egos (smoke runs)")
-    p.add_argument("--recording", type=int, default=None,
-                   help="test on this recording of --scenario instead of the experiment's (any converted scene, "
-                        "e.g. a model trained on FT tested on EP); the table groups it as 'A on SCENE NNN'")
+    rec = p.add_mutually_exclusive_group()
+    rec.add_argument("--recordings", default=None, metavar="0-4",
+                     help="test on these recordings of --scenario instead of the experiment's (any converted scene, "
+                          "e.g. a model trained on FT tested on EP 0-4; episodes pooled); the table groups it as "
+                          "'B on SCENE 000-004'")
+    rec.add_argument("--recording", type=int, default=None, help="one recording: --recordings N")
     p.set_defaults(func=cmd_evaluate)
 
 
@@ -299,10 +305,17 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                              "directory made by 'shail-sumo train'") from None
     if args.max_egos is not None and args.max_egos < 1:
         raise InputError(f"--max-egos {args.max_egos}: give at least 1")
-    if args.recording is not None and not 0 <= args.recording <= 999:
-        raise InputError(f"--recording {args.recording}: give a recording number 0-999")
+    recordings = None
+    if args.recording is not None:
+        if not 0 <= args.recording <= 999:
+            raise InputError(f"--recording {args.recording}: give a recording number 0-999")
+        recordings = (args.recording,)
+    elif args.recordings is not None:
+        from shail_sumo.paths import parse_recordings
+
+        recordings = tuple(parse_recordings(args.recordings))
     cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
-                     run_dir=run, test_recording=args.recording)
+                     run_dir=run, test_recordings=recordings)
     with _progress(f"{model} on experiment {args.experiment}", None) as advance:
         summary = evaluate(cfg, args.out, advance)
     failed = args.out / "failed_episodes.csv"
@@ -343,8 +356,11 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                    help="shail: the safety predictor (fixed; no_tail: without the braking tail; reference: the "
                         "paper's, B1 included)")
     p.add_argument("--no-early-termination", action="store_true", help="shail: mask only, options run to their end")
-    p.add_argument("--experiment", choices=("A", "B"), default="A")
-    p.add_argument("--scenario", type=Path, help="converted FT scenario with recordings 0-4")
+    p.add_argument("--experiment", choices=("A", "B", "C"), default="A",
+                   help="A: FT 000; B: FT 000-003; C: recordings 000-003 of every --scenario (several scenes)")
+    p.add_argument("--scenario", type=Path, nargs="+",
+                   help="converted FT scenario with recordings 0-4 (experiment C: two or more scenes, e.g. "
+                        "out/FT out/EP; each training worker runs one of them)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, help="run directory (policy, config.json, status, checkpoint/, tensorboard/)")
     p.set_defaults(func=cmd_train)
@@ -355,7 +371,8 @@ def _resume(run: Path) -> int:
     import json
 
     from shail_sumo.errors import InputError
-    from shail_sumo.training.expert_data import ExpertData, expert_data
+    from shail_sumo.training.expert_data import training_expert_data
+    from shail_sumo.training.vec import scenario_list
 
     try:
         cfg_json = json.loads((run / "config.json").read_text())
@@ -380,7 +397,7 @@ def _resume(run: Path) -> int:
 
         h = dict(cfg_json["hail"])
         cfg = HAILConfig(**{**h, **{k: tuple(h[k]) for k in ("recordings", "speeds", "durations")}})
-    data = ExpertData.concat([expert_data(Path(scenario), r) for r in cfg.recordings])
+    data = training_expert_data(scenario_list(scenario), cfg.recordings)
     with _progress(f"{model.upper()} (resumed), experiment {experiment}, seed {cfg.seed}", cfg.total_steps) as advance:
         if model == "gail":
             _train_with_status(run, lambda: train_gail(scenario, data, cfg, run, progress=advance, resume=True))
@@ -415,7 +432,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     from shail_sumo.evaluation.evaluate import EXPERIMENT_TRAIN_RECORDINGS
     from shail_sumo.sim.data import scenario_manifest
     from shail_sumo.training.bc import BCConfig, train_bc
-    from shail_sumo.training.expert_data import ExpertData, expert_data
+    from shail_sumo.training.expert_data import training_expert_data
+    from shail_sumo.training.vec import scenario_value
 
     if args.resume is not None:
         if args.model or args.out or args.scenario:
@@ -426,9 +444,19 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
     if args.steps is not None and args.steps < 1:
         raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
-    scenario_manifest(args.scenario)
+    scenarios = [str(s) for s in args.scenario]
+    if args.experiment == "C" and len(scenarios) < 2:
+        raise InputError(f"--experiment C trains on several scenes; give two or more after --scenario, e.g. "
+                         f"--scenario {scenarios[0]} out/EP")
+    if args.experiment != "C" and len(scenarios) > 1:
+        raise InputError(f"--experiment {args.experiment} trains on one scene, got {len(scenarios)} after --scenario; "
+                         "give one, or use --experiment C to train on several")
+    for sc in scenarios:
+        scenario_manifest(sc)
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
-    data = ExpertData.concat([expert_data(args.scenario, r) for r in recs])
+    data = training_expert_data(scenarios, recs)
+    scenario = scenario_value(scenarios)  # what config.json stores
+    train_on = scenarios[0] if len(scenarios) == 1 else scenarios
     if args.model in ("hail", "shail"):
         from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
 
@@ -438,11 +466,11 @@ def cmd_train(args: argparse.Namespace) -> int:
                           **({"speeds": args.speeds} if args.speeds else {}))
         title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
         args.out.mkdir(parents=True, exist_ok=True)
-        save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, 0)  # first: --resume reads it
+        save_hail_config(args.out, args.experiment, scenario, hcfg, 0)  # first: --resume reads it
         with _progress(title, hcfg.total_steps) as advance:
-            _, _, done = _train_with_status(args.out, lambda: train_hail(str(args.scenario), data, hcfg, args.out,
+            _, _, done = _train_with_status(args.out, lambda: train_hail(train_on, data, hcfg, args.out,
                                                                          progress=advance))
-        save_hail_config(args.out, args.experiment, str(args.scenario), hcfg, done)
+        save_hail_config(args.out, args.experiment, scenario, hcfg, done)
         print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
         return 0
     if args.model == "gail":
@@ -451,9 +479,9 @@ def cmd_train(args: argparse.Namespace) -> int:
         gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
                           **({"total_steps": args.steps} if args.steps else {}))
         args.out.mkdir(parents=True, exist_ok=True)
-        save_run_config(args.out, args.experiment, str(args.scenario), gcfg)  # first: --resume reads it
+        save_run_config(args.out, args.experiment, scenario, gcfg)  # first: --resume reads it
         with _progress(f"GAIL, experiment {args.experiment}, seed {args.seed}", gcfg.total_steps) as advance:
-            _train_with_status(args.out, lambda: train_gail(str(args.scenario), data, gcfg, args.out, progress=advance))
+            _train_with_status(args.out, lambda: train_gail(train_on, data, gcfg, args.out, progress=advance))
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
     cfg = BCConfig(seed=args.seed)
@@ -463,7 +491,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     policy.save(args.out / "policy.pt")
     (args.out / "config.json").write_text(json.dumps(
-        {"model": args.model, "experiment": args.experiment, "train_recordings": list(recs), "scenario": str(args.scenario),
+        {"model": args.model, "experiment": args.experiment, "train_recordings": list(recs), "scenario": scenario,
          "bc": asdict(cfg)}, indent=1) + "\n")
     print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}) on {len(data)} pairs: "
           f"best validation NLL {history['best_val_nll']:.3f} at epoch {history['best_epoch']} -> {args.out}")

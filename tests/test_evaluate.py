@@ -36,8 +36,8 @@ def test_expert_scores_itself_perfectly(tmp_path: Path) -> None:
 
 
 def test_config_errors_and_cli(tmp_path: Path) -> None:
-    with pytest.raises(ConfigError, match="experiment 'C'"):
-        EvalConfig(str(SYNTHETIC_SCENARIO), "C")
+    with pytest.raises(ConfigError, match="experiment 'D'"):
+        EvalConfig(str(SYNTHETIC_SCENARIO), "D")
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--model", "idm", "--scenario",
                            str(SYNTHETIC_SCENARIO), "--out", str(tmp_path / "o"), "--max-egos", "3"],
                           capture_output=True, text=True, cwd=REPO)

@@ -98,7 +98,7 @@ def test_evaluate_on_another_recording_and_the_table_groups_it_there(tmp_path: P
                 "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     cfg = json.loads((out / "config.json").read_text())
-    assert cfg["test_recording"] == 1 and cfg["tested_on"] == "A on SYN_Roundabout 001"
+    assert cfg["test_recordings"] == [1] and cfg["tested_on"] == "A on SYN_Roundabout 001"
     import csv
 
     with open(out / "episodes.csv") as fh:

@@ -74,6 +74,11 @@ class ShailSumoEnv(gym.Env):
         self._steps = 0
         self._max_steps = int(round(time_limit_s / DT))
 
+    @property
+    def scenario_dir(self) -> str:
+        """The converted scenario this env simulates."""
+        return str(self.sim.scenario)
+
     # ------------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)

@@ -1,6 +1,9 @@
 """Evaluate a model on the paper's protocol: every test ego once, deterministic, reactive traffic on.
 
-Experiments (FT = DR_USA_Roundabout_FT): ``A`` tests on recording 000, ``B`` on recording 004.
+Experiments (FT = DR_USA_Roundabout_FT): ``A`` tests on recording 000, ``B`` on recording 004;
+``C`` (generalisation across scenes) trains on recordings 000-003 of several scenes and tests on 004
+of each, one evaluation per scene. Any model can also be tested on any converted scenario and any
+recordings of it (``test_recordings``: a zero-shot test; their episodes are pooled).
 For every test ego the *expert* episode (the recorded ego's derived accelerations, driven through
 the same env) is run as well; metrics compare the model against it
 (:mod:`shail_sumo.evaluation.metrics`). One time limit (100 s) for every model.
@@ -21,8 +24,9 @@ import numpy as np
 
 from shail_sumo.errors import ConfigError
 
-EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4}
-EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3)}
+EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4, "C": 4}
+#: the training recordings of each experiment (C: of every training scene)
+EXPERIMENT_TRAIN_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3), "C": (0, 1, 2, 3)}
 LEARNED = ("bc", "gail", "hail", "shail")
 #: per-decision columns of an options model's ``decisions.csv``
 DECISION_COLUMNS = ("recording", "ego", "t", "option", "executed", "duration", "aborted", "mask")
@@ -42,14 +46,14 @@ class EvalConfig:
     run_dir: str | None = None  # a training run (shail-sumo train) for learned models
     #: the results table's row (options models: their variant, see :func:`options_label`)
     label: str | None = None
-    #: test on this recording of ``scenario`` instead of the experiment's (any converted scene: a
-    #: generalisation test); the table then groups the run under ``tested_on``
-    test_recording: int | None = None
+    #: test on these recordings of ``scenario`` instead of the experiment's (any converted scene: a
+    #: generalisation test; episodes pooled); the table then groups the run under ``tested_on``
+    test_recordings: tuple[int, ...] | None = None
     tested_on: str | None = None
 
     def __post_init__(self) -> None:
         if self.experiment not in EXPERIMENT_TEST_RECORDING:
-            raise ConfigError(f"experiment {self.experiment!r} is unknown; use A or B")
+            raise ConfigError(f"experiment {self.experiment!r} is unknown; use A, B or C")
         if self.model not in ("expert", "idm", "sumo") + LEARNED:
             raise ConfigError(f"model {self.model!r} is unknown here; use expert, idm, sumo or a --run of "
                               f"{', '.join(LEARNED)}")
@@ -57,18 +61,39 @@ class EvalConfig:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
-        if self.test_recording is not None and not 0 <= self.test_recording <= 999:
-            raise ConfigError(f"test_recording={self.test_recording}: give a recording number 0-999")
+        if self.test_recordings is not None:
+            recs = tuple(self.test_recordings)
+            if not recs or len(set(recs)) != len(recs) or not all(isinstance(r, int) and 0 <= r <= 999 for r in recs):
+                raise ConfigError(f"test_recordings={self.test_recordings!r}: give distinct recording numbers 0-999")
+            object.__setattr__(self, "test_recordings", recs)
+
+    @property
+    def recordings(self) -> tuple[int, ...]:
+        """The recordings tested, in order (the experiment's one unless ``test_recordings``)."""
+        if self.test_recordings is not None:
+            return tuple(int(r) for r in self.test_recordings)
+        return (EXPERIMENT_TEST_RECORDING[self.experiment],)
 
     @property
     def recording(self) -> int:
-        if self.test_recording is not None:
-            return int(self.test_recording)
-        return EXPERIMENT_TEST_RECORDING[self.experiment]
+        """The first (usually only) recording tested."""
+        return self.recordings[0]
+
+    def for_recording(self, recording: int) -> "EvalConfig":
+        """This evaluation on one of its recordings."""
+        return replace(self, test_recordings=(int(recording),))
 
 
 #: An agent: (env, observation and info of the last step) -> normalised action in [-1, 1].
 Agent = Callable[[object, np.ndarray, dict], float]
+
+
+def recordings_label(recordings) -> str:
+    """``004``; ``000-004`` (a contiguous run); ``000,002``."""
+    recs = sorted(int(r) for r in recordings)
+    if len(recs) > 2 and recs == list(range(recs[0], recs[-1] + 1)):
+        return f"{recs[0]:03d}-{recs[-1]:03d}"
+    return ",".join(f"{r:03d}" for r in recs)
 
 
 def _expert_agent(env, obs: np.ndarray, info: dict) -> float:
@@ -247,25 +272,44 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
     from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
     from shail_sumo.sim.data import load_recording, scenario_manifest
 
-    rec = load_recording(cfg.scenario, cfg.recording)
-    if cfg.test_recording is not None and cfg.tested_on is None:
+    if (cfg.test_recordings is not None or cfg.experiment == "C") and cfg.tested_on is None:
         scene = scenario_manifest(cfg.scenario).get("scene", Path(cfg.scenario).name)
-        cfg = replace(cfg, tested_on=f"{cfg.experiment} on {scene} {cfg.recording:03d}")
-    egos = [int(e) for e in rec.egos(EnvConfig().min_ego_frames)][: cfg.max_egos]
+        cfg = replace(cfg, tested_on=f"{cfg.experiment} on {scene} {recordings_label(cfg.recordings)}")
     if cfg.model in ("hail", "shail"):
         run_cfg = json.loads((Path(cfg.run_dir) / "config.json").read_text())
         cfg = replace(cfg, label=options_label(run_cfg))
-    # the model's episodes first: a missing or corrupt model fails its worker's setup before any episode
-    policy, failed = _run_isolated_episodes(cfg, cfg.model, egos, progress)
-    if cfg.model == "expert":
-        expert = policy
-    else:
-        expert, failed_expert = _run_isolated_episodes(cfg, "expert", [e for e in egos if e in policy], progress)
-        failed.update(failed_expert)
-    kept = [e for e in egos if e in policy and e in expert]
-    policy_eps = [policy[e][0] for e in kept]
-    expert_eps = [expert[e][0] for e in kept]
-    decisions = [row for e in kept for row in policy[e][1]]
+    todo = [(r, [int(e) for e in load_recording(cfg.scenario, r).egos(EnvConfig().min_ego_frames)][: cfg.max_egos])
+            for r in cfg.recordings]
+    # progress counts episodes: the model's, then (other models) the expert's, recording by recording
+    total = sum(len(egos) for _, egos in todo) * (1 if cfg.model == "expert" else 2)
+    done = [0]
+
+    def ticker():
+        start = done[0]
+
+        def tick(n: int, _t: int) -> None:
+            done[0] = start + n
+            progress(done[0], total)
+
+        return tick if progress else None
+
+    policy_eps, expert_eps, decisions, failed_rows = [], [], [], []
+    for r, egos in todo:
+        rcfg = cfg.for_recording(r)
+        # the model's episodes first: a missing or corrupt model fails its worker's setup before any episode
+        policy, failed = _run_isolated_episodes(rcfg, cfg.model, egos, ticker())
+        if cfg.model == "expert":
+            expert = policy
+        else:
+            done[0] += len(egos) - len(policy)  # failed episodes never tick
+            expert, failed_expert = _run_isolated_episodes(rcfg, "expert", [e for e in egos if e in policy],
+                                                           ticker())
+            failed.update(failed_expert)
+        kept = [e for e in egos if e in policy and e in expert]
+        policy_eps += [policy[e][0] for e in kept]
+        expert_eps += [expert[e][0] for e in kept]
+        decisions += [row for e in kept for row in policy[e][1]]
+        failed_rows += [(r, e, why) for e, why in sorted(failed.items())]
     summary = summarize(policy_eps, expert_eps)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -277,9 +321,9 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             w.writerow(DECISION_COLUMNS)
             w.writerows(decisions)
     (out_dir / "failed_episodes.csv").unlink(missing_ok=True)
-    if failed:
+    if failed_rows:
         (out_dir / "failed_episodes.csv").write_text(
-            "recording,ego,reason\n" + "".join(f"{cfg.recording},{e},\"{r}\"\n" for e, r in sorted(failed.items())))
+            "recording,ego,reason\n" + "".join(f"{r},{e},\"{why}\"\n" for r, e, why in failed_rows))
     write_episodes_csv(out_dir / "episodes.csv", policy_eps)
     write_episodes_csv(out_dir / "expert_episodes.csv", expert_eps)
     (out_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=1) + "\n")

@@ -38,7 +38,7 @@ def _record(scenario: str, recording: int, ego: int, model: str, run_dir: str | 
     """In a worker: run the episode and return its frames (plain data, picklable)."""
     from shail_sumo.evaluation.evaluate import EvalConfig, episode_setup
 
-    cfg = EvalConfig(scenario, "A", model, run_dir=run_dir, time_limit_s=time_limit_s, test_recording=recording)
+    cfg = EvalConfig(scenario, "A", model, run_dir=run_dir, time_limit_s=time_limit_s, test_recordings=(recording,))
     env, run = episode_setup(cfg, model)
     snaps: list[tuple] = []
 

@@ -135,3 +135,8 @@ def expert_data(scenario: str | os.PathLike[str], recording: int, observation: s
              episode_ego=data.episode_ego, collided=data.collided, meta=np.array(json.dumps(meta, sort_keys=True)))
     tmp.replace(path)
     return data
+
+
+def training_expert_data(scenarios: "list[str] | tuple[str, ...]", recordings) -> ExpertData:
+    """The demonstrations a run learns from: ``recordings`` of every scene in ``scenarios``, in order."""
+    return ExpertData.concat([expert_data(sc, r) for sc in scenarios for r in recordings])

@@ -16,7 +16,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -164,9 +164,10 @@ def _reward_wrapper(venv, disc: Discriminator):
     return GAILReward(venv)
 
 
-def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path,
+def train_gail(scenario: str | Sequence[str], expert: ExpertData, cfg: GAILConfig, run_dir: Path,
                progress: Callable[[int, int], None] | None = None, resume: bool = False):
-    """Train; writes ``policy.zip`` and ``discriminator.pt`` into ``run_dir``, and a checkpoint
+    """Train on ``scenario`` (or several scenes, one per worker: :mod:`shail_sumo.training.vec`);
+    writes ``policy.zip`` and ``discriminator.pt`` into ``run_dir``, and a checkpoint
     (:mod:`~shail_sumo.training.checkpoints`) every ``cfg.checkpoint_every`` rollouts. ``resume``:
     continue from ``run_dir``'s checkpoint to ``cfg.total_steps``. ``progress(steps_done,
     total_steps)`` is called after every rollout. A worker whose SUMO dies stops the run with a
@@ -174,18 +175,13 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import SubprocVecEnv
 
-    from shail_sumo.envs.shail_env import ShailSumoEnv
     from shail_sumo.training import checkpoints as ck
+    from shail_sumo.training.vec import scenario_list, training_venv
 
     run_dir, state = ck.start_run(run_dir, resume)
-    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed + (state["rollouts"] if state else 0),
-                        vec_env_cls=SubprocVecEnv,
-                        env_kwargs={"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
-                                    "time_limit_s": cfg.time_limit_s},
-                        vec_env_kwargs={"start_method": "fork"})
+    venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
+                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
     at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}
@@ -237,7 +233,7 @@ def train_gail(scenario: str, expert: ExpertData, cfg: GAILConfig, run_dir: Path
     return model, disc
 
 
-def save_run_config(run_dir: Path, experiment: str, scenario: str, cfg: GAILConfig) -> None:
+def save_run_config(run_dir: Path, experiment: str, scenario: str | list[str], cfg: GAILConfig) -> None:
     d = asdict(cfg)
     d["recordings"] = list(cfg.recordings)
     (Path(run_dir) / "config.json").write_text(json.dumps(

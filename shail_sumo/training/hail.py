@@ -26,7 +26,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -216,9 +216,10 @@ def _reward_wrapper(venv, disc, cfg: HAILConfig, rng: np.random.Generator):
     return OptionRewards(venv)
 
 
-def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path,
+def train_hail(scenario: str | Sequence[str], expert: ExpertData, cfg: HAILConfig, run_dir: Path,
                progress: Callable[[int, int], None] | None = None, callback=None, resume: bool = False):
-    """Train HAIL (``cfg.safe`` False) or SHAIL; writes ``policy.zip`` and ``discriminator.pt`` into
+    """Train HAIL (``cfg.safe`` False) or SHAIL on ``scenario`` (or several scenes, one per worker:
+    :mod:`shail_sumo.training.vec`); writes ``policy.zip`` and ``discriminator.pt`` into
     ``run_dir``, and a checkpoint every ``cfg.checkpoint_every`` rollouts (``resume``: continue from
     it, as :func:`~shail_sumo.training.gail.train_gail`). ``progress(low_level_steps, total_steps)``
     after every rollout; ``callback``: an extra SB3 callback. A worker whose SUMO dies stops the run
@@ -227,21 +228,16 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     import torch
     from sb3_contrib import MaskablePPO
     from stable_baselines3.common.callbacks import BaseCallback, CallbackList
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import SubprocVecEnv
 
-    from shail_sumo.envs.shail_env import ShailSumoEnv
     from shail_sumo.training import checkpoints as ck
+    from shail_sumo.training.vec import scenario_list, training_venv
     from shail_sumo.training.gail import Discriminator
 
     run_dir, state = ck.start_run(run_dir, resume)
-    env_kwargs = {"scenario": str(scenario), "recordings": list(cfg.recordings), "reactive": True,
-                  "time_limit_s": cfg.time_limit_s}
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
-    venv = make_vec_env(ShailSumoEnv, n_envs=cfg.n_envs, seed=cfg.seed + (state["rollouts"] if state else 0),
-                        vec_env_cls=SubprocVecEnv,
-                        env_kwargs=env_kwargs, wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs,
-                        vec_env_kwargs={"start_method": "fork"})
+    venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
+                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s,
+                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc, cfg, np.random.default_rng(cfg.seed + 7919))
     options = cfg.option_set()
@@ -312,7 +308,7 @@ def train_hail(scenario: str, expert: ExpertData, cfg: HAILConfig, run_dir: Path
     return model, disc, ll_steps[0]
 
 
-def save_run_config(run_dir: Path, experiment: str, scenario: str, cfg: HAILConfig, low_level_steps: int) -> None:
+def save_run_config(run_dir: Path, experiment: str, scenario: str | list[str], cfg: HAILConfig, low_level_steps: int) -> None:
     d = asdict(cfg)
     for k in ("recordings", "speeds", "durations"):
         d[k] = list(d[k])
