@@ -226,6 +226,8 @@ steps = 30720   # checkpoints at 10,240 and 20,480 (every 5 rollouts), done at 3
     ("[models.h]\nmodel = \"hail\"\nargs = [\"--options\", \"wobbly\"]\n", "not valid for 'shail-sumo train'"),
     ("[models.h]\nmodel = \"hail\"\nargs = [\"--seed\", \"3\"]\n",
      "--seed is set by the sweep; set it with the key seeds"),
+    ("[[zero_shot]]\nexperiment = \"A\"\nscenario = \"{scenario}\"\nrecording = \"0-4\"\n",
+     "[[zero_shot]] #1: unknown key 'recording'; did you mean 'recordings'?"),
 ])
 def test_bad_config_exits_2_with_one_line(tmp_path, extra: str, needle: str) -> None:
     cfg = write(tmp_path, "bad.toml", FAST + extra)
@@ -242,8 +244,9 @@ def test_bad_config_cases_in_process(tmp_path) -> None:
 
     with pytest.raises(ConfigError, match="scenario: 'nowhere' is not a converted scenario"):
         load_config(write(tmp_path, "a.toml", FAST.replace("{scenario}", "nowhere")))
-    with pytest.raises(ConfigError, match=r"experiments: \['C'\]"):
-        load_config(write(tmp_path, "b.toml", FAST.replace('["A"]', '["C"]')))
+    with pytest.raises(ConfigError, match=r"experiments: \['D'\]: give a non-empty list of distinct experiments out "
+                                          "of A, B, C"):
+        load_config(write(tmp_path, "b.toml", FAST.replace('["A"]', '["D"]')))
     with pytest.raises(ConfigError, match="not valid TOML"):
         load_config(write(tmp_path, "c.toml", "scenario = "))
     with pytest.raises(ConfigError, match="Ray takes fractions of a CPU only below 1"):
@@ -257,14 +260,342 @@ def test_configs_in_the_repository_are_valid() -> None:
 
     tiny = load_config(TINY)
     assert [m.name for m in tiny.models] == ["expert", "bc", "gail"]
-    if not (REPO_ROOT / "out" / "FT" / "manifest.json").is_file():
-        pytest.skip("scenarios/paper.toml needs the converted FT scenario in out/FT")
+    for scene in ("FT", "EP"):
+        if not (REPO_ROOT / "out" / scene / "manifest.json").is_file():
+            pytest.skip(f"scenarios/paper.toml needs the converted {scene} scenario in out/{scene} (experiment C "
+                        "and the zero-shot test use out/EP)")
     jobs = plan(load_config(PAPER), Path("/tmp/paper"))
     trains = [j for j in jobs if j.kind == "train"]
+    evals = [j for j in jobs if j.kind == "eval"]
     # A: bc, gail, hail, shail smooth x 5; shail constant and three ablations x 3; B: bc, gail, hail, shail x 5;
-    # SHAIL smooth at 2 M steps, A and B x 5
-    assert len(trains) == 4 * 5 + 4 * 3 + 4 * 5 + 2 * 5
-    assert len([j for j in jobs if j.kind == "eval"]) == len(trains) + 6
+    # SHAIL smooth at 2 M steps, A, B and C x 5
+    assert len(trains) == 4 * 5 + 4 * 3 + 4 * 5 + 3 * 5
+    ab = [j for j in evals if j.experiment in ("A", "B") and j.test is None]
+    c = [j for j in evals if j.experiment == "C"]
+    zero = [j for j in evals if Path(j.dir).name.startswith("zero_shot_")]
+    assert len(ab) == len(trains) - 5 + 6  # A and B: one per training run, expert, idm, sumo once each
+    assert len(c) == 2 * (5 + 3)  # C: FT and EP of SHAIL (smooth, 2M) x 5 and of the 3 baselines
+    assert len(zero) == 3 + 3 * 5  # B on EP 0-4: 3 baselines, HAIL + SHAIL smooth + SHAIL 2M x 5
+    assert len(evals) == len(ab) + len(c) + len(zero)
+    assert {Path(j.dir).name for j in c} == {"eval_FT", "eval_EP"}
+    assert {Path(j.dir).name for j in zero} == {"zero_shot_EP_0-4"}
+
+
+# ------------------------------------------------------- experiment C and [[zero_shot]]: the plan only
+
+NEW = """
+scenario = "{scenario}"
+c_scenarios = ["{scenario}", "{second}"]
+experiments = ["A"]
+seeds = [1, 2]
+[eval]
+args = ["--max-egos", "3"]
+[table]
+figure = false
+[models.expert]
+model = "expert"
+experiments = ["A", "C"]
+[models.bc]
+model = "bc"
+experiments = ["C"]
+seeds = [1]
+[models.gail]
+model = "gail"
+steps = 4096
+[[zero_shot]]
+experiment = "A"
+scenario = "{second}"
+recordings = "1,3"
+"""
+
+
+@pytest.fixture(scope="module")
+def second_scene(tmp_path_factory) -> Path:
+    """A copy of the synthetic scene under another directory name: experiment C's second scene."""
+    d = tmp_path_factory.mktemp("scenes") / "SYN_Copy"
+    shutil.copytree(SYNTHETIC_SCENARIO, d)
+    return d
+
+
+def write_new(tmp: Path, text: str, second: Path, name: str = "new.toml") -> Path:
+    p = tmp / name
+    p.write_text(text.replace("{scenario}", str(SYNTHETIC_SCENARIO)).replace("{second}", str(second)))
+    return p
+
+
+def argvs(jobs) -> list[tuple[str, ...]]:
+    return [j.argv for j in jobs]
+
+
+def test_plan_without_the_new_keys_is_unchanged(tmp_path) -> None:
+    """tiny_sweep.toml plans what it planned before experiment C and [[zero_shot]]: the same jobs in the
+    same order, the same argv, directories, dependencies, keys and sweep_run.json specs."""
+    from shail_sumo.training.sweep import load_config, plan
+
+    out = tmp_path / "out"
+    cfg = load_config(TINY)
+    assert cfg.c_scenarios == () and cfg.zero_shot == ()
+    jobs = plan(cfg, out)
+    s, o = str(SYNTHETIC_SCENARIO), str(out.resolve())
+    want = [
+        ("train", "--model", "gail", "--experiment", "A", "--scenario", s, "--seed", "1", "--steps", "4096",
+         "--out", f"{o}/A/gail/seed_1"),
+        ("train", "--model", "gail", "--experiment", "A", "--scenario", s, "--seed", "2", "--steps", "4096",
+         "--out", f"{o}/A/gail/seed_2"),
+        ("train", "--model", "bc", "--experiment", "A", "--scenario", s, "--seed", "1", "--out", f"{o}/A/bc/seed_1"),
+        ("train", "--model", "bc", "--experiment", "A", "--scenario", s, "--seed", "2", "--out", f"{o}/A/bc/seed_2"),
+        ("evaluate", "--experiment", "A", "--model", "expert", "--scenario", s, "--out", f"{o}/A/expert/eval",
+         "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/bc/seed_1", "--scenario", s, "--out",
+         f"{o}/A/bc/seed_1/eval", "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/bc/seed_2", "--scenario", s, "--out",
+         f"{o}/A/bc/seed_2/eval", "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/gail/seed_1", "--scenario", s, "--out",
+         f"{o}/A/gail/seed_1/eval", "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/gail/seed_2", "--scenario", s, "--out",
+         f"{o}/A/gail/seed_2/eval", "--max-egos", "3"),
+    ]
+    assert argvs(jobs) == want
+    assert [j.dir for j in jobs] == [a[a.index("--out") + 1] for a in want]
+    assert [j.train_dir for j in jobs] == [None] * 5 + [f"{o}/A/bc/seed_1", f"{o}/A/bc/seed_2",
+                                                        f"{o}/A/gail/seed_1", f"{o}/A/gail/seed_2"]
+    assert [j.key for j in jobs] == ["A gail seed 1 train", "A gail seed 2 train", "A bc seed 1 train",
+                                     "A bc seed 2 train", "A expert eval", "A bc seed 1 eval", "A bc seed 2 eval",
+                                     "A gail seed 1 eval", "A gail seed 2 eval"]
+    assert all(j.test is None and "test" not in j.record() for j in jobs)  # sweep.json lists them as before
+    assert jobs[5].spec() == {"kind": "eval", "experiment": "A", "name": "bc", "model": "bc", "seed": 1,
+                              "argv": ["evaluate", "--experiment", "A", "--run", "<TRAIN>", "--scenario", s,
+                                       "--out", "<RUN>", "--max-egos", "3"]}
+
+
+def test_plan_of_experiment_c(tmp_path, second_scene) -> None:
+    from shail_sumo.training.sweep import load_config, plan
+
+    cfg = load_config(write_new(tmp_path, NEW, second_scene))
+    s1, s2 = str(SYNTHETIC_SCENARIO), str(second_scene.resolve())
+    assert cfg.c_scenarios == (s1, s2)
+    out = tmp_path / "out"
+    o = str(out.resolve())
+    jobs = [j for j in plan(cfg, out) if j.experiment == "C"]
+    assert [(j.kind, j.name, j.seed) for j in jobs] == [("train", "bc", 1)] + [("eval", "expert", None)] * 2 \
+        + [("eval", "bc", 1)] * 2
+    train = jobs[0]
+    assert train.argv == ("train", "--model", "bc", "--experiment", "C", "--scenario", s1, s2, "--seed", "1",
+                          "--out", f"{o}/C/bc/seed_1")
+    assert train.dir == f"{o}/C/bc/seed_1" and train.test is None
+    assert argvs(jobs[1:]) == [
+        ("evaluate", "--experiment", "C", "--model", "expert", "--scenario", s1, "--out",
+         f"{o}/C/expert/eval_SYN_Roundabout", "--max-egos", "3"),
+        ("evaluate", "--experiment", "C", "--model", "expert", "--scenario", s2, "--out",
+         f"{o}/C/expert/eval_SYN_Copy", "--max-egos", "3"),
+        ("evaluate", "--experiment", "C", "--run", f"{o}/C/bc/seed_1", "--scenario", s1, "--out",
+         f"{o}/C/bc/seed_1/eval_SYN_Roundabout", "--max-egos", "3"),
+        ("evaluate", "--experiment", "C", "--run", f"{o}/C/bc/seed_1", "--scenario", s2, "--out",
+         f"{o}/C/bc/seed_1/eval_SYN_Copy", "--max-egos", "3"),
+    ]
+    assert [j.dir for j in jobs[1:]] == [f"{o}/C/expert/eval_SYN_Roundabout", f"{o}/C/expert/eval_SYN_Copy",
+                                         f"{o}/C/bc/seed_1/eval_SYN_Roundabout", f"{o}/C/bc/seed_1/eval_SYN_Copy"]
+    assert [j.train_dir for j in jobs[1:]] == [None, None, train.dir, train.dir]
+    assert [j.test for j in jobs[1:]] == ["SYN_Roundabout 004", "SYN_Copy 004"] * 2
+    assert jobs[4].key == "C bc seed 1 eval on SYN_Copy 004"
+    # A is planned as before, on the one scenario
+    a = [j for j in plan(cfg, out) if j.experiment == "A" and j.kind == "train"]
+    assert [j.argv[j.argv.index("--scenario") + 1:j.argv.index("--seed")] for j in a] == [(s1,), (s1,)]
+    from shail_sumo.cli import build_parser
+
+    for j in plan(cfg, out):  # every command parses as the CLI's
+        build_parser().parse_args(list(j.argv))
+
+
+def test_plan_of_zero_shot_tests(tmp_path, second_scene) -> None:
+    from shail_sumo.training.sweep import load_config, plan
+
+    cfg = load_config(write_new(tmp_path, NEW, second_scene))
+    (z,) = cfg.zero_shot
+    assert (z.experiment, z.recordings, z.numbers, z.models, z.tag) == ("A", "1,3", (1, 3), ("expert", "gail"),
+                                                                         "SYN_Copy_1,3")
+    out = tmp_path / "out"
+    o, s2 = str(out.resolve()), str(second_scene.resolve())
+    jobs = plan(cfg, out)
+    zero = [j for j in jobs if Path(j.dir).name.startswith("zero_shot_")]
+    assert jobs[-len(zero):] == zero  # after every other evaluation
+    assert argvs(zero) == [
+        ("evaluate", "--experiment", "A", "--model", "expert", "--scenario", s2, "--recordings", "1,3", "--out",
+         f"{o}/A/expert/zero_shot_SYN_Copy_1,3", "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/gail/seed_1", "--scenario", s2, "--recordings", "1,3",
+         "--out", f"{o}/A/gail/seed_1/zero_shot_SYN_Copy_1,3", "--max-egos", "3"),
+        ("evaluate", "--experiment", "A", "--run", f"{o}/A/gail/seed_2", "--scenario", s2, "--recordings", "1,3",
+         "--out", f"{o}/A/gail/seed_2/zero_shot_SYN_Copy_1,3", "--max-egos", "3"),
+    ]
+    trains = {j.dir: j for j in jobs if j.kind == "train"}
+    assert zero[0].train_dir is None and zero[0].seed is None
+    for j, seed in zip(zero[1:], (1, 2)):  # waits for its training run, as the run's own evaluation does
+        assert j.train_dir == f"{o}/A/gail/seed_{seed}" and trains[j.train_dir].argv[:3] == ("train", "--model", "gail")
+        assert j.seed == seed and j.dir.startswith(j.train_dir + "/")
+    assert {j.test for j in zero} == {"SYN_Copy 001,003 (zero-shot)"}
+    # models = [...] picks (in the config's order); an entry for C tests C's runs
+    extra = NEW + "[[zero_shot]]\nexperiment = \"C\"\nscenario = \"{scenario}\"\nrecordings = \"0 - 2\"\n" \
+                  "models = [\"bc\", \"expert\"]\n"
+    cfg = load_config(write_new(tmp_path, extra, second_scene, "more.toml"))
+    assert cfg.zero_shot[1].models == ("expert", "bc") and cfg.zero_shot[1].tag == "SYN_Roundabout_0-2"
+    more = [j.dir for j in plan(cfg, out) if Path(j.dir).name == "zero_shot_SYN_Roundabout_0-2"]
+    assert more == [f"{o}/C/expert/zero_shot_SYN_Roundabout_0-2", f"{o}/C/bc/seed_1/zero_shot_SYN_Roundabout_0-2"]
+
+
+def _fake_done(jobs) -> None:
+    """Every job ``done``, evaluations with a summary.json and config.json as evaluate writes them."""
+    from shail_sumo.training.sweep import tested_on
+
+    for j in jobs:
+        d = Path(j.dir)
+        d.mkdir(parents=True, exist_ok=True)
+        (d / "status").write_text("done\n")
+        if j.kind == "eval":
+            scene, recs = tested_on(j).removesuffix(" (zero-shot)").split(" ")
+            own = j.test is None  # A and B on their one test: no tested_on, as evaluate writes it
+            (d / "config.json").write_text(json.dumps({"model": j.model, "experiment": j.experiment,
+                                                       "tested_on": None if own else
+                                                       f"{j.experiment} on {scene} {recs}"}))
+            (d / "summary.json").write_text(json.dumps({"success_rate": 0.5, "travel_distance": 1.0,
+                                                        "rmse_10s": 2.0, "delta_v_avg": 0.1, "accel_jsd": 0.2}))
+
+
+def test_status_and_table_list_the_new_evaluations(tmp_path, second_scene) -> None:
+    """A sweep with everything done (so no Ray) writes a table of every evaluation, C's and the zero-shot
+    tests' included; --status names what every evaluation tests, and which are not run."""
+    import io
+
+    from rich.console import Console
+
+    from shail_sumo.training.sweep import load_config, plan, run_sweep, status_rows
+
+    cfg_path = write_new(tmp_path, NEW, second_scene)
+    out = tmp_path / "out"
+    jobs = plan(load_config(cfg_path), out)
+    _fake_done(jobs)
+    buf = io.StringIO()
+    assert run_sweep(cfg_path, out, console=Console(file=buf, width=200)) == 0
+    assert f"{len(jobs)} already done, 0 to run" in buf.getvalue()
+    table = json.loads((out / "table.json").read_text())
+    assert set(table) == {"A", "C on SYN_Roundabout 004", "C on SYN_Copy 004", "A on SYN_Copy 001,003"}
+    assert set(table["C on SYN_Copy 004"]) == {"expert", "bc"}
+    assert table["A on SYN_Copy 001,003"]["gail"]["success_rate"]["n_seeds"] == 2
+    assert "| A on SYN_Copy 001,003 | GAIL |" in (out / "table.md").read_text()
+    sweep_json = json.loads((out / "sweep.json").read_text())
+    assert sweep_json["c_scenarios"] == [str(SYNTHETIC_SCENARIO), str(second_scene.resolve())]
+    assert [(z["experiment"], z["recordings"]) for z in sweep_json["zero_shot"]] == [("A", "1,3")]
+    assert sum(1 for j in sweep_json["jobs"] if j.get("test")) == 3 + 4  # zero-shot and C's evaluations
+
+    gail2 = out / "A" / "gail" / "seed_2"  # its training run failed: neither evaluation is run
+    (gail2 / "status").write_text("failed: it broke\n")
+    for sub in ("eval", "zero_shot_SYN_Copy_1,3"):
+        shutil.rmtree(gail2 / sub)
+
+    rows = [(r["experiment"], r["model"], r["seed"], r["train"], r["test"], r["eval"]) for r in status_rows(out)]
+    assert rows == [
+        ("A", "expert", None, None, "SYN_Roundabout 000", "done"),
+        ("A", "expert", None, None, "SYN_Copy 001,003 (zero-shot)", "done"),
+        ("A", "gail", 1, "done", "SYN_Roundabout 000", "done"),
+        ("A", "gail", 1, None, "SYN_Copy 001,003 (zero-shot)", "done"),
+        ("A", "gail", 2, "failed: it broke", "SYN_Roundabout 000", "not run"),
+        ("A", "gail", 2, None, "SYN_Copy 001,003 (zero-shot)", "not run"),
+        ("C", "expert", None, None, "SYN_Roundabout 004", "done"),
+        ("C", "expert", None, None, "SYN_Copy 004", "done"),
+        ("C", "bc", 1, "done", "SYN_Roundabout 004", "done"),
+        ("C", "bc", 1, None, "SYN_Copy 004", "done"),
+    ]
+    from shail_sumo.training.sweep import print_status
+
+    buf = io.StringIO()
+    print_status(out, Console(file=buf, width=200))
+    shown = buf.getvalue()
+    assert "tested on" in shown and "SYN_Copy 001,003 (zero-shot)" in shown and "SYN_Copy 004" in shown
+    assert "2 failed" not in shown and "1 failed" in shown and "2 not run" in shown  # each training run counted once
+
+    plain = tmp_path / "plain"  # without C and zero-shot tests: no 'tested on' column, as before
+    _fake_done(plan(load_config(TINY), plain))
+    assert run_sweep(TINY, plain, console=Console(file=io.StringIO())) == 0
+    buf = io.StringIO()
+    print_status(plain, Console(file=buf, width=200))
+    assert "tested on" not in buf.getvalue() and "9 done" in buf.getvalue()
+
+
+BAD_NEW = [
+    # (what NEW becomes, the message)
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]\n', ""),
+     "models.expert: runs experiment C, which trains on several scenes, but the config has no 'c_scenarios'; add "
+     "e.g. c_scenarios = [\"out/FT\", \"out/EP\"]"),
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]', 'c_scenarios = ["{second}"]'),
+     "c_scenarios: ['{second}'] is not a list of two or more scenes"),
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]', 'c_scenarios = "{second}"'),
+     "c_scenarios: '{second}' is not a list of two or more scenes"),
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]', 'c_scenarios = ["{second}", "{second}/."]'),
+     "c_scenarios: '{second}/.' is {second}, given twice"),
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]', 'c_scenarios = ["{scenario}", "{dup}"]'),
+     "c_scenarios: {scenario} and {dup} have the same directory name 'SYN_Roundabout'"),
+    (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]', 'c_scenarios = ["{scenario}", "{short}"]'),
+     "c_scenarios: {short} lacks recordings 003; experiment C needs recordings 000-004 of every scene"),
+    (lambda t: t.replace('model = "bc"\n', 'model = "bc"\nscenario = "{scenario}"\n'),
+     "models.bc.scenario: '{scenario}' would be the scene of A and B only (C trains and tests on c_scenarios)"),
+    (lambda t: t.replace('recordings = "1,3"', 'recording = "1,3"'),
+     "[[zero_shot]] #1: unknown key 'recording'; did you mean 'recordings'?"),
+    (lambda t: t.replace('recordings = "1,3"\n', ""), "[[zero_shot]] #1: no 'recordings'; add e.g. recordings = \"0-4\""),
+    (lambda t: t.replace('experiment = "A"\nscenario = "{second}"', 'experiment = "D"\nscenario = "{second}"'),
+     "[[zero_shot]] #1 experiment: 'D' is not an experiment; use \"A\", \"B\" or \"C\""),
+    (lambda t: t.replace('scenario = "{second}"\nrecordings', 'scenario = "{short}"\nrecordings')
+     .replace('"1,3"', '"0-4"'),
+     "[[zero_shot]] #1 recordings: {short} lacks recordings 003; convert them (--recordings 0-4) or test fewer"),
+    (lambda t: t.replace('"1,3"', '"1-x"'), "[[zero_shot]] #1 recordings: '1-x' is not a string of recordings"),
+    (lambda t: t.replace('"1,3"', "3"), "[[zero_shot]] #1 recordings: 3 is not a string of recordings"),
+    (lambda t: t.replace('"1,3"', '"1000"'), "[[zero_shot]] #1 recordings: '1000': give recordings between 0 and 999"),
+    (lambda t: t + 'models = ["gial"]\n', "[[zero_shot]] #1 models: 'gial' is not a model of this config; did you "
+                                          "mean 'gail'?"),
+    (lambda t: t + 'models = ["bc"]\n', "[[zero_shot]] #1 models: 'bc' does not run experiment A"),
+    (lambda t: t + 'models = []\n', "[[zero_shot]] #1 models: []: give a non-empty list of distinct model names"),
+    (lambda t: t + '[[zero_shot]]\nexperiment = "A"\nscenario = "{second}"\nrecordings = "3, 1"\n',
+     "[[zero_shot]] #2: tests experiment A on SYN_Copy 001,003 (zero-shot) as #1 does"),
+    (lambda t: t + '[[zero_shot]]\nexperiment = "A"\nscenario = "{dup2}"\nrecordings = "1,3"\n',
+     "[[zero_shot]] #2: its directory zero_shot_SYN_Copy_1,3 is #1's too"),
+    (lambda t: t.replace('[[zero_shot]]', '[zero_shot]'), "[[zero_shot]]: must be an array of tables"),
+    (lambda t: t.replace("experiments = [\"A\", \"C\"]", "experiments = [\"A\"]")
+     .replace('"1,3"\n', '"1,3"\n[[zero_shot]]\nexperiment = "C"\nscenario = "{second}"\nrecordings = "1"\n')
+     .replace('experiments = ["C"]\nseeds = [1]\n', 'experiments = ["A"]\n'),
+     "[[zero_shot]] #2: no model runs experiment C"),
+    (lambda t: t.replace('args = ["--max-egos", "3"]', 'args = ["--recordings", "0-4"]'),
+     "--recordings is set by the sweep; set it with the key [[zero_shot]] recordings, not in args"),
+]
+
+
+@pytest.mark.parametrize("edit, needle", BAD_NEW, ids=range(len(BAD_NEW)))
+def test_bad_c_and_zero_shot_configs(tmp_path, second_scene, edit, needle: str) -> None:
+    from shail_sumo.errors import ConfigError
+    from shail_sumo.training.sweep import load_config
+
+    dup = tmp_path / "elsewhere" / "SYN_Roundabout"  # another scene under the synthetic scene's directory name
+    dup2 = tmp_path / "elsewhere" / "SYN_Copy"
+    short = tmp_path / "SYN_short"  # recording 003 missing
+    for d in (dup, dup2, short):
+        d.mkdir(parents=True)
+        (d / "manifest.json").write_text((SYNTHETIC_SCENARIO / "manifest.json").read_text())
+        (d / "recordings").mkdir()
+        for n in range(5):
+            if d != short or n != 3:
+                (d / "recordings" / f"{n:03d}.tracks.npz").touch()
+    paths = {"{scenario}": str(SYNTHETIC_SCENARIO), "{second}": str(second_scene), "{dup}": str(dup),
+             "{dup2}": str(dup2), "{short}": str(short)}
+
+    def fill(t: str) -> str:
+        for k, v in paths.items():
+            t = t.replace(k, v)
+        return t
+
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text(fill(edit(NEW)))
+    with pytest.raises(ConfigError) as exc:
+        load_config(cfg)
+    msg = str(exc.value)
+    assert "\n" not in msg
+    assert msg.startswith("bad.toml: ") and fill(needle) in msg, msg
 
 
 @pytest.mark.slow
@@ -306,3 +637,50 @@ def test_failure_reason_picks_the_real_error() -> None:
     assert failure_reason(["some output", "last words"], 3) == "last words"
     assert failure_reason([], 4) == "the command exited with code 4 and no message"
     assert failure_reason(["x"], -9) == "the command was killed by SIGKILL; last: x"
+
+
+@pytest.mark.slow
+def test_sweep_with_experiment_c_and_a_zero_shot_test(tmp_path) -> None:
+    """A tiny sweep to completion: bc trained on two scenes (C), tested on 004 of each, and tested
+    zero-shot on 003-004 of the second; expert likewise; the table groups them by where they were tested."""
+    second = tmp_path / "SYN_Copy"
+    shutil.copytree(SYNTHETIC_SCENARIO, second)
+    manifest = json.loads((second / "manifest.json").read_text())
+    (second / "manifest.json").write_text(json.dumps({**manifest, "scene": "SYN_Copy"}))  # its own table rows
+    cfg = write_new(tmp_path, """
+scenario = "{scenario}"
+c_scenarios = ["{scenario}", "{second}"]
+experiments = ["C"]
+seeds = [1]
+[eval]
+args = ["--max-egos", "2"]
+[table]
+figure = false
+[models.expert]
+model = "expert"
+[models.bc]
+model = "bc"
+[[zero_shot]]
+experiment = "C"
+scenario = "{second}"
+recordings = "3-4"
+""", second)
+    out = tmp_path / "out"
+    t0 = time.time()
+    res = sweep("--config", cfg, "--out", out, "--cpus", 2)
+    seconds = time.time() - t0
+    assert res.returncode == 0, res.stdout + res.stderr
+    jobs = json.loads((out / "sweep.json").read_text())["jobs"]
+    assert len(jobs) == 1 + 2 + 2 + 2 and all(status(Path(j["dir"])) == "done" for j in jobs)
+    run = out / "C" / "bc" / "seed_1"
+    assert json.loads((run / "config.json").read_text())["experiment"] == "C"
+    for d in (run / "eval_SYN_Roundabout", run / "eval_SYN_Copy", run / "zero_shot_SYN_Copy_3-4",
+              out / "C" / "expert" / "eval_SYN_Copy", out / "C" / "expert" / "zero_shot_SYN_Copy_3-4"):
+        assert (d / "summary.json").is_file(), d
+    table = json.loads((out / "table.json").read_text())
+    assert set(table) == {"C on SYN_Roundabout 004", "C on SYN_Copy 004", "C on SYN_Copy 003,004"}
+    assert all(set(rows) == {"expert", "bc"} for rows in table.values())
+    shown = sweep("--status", out)
+    assert shown.returncode == 0  # 80 columns here: the 'tested on' cell wraps before '(zero-shot)'
+    assert "SYN_Copy 003,004" in shown.stdout and "(zero-shot)" in shown.stdout and "7 done" in shown.stdout
+    print(f"sweep with C and a zero-shot test (7 tasks): {seconds:.1f} s")

@@ -13,8 +13,10 @@ on a file system every node sees at the same path.
 The config (TOML; ``scenarios/paper.toml`` reproduces ``docs/results.md``, ``scenarios/tiny_sweep.toml``
 is the tests' small one)::
 
-    scenario = "out/FT"          # converted scenario; relative: to the current directory, else the repo root
-    experiments = ["A", "B"]     # defaults of every model
+    scenario = "out/FT"          # converted scenario of A, B; relative: to the current directory, else the repo root
+    c_scenarios = ["out/FT", "out/EP"]  # experiment C's scenes, resolved as scenario: two or more, of distinct
+                                 # directory names, each with recordings 000-004; needed when any model runs C
+    experiments = ["A", "B"]     # defaults of every model (A, B, C)
     seeds = [1, 2, 3, 4, 5]
     [train]                      # defaults of every training run
     cpus = 2                     # Ray CPUs one training task holds
@@ -32,6 +34,19 @@ is the tests' small one)::
     steps = 1000000              # gail, hail, shail (train --steps); not bc
     args = ["--options", "smooth"]
     # optional per model: experiments, seeds, cpus, eval_cpus, eval_args, scenario, kind ("baseline" | "learned")
+    [[zero_shot]]                # optional, any number: test the runs of an experiment on another scene
+    experiment = "B"             # whose runs are tested (A, B or C)
+    scenario = "out/EP"          # resolved as scenario
+    recordings = "0-4"           # as 'evaluate --recordings' (0-4, 0,2,3); each must be in that scenario
+    models = ["expert", "shail_smooth"]  # optional; default: every model that runs that experiment
+
+Experiment C (generalisation across scenes) trains on recordings 000-003 of every scene of
+``c_scenarios`` (``train --experiment C --scenario S1 S2 ...``) and tests on recording 004 of each
+scene, one evaluation per scene (``evaluate --experiment C --scenario S``); baselines are evaluated
+on each scene likewise. A model's ``scenario`` is the scene of its A and B only: a model that sets
+it cannot run C (give C a model of its own). A ``[[zero_shot]]`` entry evaluates every chosen model
+of ``experiment`` on ``recordings`` of ``scenario``, pooled in one summary (``evaluate --recordings``):
+a learned model's every seed (once its training run is done), a baseline once.
 
 The table name (``shail_smooth``) names the run directories; the table's rows come from what
 ``evaluate`` records (model and option variant), as for ``shail-sumo table``.
@@ -46,14 +61,22 @@ Layout of ``OUT``:
 * ``OUT/<exp>/<name>/seed_<s>/eval/``: its evaluation (``summary.json``, ``episodes.csv``,
   ``config.json``, the same ``status``, ``eval.log``, ``attempts.jsonl``).
 * ``OUT/<exp>/<name>/eval/``: a baseline's evaluation.
-* ``OUT/table.md``, ``OUT/table.json``, ``OUT/table.png``: the table of every finished evaluation.
+* ``OUT/C/<name>/seed_<s>/eval_<tag>/``, ``OUT/C/<name>/eval_<tag>/``: experiment C's evaluations,
+  one per scene of ``c_scenarios``, ``<tag>`` its directory's name (``eval_FT``, ``eval_EP``).
+* ``OUT/<exp>/<name>/seed_<s>/zero_shot_<tag>/``, ``OUT/<exp>/<name>/zero_shot_<tag>/``: a
+  ``[[zero_shot]]`` test, ``<tag>`` the scenario's directory name and the recordings as given
+  (``zero_shot_EP_0-4``).
+* ``OUT/table.md``, ``OUT/table.json``, ``OUT/table.png``: the table of every finished evaluation
+  (C's and the zero-shot tests' rows grouped by where they were tested, ``C on DR_USA_Roundabout_EP
+  004``, ``B on DR_USA_Roundabout_EP 000-004``, as ``shail-sumo table``).
 
 ``status`` is ``running``, ``done`` or ``failed: <reason>`` (the failed command's last line on
 stderr). Running the same command again skips every ``done`` run and evaluation (not one of their
 files is written), continues an interrupted or failed gail/hail/shail run from its last checkpoint
 (``train --resume``) and starts the others afresh. A failed run does not stop the others; its
-evaluation is not run; the sweep exits 1 when anything failed. ``shail-sumo sweep --status OUT``
-prints the state of every run. One driver per ``OUT`` at a time (``OUT/.sweep.lock``).
+evaluations are not run; the sweep exits 1 when anything failed. ``shail-sumo sweep --status OUT``
+prints the state of every run and evaluation (``tested on``: the scene and recordings it tests).
+One driver per ``OUT`` at a time (``OUT/.sweep.lock``).
 """
 
 from __future__ import annotations
@@ -77,18 +100,23 @@ from shail_sumo.errors import ConfigError, InputError
 BASELINES = ("expert", "idm", "sumo")
 LEARNED = ("bc", "gail", "hail", "shail")
 RESUMABLE = ("gail", "hail", "shail")
-EXPERIMENTS = ("A", "B")
-#: the recordings an experiment trains and tests on (as shail_sumo.evaluation.evaluate)
-EXPERIMENT_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3, 4)}
+EXPERIMENTS = ("A", "B", "C")
+#: the recordings an experiment trains and tests on (as shail_sumo.evaluation.evaluate; C: of every scene)
+EXPERIMENT_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3, 4), "C": (0, 1, 2, 3, 4)}
+#: the recording an experiment tests on (as shail_sumo.evaluation.evaluate; C: of each scene)
+TEST_RECORDING = {"A": 0, "B": 4, "C": 4}
 DEFAULT_STEPS = 1_000_000
-TOP_KEYS = ("scenario", "experiments", "seeds", "train", "eval", "table", "models")
+TOP_KEYS = ("scenario", "c_scenarios", "experiments", "seeds", "train", "eval", "table", "models", "zero_shot")
 SECTION_KEYS = {"train": ("cpus", "args"), "eval": ("cpus", "args"), "table": ("format", "figure")}
 MODEL_KEYS = ("model", "kind", "steps", "args", "eval_args", "experiments", "seeds", "cpus", "eval_cpus", "scenario")
+ZERO_SHOT_KEYS = ("experiment", "scenario", "recordings", "models")
 #: arguments the sweep sets itself, and the key that sets them
-TRAIN_OWNED = {"--model": "model", "--experiment": "experiments", "--scenario": "scenario", "--seed": "seeds",
-               "--out": "(the sweep's --out)", "--resume": "(the sweep resumes by itself)", "--steps": "steps"}
+TRAIN_OWNED = {"--model": "model", "--experiment": "experiments", "--scenario": "scenario (c_scenarios for C)",
+               "--seed": "seeds", "--out": "(the sweep's --out)", "--resume": "(the sweep resumes by itself)",
+               "--steps": "steps"}
 EVAL_OWNED = {"--model": "model", "--run": "(the sweep's training run)", "--experiment": "experiments",
-              "--scenario": "scenario", "--out": "(the sweep's --out)"}
+              "--scenario": "scenario (c_scenarios for C, [[zero_shot]] scenario)", "--out": "(the sweep's --out)",
+              "--recordings": "[[zero_shot]] recordings", "--recording": "[[zero_shot]] recordings"}
 STATUS = "status"
 LOCK = ".sweep.lock"
 
@@ -109,11 +137,34 @@ class ModelSpec:
     eval_args: tuple[str, ...]
     train_cpus: float
     eval_cpus: float
-    scenario: str  # absolute
+    scenario: str  # absolute; the scene of A and B (C trains and tests on SweepConfig.c_scenarios)
 
     @property
     def learned(self) -> bool:
         return self.model in LEARNED
+
+
+@dataclass(frozen=True)
+class ZeroShot:
+    """One ``[[zero_shot]]`` entry: the runs of ``experiment`` tested on ``recordings`` of ``scenario``."""
+
+    experiment: str
+    scenario: str  # absolute
+    recordings: str  # as given, blanks removed ("0-4", "0,2"): names the directories
+    numbers: tuple[int, ...]  # the recordings it names, sorted
+    models: tuple[str, ...]  # model names of the config, in the config's order
+
+    @property
+    def tag(self) -> str:
+        """``EP_0-4``: the evaluations' directory is ``zero_shot_<tag>``."""
+        return f"{Path(self.scenario).name}_{self.recordings}"
+
+    @property
+    def test(self) -> str:
+        """``EP 000-004 (zero-shot)``: what ``--status`` and the progress show."""
+        from shail_sumo.evaluation.evaluate import recordings_label
+
+        return f"{Path(self.scenario).name} {recordings_label(self.numbers)} (zero-shot)"
 
 
 @dataclass(frozen=True)
@@ -123,6 +174,8 @@ class SweepConfig:
     models: tuple[ModelSpec, ...]
     table_format: str = "md"
     table_figure: bool = True
+    c_scenarios: tuple[str, ...] = ()  # absolute; experiment C trains on all of them and tests on each
+    zero_shot: tuple[ZeroShot, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -140,11 +193,22 @@ class Job:
     resumable: bool = False
     train_dir: str | None = None  # eval of a learned model: its training run
     steps: int | None = None
+    #: an evaluation that is not its experiment's one test: what it tests ("EP 004" of experiment C,
+    #: "EP 000-004 (zero-shot)"); None otherwise
+    test: str | None = None
 
     @property
     def key(self) -> str:
         seed = "" if self.seed is None else f" seed {self.seed}"
-        return f"{self.experiment} {self.name}{seed} {self.kind}"
+        return f"{self.experiment} {self.name}{seed} {self.kind}" + (f" on {self.test}" if self.test else "")
+
+    def record(self) -> dict[str, Any]:
+        """What ``sweep.json`` lists (``test`` only where set: a sweep without C or zero-shot tests
+        writes what it wrote before)."""
+        d = asdict(self)
+        if d["test"] is None:
+            del d["test"]
+        return d
 
     def spec(self) -> dict[str, Any]:
         """What ``sweep_run.json`` records: a run started under another spec is not silently reused."""
@@ -183,7 +247,8 @@ def _str_list(where: str, value: Any) -> tuple[str, ...]:
 def _experiments(where: str, value: Any) -> tuple[str, ...]:
     if not isinstance(value, list) or not value or not all(v in EXPERIMENTS for v in value) \
             or len(set(value)) != len(value):
-        raise _err(where, f"{value!r}: give a non-empty list of distinct experiments out of A, B, e.g. [\"A\", \"B\"]")
+        raise _err(where, f"{value!r}: give a non-empty list of distinct experiments out of A, B, C, e.g. "
+                          "[\"A\", \"B\"]")
     return tuple(value)
 
 
@@ -216,6 +281,102 @@ def _check_recordings(where: str, scenario: str, experiments: Sequence[str]) -> 
         if missing:
             raise _err(where, f"experiment {exp} needs recordings {', '.join(f'{n:03d}' for n in missing)}, which "
                               f"{scenario} lacks; convert them (--recordings 0-4) or drop {exp} from experiments")
+
+
+def _check_numbers(where: str, scenario: str, numbers: Sequence[int], fix: str) -> None:
+    rec = Path(scenario) / "recordings"
+    missing = [n for n in numbers if not (rec / f"{n:03d}.tracks.npz").is_file()]
+    if missing:
+        raise _err(where, f"{scenario} lacks recordings {', '.join(f'{n:03d}' for n in missing)}; {fix}")
+
+
+def _c_scenarios(where: str, value: Any) -> tuple[str, ...]:
+    """``c_scenarios``: two or more distinct converted scenes with distinct directory names, each with
+    recordings 000-004 (C trains on 000-003 of every one and tests on 004 of each)."""
+    if not isinstance(value, list) or len(value) < 2:
+        raise _err(where, f"{value!r} is not a list of two or more scenes; experiment C trains on several, give e.g. "
+                          "c_scenarios = [\"out/FT\", \"out/EP\"]")
+    scenes: list[str] = []
+    for v in value:
+        s = _resolve_scenario(where, v)
+        if s in scenes:
+            raise _err(where, f"{v!r} is {s}, given twice; give two or more different scenes")
+        same = [t for t in scenes if Path(t).name == Path(s).name]
+        if same:
+            raise _err(where, f"{same[0]} and {s} have the same directory name '{Path(s).name}', which names their "
+                              f"evaluations (eval_{Path(s).name}); give scenes in directories of different names")
+        _check_numbers(where, s, EXPERIMENT_RECORDINGS["C"], "experiment C needs recordings 000-004 of every scene; "
+                                                            "convert them (--recordings 0-4)")
+        scenes.append(s)
+    return tuple(scenes)
+
+
+def _zero_shot(where: str, value: Any, models: Sequence[ModelSpec]) -> tuple[ZeroShot, ...]:
+    """``[[zero_shot]]`` entries, checked against the config's models."""
+    if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
+        raise _err(where, "must be an array of tables: one [[zero_shot]] with experiment, scenario, recordings per "
+                          "test")
+    names = [m.name for m in models]
+    by_name = {m.name: m for m in models}
+    out: list[ZeroShot] = []
+    for i, z in enumerate(value, 1):
+        zw = f"{where} #{i}"
+        for k in z:
+            if k not in ZERO_SHOT_KEYS:
+                raise _unknown(zw, k, ZERO_SHOT_KEYS)
+        for k, example in (("experiment", 'experiment = "B"'), ("scenario", 'scenario = "out/EP"'),
+                           ("recordings", 'recordings = "0-4"')):
+            if k not in z:
+                raise _err(zw, f"no '{k}'; add e.g. {example}")
+        exp = z["experiment"]
+        if exp not in EXPERIMENTS:
+            raise _err(f"{zw} experiment", f"{exp!r} is not an experiment; use \"A\", \"B\" or \"C\" (the "
+                                           "experiment whose models are tested)")
+        scenario = _resolve_scenario(f"{zw} scenario", z["scenario"])
+        recs = z["recordings"]
+        text = "".join(recs.split()) if isinstance(recs, str) else ""
+        if not re.fullmatch(r"\d+(-\d+)?(,\d+(-\d+)?)*", text):
+            raise _err(f"{zw} recordings", f"{recs!r} is not a string of recordings; use e.g. \"0-4\" or \"0,2,3\"")
+        from shail_sumo.paths import parse_recordings
+
+        try:
+            numbers = tuple(parse_recordings(text))
+        except InputError:
+            raise _err(f"{zw} recordings", f"{recs!r}: give recordings between 0 and 999 (ranges low-high), e.g. "
+                                           "\"0-4\"") from None
+        _check_numbers(f"{zw} recordings", scenario, numbers, f"convert them (--recordings {text}) or test fewer")
+        if "models" in z:
+            chosen = z["models"]
+            if not isinstance(chosen, list) or not chosen or not all(isinstance(n, str) for n in chosen) \
+                    or len(set(chosen)) != len(chosen):
+                raise _err(f"{zw} models", f"{chosen!r}: give a non-empty list of distinct model names of this "
+                                           "config, e.g. [\"expert\", \"shail_smooth\"], or leave it out (every "
+                                           f"model that runs {exp})")
+            for n in chosen:
+                if n not in by_name:
+                    near = difflib.get_close_matches(n, names, n=1)
+                    hint = f"did you mean '{near[0]}'?" if near else f"use names of [models.NAME]: {', '.join(names)}"
+                    raise _err(f"{zw} models", f"'{n}' is not a model of this config; {hint}")
+                if exp not in by_name[n].experiments:
+                    raise _err(f"{zw} models", f"'{n}' does not run experiment {exp}, so there is nothing of it to "
+                                               f"test; add {exp} to models.{n}.experiments or drop '{n}' here")
+            chosen = [n for n in names if n in chosen]  # the config's order, as the other jobs
+        else:
+            chosen = [m.name for m in models if exp in m.experiments]
+            if not chosen:
+                raise _err(zw, f"no model runs experiment {exp}; add {exp} to a model's experiments or change "
+                               "experiment")
+        zs = ZeroShot(exp, scenario, text, numbers, tuple(chosen))
+        for j, o in enumerate(out, 1):
+            if o.experiment != exp:
+                continue
+            if (o.scenario, o.numbers) == (scenario, numbers):
+                raise _err(zw, f"tests experiment {exp} on {zs.test} as #{j} does; drop one of them")
+            if o.tag == zs.tag:
+                raise _err(zw, f"its directory zero_shot_{zs.tag} is #{j}'s too ({o.scenario} and {scenario} have the "
+                               "same directory name); give the scenes directories of different names")
+        out.append(zs)
+    return tuple(out)
 
 
 def _check_args(where: str, command: str, base: list[str], extra: tuple[str, ...], owned: dict[str, str]) -> None:
@@ -265,6 +426,7 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
     if "scenario" not in raw:
         raise _err(where, "no 'scenario'; add e.g. scenario = \"out/FT\" (a converted scenario directory)")
     scenario = _resolve_scenario(f"{where}: scenario", raw["scenario"])
+    c_scenarios = _c_scenarios(f"{where}: c_scenarios", raw["c_scenarios"]) if "c_scenarios" in raw else ()
     experiments = _experiments(f"{where}: experiments", raw.get("experiments", ["A", "B"]))
     if "seeds" not in raw:
         raise _err(where, "no 'seeds'; add e.g. seeds = [1, 2, 3, 4, 5]")
@@ -315,7 +477,16 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
                 raise _err(f"{mw}.steps", f"{steps!r} is not a positive number of low-level steps; use e.g. 1000000")
         m_scen = _resolve_scenario(f"{mw}.scenario", m["scenario"]) if "scenario" in m else scenario
         m_exps = _experiments(f"{mw}.experiments", m["experiments"]) if "experiments" in m else experiments
-        _check_recordings(f"{mw}", m_scen, m_exps)
+        if "C" in m_exps:
+            if not c_scenarios:
+                raise _err(mw, "runs experiment C, which trains on several scenes, but the config has no "
+                               "'c_scenarios'; add e.g. c_scenarios = [\"out/FT\", \"out/EP\"] or drop C from "
+                               "experiments")
+            if "scenario" in m:
+                raise _err(f"{mw}.scenario", f"{m['scenario']!r} would be the scene of A and B only (C trains and "
+                                             "tests on c_scenarios); remove 'scenario' or drop C from this model's "
+                                             "experiments (and give C its own model)")
+        _check_recordings(f"{mw}", m_scen, [e for e in m_exps if e != "C"])
         spec = ModelSpec(
             name=name, model=model, experiments=m_exps,
             seeds=(_seeds(f"{mw}.seeds", m["seeds"]) if "seeds" in m else seeds) if learned else (),
@@ -330,31 +501,56 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
         base = ["--model", model] if not learned else ["--run", "RUN"]
         _check_args(f"{mw}.eval_args", "evaluate", [*base, "--scenario", "S", "--out", "O"], spec.eval_args, EVAL_OWNED)
         models.append(spec)
-    return SweepConfig(str(path.resolve()), scenario, tuple(models), fmt, figure)
+    zero_shot = _zero_shot(f"{where}: [[zero_shot]]", raw["zero_shot"], models) if "zero_shot" in raw else ()
+    return SweepConfig(str(path.resolve()), scenario, tuple(models), fmt, figure, c_scenarios, zero_shot)
 
 
 def plan(cfg: SweepConfig, out: Path) -> list[Job]:
-    """Every training run and evaluation of the config, training runs first (longest first)."""
+    """Every training run and evaluation of the config, training runs first (longest first), then the
+    evaluations model by model, then the ``[[zero_shot]]`` tests."""
     out = Path(out).resolve()
     trains, evals = [], []
     for m in cfg.models:
         for exp in m.experiments:
+            train_on = cfg.c_scenarios if exp == "C" else (m.scenario,)
+            # (directory, scenario, what it tests): C tests on 004 of every scene, A and B on their one test
+            tests = [(f"eval_{Path(s).name}", s, f"{Path(s).name} {TEST_RECORDING[exp]:03d}") for s in train_on] \
+                if exp == "C" else [("eval", m.scenario, None)]
             if not m.learned:
-                d = out / exp / m.name / "eval"
-                evals.append(Job("eval", exp, m.name, m.model, None, str(d),
-                                 ("evaluate", "--experiment", exp, "--model", m.model, "--scenario", m.scenario,
-                                  "--out", str(d), *m.eval_args), m.eval_cpus))
+                for sub, scen, test in tests:
+                    d = out / exp / m.name / sub
+                    evals.append(Job("eval", exp, m.name, m.model, None, str(d),
+                                     ("evaluate", "--experiment", exp, "--model", m.model, "--scenario", scen,
+                                      "--out", str(d), *m.eval_args), m.eval_cpus, test=test))
                 continue
             for seed in m.seeds:
                 d = out / exp / m.name / f"seed_{seed}"
-                argv = ("train", "--model", m.model, "--experiment", exp, "--scenario", m.scenario, "--seed", str(seed),
+                argv = ("train", "--model", m.model, "--experiment", exp, "--scenario", *train_on, "--seed", str(seed),
                         *(("--steps", str(m.steps)) if m.steps is not None else ()), "--out", str(d), *m.train_args)
                 trains.append(Job("train", exp, m.name, m.model, seed, str(d), argv, m.train_cpus,
                                   resumable=m.model in RESUMABLE, steps=m.steps))
-                e = d / "eval"
-                evals.append(Job("eval", exp, m.name, m.model, seed, str(e),
-                                 ("evaluate", "--experiment", exp, "--run", str(d), "--scenario", m.scenario,
-                                  "--out", str(e), *m.eval_args), m.eval_cpus, train_dir=str(d)))
+                for sub, scen, test in tests:
+                    e = d / sub
+                    evals.append(Job("eval", exp, m.name, m.model, seed, str(e),
+                                     ("evaluate", "--experiment", exp, "--run", str(d), "--scenario", scen,
+                                      "--out", str(e), *m.eval_args), m.eval_cpus, train_dir=str(d), test=test))
+    by_name = {m.name: m for m in cfg.models}
+    for z in cfg.zero_shot:
+        recs = ("--recordings", z.recordings)
+        for name in z.models:
+            m = by_name[name]
+            if not m.learned:
+                d = out / z.experiment / m.name / f"zero_shot_{z.tag}"
+                evals.append(Job("eval", z.experiment, m.name, m.model, None, str(d),
+                                 ("evaluate", "--experiment", z.experiment, "--model", m.model, "--scenario",
+                                  z.scenario, *recs, "--out", str(d), *m.eval_args), m.eval_cpus, test=z.test))
+                continue
+            for seed in m.seeds:
+                d = out / z.experiment / m.name / f"seed_{seed}"
+                e = d / f"zero_shot_{z.tag}"
+                evals.append(Job("eval", z.experiment, m.name, m.model, seed, str(e),
+                                 ("evaluate", "--experiment", z.experiment, "--run", str(d), "--scenario", z.scenario,
+                                  *recs, "--out", str(e), *m.eval_args), m.eval_cpus, train_dir=str(d), test=z.test))
     trains.sort(key=lambda j: -(j.steps or 0) * (2 if j.model == "gail" else 1))  # longest first: shorter makespan
     return trains + evals
 
@@ -667,9 +863,14 @@ def run_sweep(config: str | os.PathLike[str], out: str | os.PathLike[str], addre
     out.mkdir(parents=True, exist_ok=True)
     lock = _lock(out)
     con = console or Console(soft_wrap=True)
-    sweep = {"config": cfg.path, "scenario": cfg.scenario, "table": {"format": cfg.table_format,
-                                                                     "figure": cfg.table_figure},
-             "models": [asdict(m) for m in cfg.models], "jobs": [asdict(j) for j in jobs]}
+    sweep: dict[str, Any] = {"config": cfg.path, "scenario": cfg.scenario}
+    if cfg.c_scenarios:
+        sweep["c_scenarios"] = list(cfg.c_scenarios)
+    sweep["table"] = {"format": cfg.table_format, "figure": cfg.table_figure}
+    sweep["models"] = [asdict(m) for m in cfg.models]
+    if cfg.zero_shot:
+        sweep["zero_shot"] = [asdict(z) for z in cfg.zero_shot]
+    sweep["jobs"] = [j.record() for j in jobs]
     _write_if_changed(out / "sweep.json", json.dumps(sweep, indent=1) + "\n")
 
     trains = [j for j in jobs if j.kind == "train"]
@@ -793,8 +994,21 @@ def write_table(cfg: SweepConfig, out: Path, evals: Sequence[Job], con) -> bool:
 # ------------------------------------------------------------------------------------------ status
 
 
+def tested_on(job: Job) -> str:
+    """What an evaluation tests: ``FT 000`` (A), ``FT 004`` (B), ``EP 004`` (C), ``EP 000-004 (zero-shot)``."""
+    if job.test:
+        return job.test
+    try:
+        scenario = job.argv[job.argv.index("--scenario") + 1]
+        return f"{Path(scenario).name} {TEST_RECORDING[job.experiment]:03d}"
+    except (ValueError, IndexError, KeyError):
+        return "?"
+
+
 def status_rows(out: str | os.PathLike[str]) -> list[dict[str, Any]]:
-    """One row per training run or baseline evaluation of the sweep in ``OUT``."""
+    """One row per evaluation of the sweep in ``OUT`` (``test``: what it tests; ``own_test``: whether
+    that is its experiment's one test, A's or B's), and one per training run without any; a training
+    run's state and steps are in the first of its rows only."""
     out = Path(out)
     f = out / "sweep.json"
     if not f.is_file():
@@ -805,27 +1019,33 @@ def status_rows(out: str | os.PathLike[str]) -> list[dict[str, Any]]:
         raise InputError(f"{f}: unreadable; run the sweep again to rewrite it") from None
     order = {m["name"]: k for k, m in enumerate(json.loads(f.read_text()).get("models", []))}
     jobs.sort(key=lambda j: (j.experiment, order.get(j.name, 99), -1 if j.seed is None else j.seed))
-    evals = {j.train_dir: j for j in jobs if j.kind == "eval" and j.train_dir}
+    evals: dict[str, list[Job]] = {}
+    for j in jobs:
+        if j.kind == "eval" and j.train_dir:
+            evals.setdefault(j.train_dir, []).append(j)
     rows = []
     for j in jobs:
         if j.kind == "eval" and j.train_dir:
             continue
-        ev = j if j.kind == "eval" else evals.get(j.dir)
-        row = {"experiment": j.experiment, "model": j.name, "seed": j.seed, "train": None, "steps": None,
-               "eval": read_status(ev.dir) if ev else None, "success": None}
+        train: str | None = None
+        steps: str | None = None
         if j.kind == "train":
-            row["train"] = read_status(j.dir) or "pending"
+            train = read_status(j.dir) or "pending"
             s = checkpoint_steps(j.dir)
-            row["steps"] = f"{s:,}/{j.steps:,}" if j.steps and s is not None else \
-                (f"0/{j.steps:,}" if j.steps else None)
-        if ev is not None:
-            train = row["train"] or "done"
-            row["eval"] = row["eval"] or ("pending" if train in ("done", "running", "pending") else "not run")
-            try:
-                row["success"] = 100.0 * json.loads((Path(ev.dir) / "summary.json").read_text())["success_rate"]
-            except (OSError, ValueError, KeyError, TypeError):
-                pass
-        rows.append(row)
+            steps = f"{s:,}/{j.steps:,}" if j.steps and s is not None else (f"0/{j.steps:,}" if j.steps else None)
+        for k, ev in enumerate([j] if j.kind == "eval" else evals.get(j.dir) or [None]):
+            row = {"experiment": j.experiment, "model": j.name, "seed": j.seed,
+                   "train": train if k == 0 else None, "steps": steps if train and k == 0 else None,
+                   "test": None, "own_test": True, "eval": None, "success": None}
+            if ev is not None:
+                row["test"], row["own_test"] = tested_on(ev), ev.test is None
+                row["eval"] = read_status(ev.dir) or \
+                    ("pending" if (train or "done") in ("done", "running", "pending") else "not run")
+                try:
+                    row["success"] = 100.0 * json.loads((Path(ev.dir) / "summary.json").read_text())["success_rate"]
+                except (OSError, ValueError, KeyError, TypeError):
+                    pass
+            rows.append(row)
     return rows
 
 
@@ -835,10 +1055,16 @@ def print_status(out: str | os.PathLike[str], console=None) -> int:
     from rich.table import Table
 
     rows = status_rows(out)
+    tests = not all(r["own_test"] for r in rows)  # the column only where C or zero-shot tests are
     t = Table(title=f"sweep {out}")
     for col, just in (("exp", "left"), ("model", "left"), ("seed", "right"), ("train", "left"),
-                      ("steps", "right"), ("eval", "left"), ("success %", "right")):
-        t.add_column(col, justify=just)
+                      ("steps", "right"), *((("tested on", "left"),) if tests else ()), ("eval", "left"),
+                      ("success %", "right")):
+        if not tests:
+            t.add_column(col, justify=just)
+        else:  # narrow terminals: the extra column folds rather than cut the model names short
+            t.add_column(col, justify=just, min_width=max(len(r["model"]) for r in rows) if col == "model" else None,
+                         overflow="fold" if col == "tested on" else "ellipsis")
 
     def fmt(s: str | None) -> str:
         if s is None:
@@ -847,8 +1073,10 @@ def print_status(out: str | os.PathLike[str], console=None) -> int:
         return f"[{colour}]{escape(s)}[/]" if colour else escape(s)
 
     for r in rows:
-        t.add_row(r["experiment"], r["model"], "-" if r["seed"] is None else str(r["seed"]), fmt(r["train"]),
-                  r["steps"] or "-", fmt(r["eval"]), "-" if r["success"] is None else f"{r['success']:.1f}")
+        t.add_row(r["experiment"], escape(r["model"]), "-" if r["seed"] is None else str(r["seed"]),
+                  fmt(r["train"]) if r["train"] or r["test"] is None or r["seed"] is None else '"',
+                  r["steps"] or "-", *((escape(r["test"] or "-"),) if tests else ()), fmt(r["eval"]),
+                  "-" if r["success"] is None else f"{r['success']:.1f}")
     con = console or Console()
     con.print(t)
     counts: dict[str, int] = {}
