@@ -19,6 +19,9 @@ from shail_sumo.training.vec import scenario_list, scenario_value, training_venv
 @pytest.fixture(scope="module")
 def second_scene(tmp_path_factory) -> Path:
     """A second converted scene: a copy of the synthetic one in another directory."""
+    from shail_sumo.training.expert_data import expert_data
+
+    expert_data(SYNTHETIC_SCENARIO, 0)  # cached in the scene, so that the copy has it too
     d = tmp_path_factory.mktemp("scenes") / "SYN_copy"
     shutil.copytree(SYNTHETIC_SCENARIO, d)  # with its expert cache (valid: the same manifest)
     return d
@@ -70,6 +73,9 @@ def test_scenario_lists_are_checked(second_scene: Path) -> None:
 
 
 def test_eval_config_recordings() -> None:
+    from shail_sumo.evaluation.evaluate import EXPERIMENT_TRAIN_RECORDINGS
+
+    assert EXPERIMENT_TRAIN_RECORDINGS["C"] == (0, 1, 2, 3)  # of every training scene
     assert EvalConfig("s", "C").recordings == (4,) and EvalConfig("s", "A").recording == 0
     assert EvalConfig("s", "B", test_recordings=(0, 1, 2)).recordings == (0, 1, 2)
     assert recordings_label([4]) == "004" and recordings_label([2, 0, 1]) == "000-002"
@@ -81,19 +87,28 @@ def test_eval_config_recordings() -> None:
         EvalConfig("s", "D")
 
 
-def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, second_scene: Path, capsys) -> None:
-    """``train --experiment C --scenario X Y``: both scenes' recordings 000-003 in the expert data,
-    the run's config names both; ``evaluate --experiment C`` tests 004 of the scene given, and the
-    table groups each scene's test apart."""
+def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, second_scene: Path, capsys,
+                                                             monkeypatch) -> None:
+    """``train --experiment C --scenario X Y``: the expert data of both scenes, the run's config names
+    both; ``evaluate --experiment C`` tests 004 of the scene given, and the table groups each scene's
+    test apart. (C trains on 000-003; here on 000 only, so that the test makes no new demonstrations.)"""
     from shail_sumo.cli import main
+    from shail_sumo.evaluation import evaluate as ev
     from shail_sumo.evaluation.table import collect, render
+    from shail_sumo.training import expert_data as ed
+
+    monkeypatch.setitem(ev.EXPERIMENT_TRAIN_RECORDINGS, "C", (0,))
+    used = []
+    real = ed.expert_data
+    monkeypatch.setattr(ed, "expert_data", lambda sc, r, *a, **k: used.append((Path(sc).name, r)) or real(sc, r, *a, **k))
 
     run = tmp_path / "shail_C"
     assert main(["train", "--model", "shail", "--options", "smooth", "--experiment", "C", "--steps", "300",
                  "--scenario", str(SYNTHETIC_SCENARIO), str(second_scene), "--seed", "1", "--out", str(run)]) == 0
     cfg = json.loads((run / "config.json").read_text())
     assert cfg["experiment"] == "C" and cfg["scenario"] == [str(SYNTHETIC_SCENARIO), str(second_scene)]
-    assert cfg["train_recordings"] == [0, 1, 2, 3] and (run / "status").read_text() == "done\n"
+    assert cfg["train_recordings"] == [0] and (run / "status").read_text() == "done\n"
+    assert used == [(SYNTHETIC_SCENARIO.name, 0), (second_scene.name, 0)]
     outs = []
     for scene in (SYNTHETIC_SCENARIO, second_scene):
         out = tmp_path / f"eval_C_{scene.name}"
