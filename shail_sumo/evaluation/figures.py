@@ -46,6 +46,11 @@ def pooled_accelerations(runs: Sequence[Path]) -> dict[tuple[str, str], np.ndarr
     return {k: np.concatenate(v) if v else np.zeros(0) for k, v in out.items()}
 
 
+def _exp_name(exp: str) -> str:
+    """``experiment A``; a generalisation test's group (``C on DR_USA_Roundabout_EP 004``) as it is."""
+    return f"experiment {exp}" if len(exp) <= 2 else exp
+
+
 def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], path: str | Path) -> Path:
     """Bars of :data:`BAR_METRICS` per model and experiment, and one acceleration-distribution panel
     per experiment; written as PNG to ``path``."""
@@ -68,12 +73,13 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
             # whiskers only for seeded models (a deterministic model is one run, no spread to show)
             err = [results[exp][m][key]["two_sigma"] * scale
                    if m in results[exp] and results[exp][m][key]["n_seeds"] > 1 else np.nan for m in models]
-            ax.bar(x + (i - (len(exps) - 1) / 2) * width, mean, width, yerr=err, capsize=2, label=f"exp. {exp}")
+            ax.bar(x + (i - (len(exps) - 1) / 2) * width, mean, width, yerr=err, capsize=2, label=_exp_name(exp))
         ax.set_xticks(x, [_label(m) for m in models], rotation=35, ha="right", rotation_mode="anchor", fontsize=8)
         ax.set_title(label)
         ax.grid(axis="y", alpha=0.3)
-        if col == 0:
-            ax.legend(fontsize=8)
+        if col == 0:  # long group names (generalisation tests) go below the panel
+            ax.legend(fontsize=8, **({} if all(len(e) <= 2 for e in exps) else
+                                     {"loc": "upper center", "bbox_to_anchor": (0.5, -0.3)}))
     centres = 0.5 * (DEFAULT_ACCEL_BINS[1:] + DEFAULT_ACCEL_BINS[:-1])
     half = len(BAR_METRICS) // max(len(exps), 1)
     for i, exp in enumerate(exps):
@@ -83,12 +89,13 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
             if a is None or a.size == 0:
                 continue
             ax.step(centres, accel_histogram(a), where="mid", lw=2.2 if m == "expert" else 1.2,
-                    color="k" if m == "expert" else None, label=_label(m))
+                    color="k" if m == "expert" else f"C{models.index(m) % 10}", label=_label(m))
         ax.set_yscale("log")
         ax.set_xlim(-6, 6)
         ax.set_xlabel("acceleration (m/s², 0.25 m/s² bins of the JSD)")
         ax.set_ylabel("share of steps")
-        ax.set_title(f"experiment {exp}: acceleration distributions")
+        ax.set_title(f"{_exp_name(exp)}: acceleration distributions" if len(exp) <= 2 else
+                     f"{exp}:\nacceleration distributions", fontsize=None if len(exp) <= 2 else 9)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     out = Path(path)
