@@ -433,7 +433,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     from shail_sumo.sim.data import scenario_manifest
     from shail_sumo.training.bc import BCConfig, train_bc
     from shail_sumo.training.expert_data import training_expert_data
-    from shail_sumo.training.vec import scenario_value
+    from shail_sumo.training.vec import scenario_list, scenario_value
 
     if args.resume is not None:
         if args.model or args.out or args.scenario:
@@ -444,7 +444,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
     if args.steps is not None and args.steps < 1:
         raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
-    scenarios = [str(s) for s in args.scenario]
+    scenarios = scenario_list(args.scenario)  # one directory given twice is refused before anything is written
     if args.experiment == "C" and len(scenarios) < 2:
         raise InputError(f"--experiment C trains on several scenes; give two or more after --scenario, e.g. "
                          f"--scenario {scenarios[0]} out/EP")
@@ -456,7 +456,6 @@ def cmd_train(args: argparse.Namespace) -> int:
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     data = training_expert_data(scenarios, recs)
     scenario = scenario_value(scenarios)  # what config.json stores
-    train_on = scenarios[0] if len(scenarios) == 1 else scenarios
     if args.model in ("hail", "shail"):
         from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
 
@@ -468,7 +467,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         args.out.mkdir(parents=True, exist_ok=True)
         save_hail_config(args.out, args.experiment, scenario, hcfg, 0)  # first: --resume reads it
         with _progress(title, hcfg.total_steps) as advance:
-            _, _, done = _train_with_status(args.out, lambda: train_hail(train_on, data, hcfg, args.out,
+            _, _, done = _train_with_status(args.out, lambda: train_hail(scenarios, data, hcfg, args.out,
                                                                          progress=advance))
         save_hail_config(args.out, args.experiment, scenario, hcfg, done)
         print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
@@ -481,7 +480,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         args.out.mkdir(parents=True, exist_ok=True)
         save_run_config(args.out, args.experiment, scenario, gcfg)  # first: --resume reads it
         with _progress(f"GAIL, experiment {args.experiment}, seed {args.seed}", gcfg.total_steps) as advance:
-            _train_with_status(args.out, lambda: train_gail(train_on, data, gcfg, args.out, progress=advance))
+            _train_with_status(args.out, lambda: train_gail(scenarios, data, gcfg, args.out, progress=advance))
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
     cfg = BCConfig(seed=args.seed)

@@ -124,7 +124,8 @@ def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, sec
     # one scene for C, several for A: refused with the fix, nothing written
     for argv, says in ((["--experiment", "C", "--scenario", str(SYNTHETIC_SCENARIO)], "two or more"),
                        (["--experiment", "A", "--scenario", str(SYNTHETIC_SCENARIO), str(second_scene)],
-                        "--experiment C")):
+                        "--experiment C"),
+                       (["--experiment", "C", "--scenario", str(second_scene), str(second_scene)], "twice")):
         bad = tmp_path / "bad"
         assert main(["train", "--model", "gail", "--steps", "300", "--out", str(bad)] + argv) == 2
         assert says in capsys.readouterr().err and not bad.exists()
