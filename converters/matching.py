@@ -12,7 +12,7 @@ emission cost, never break the route.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -344,6 +344,20 @@ class Matcher:
         arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
         return MatchResult(tr.track_id, tuple(route), True, reason, depart_lane, depart_pos, arrival_pos, in_lane,
                            float(np.mean(outs_a)), gaps, detours, tuple(missing))
+
+    def reposition(self, tr: Track, result: MatchResult) -> MatchResult | None:
+        """``result``'s route (matched on another geometry of this network: same edges and connections)
+        with its depart and arrival positions taken on this network's lanes; ``None`` when the route does
+        not exist here (an edge or a connection is missing)."""
+        if not result.ok:
+            return result
+        route = result.edges
+        if any(e not in self.net.edges for e in route) or any(b not in self.edge_succ.get(a, ()) for a, b in zip(route, route[1:])):
+            return None
+        front = np.array([tr.x[0], tr.y[0]]) + 0.5 * tr.length * np.array([np.cos(tr.psi[0]), np.sin(tr.psi[0])])
+        depart_lane, depart_pos = self._position(route[0], front)
+        arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
+        return replace(result, depart_lane=depart_lane, depart_pos=depart_pos, arrival_pos=arrival_pos)
 
     # ----------------------------------------------------------------------------------------
     def _junction_length(self, a: str, b: str) -> float:

@@ -172,7 +172,11 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
         build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns,
                                         lanes=lambda b: apply_lanes(b, fit, req.traffic))
         net = read_sumo_net(net_path)
-        results = _match_all(recordings, Matcher(net, req.matching), say, 0.75, 0.15)
+        # the topology stays: every route keeps its edges (matched where the lanes cover the lanelets, so
+        # a lane moved to one stream of traffic cannot pull another stream onto a wrong route) and takes
+        # its positions on the moved lanes
+        say("placing routes on the fitted lanes", 0.75)
+        results = _reposition_all(recordings, Matcher(net, req.matching), results)
     manifest: dict = {
         "format": "shail-sumo-scenario/1",
         "converter_version": CONVERTER_VERSION,
@@ -233,6 +237,20 @@ def _match_all(recordings: dict[int, Recording], matcher: Matcher, say: Progress
             out[n] = [matcher.match(tr) for tr in rec.tracks]
         else:
             out[n] = [matcher.match(tr) if (n, tr.track_id) in only else r for tr, r in zip(rec.tracks, before[n])]
+        _check_fit(rec, out[n])
+    return out
+
+
+def _reposition_all(recordings: dict[int, Recording], matcher: Matcher, results: dict[int, list[MatchResult]]
+                    ) -> dict[int, list[MatchResult]]:
+    """Every route of ``results`` placed on ``matcher``'s network (same topology, other lane shapes);
+    a track whose route does not exist there is matched again."""
+    out = {}
+    for n, rec in sorted(recordings.items()):
+        out[n] = []
+        for tr, r in zip(rec.tracks, results[n]):
+            moved = matcher.reposition(tr, r)
+            out[n].append(moved if moved is not None else matcher.match(tr))
         _check_fit(rec, out[n])
     return out
 

@@ -56,9 +56,11 @@ class TrafficLaneConfig:
     spacing: float = 0.5  # resampling of lane shapes and thinning of recorded points
     samples: int = 24  # points of a fitted junction passage
     end_blend: float = 5.0
+    max_gap: float = 5.0
+  # a lane end counts as crossed between two recorded points at most this far apart
 
     def __post_init__(self) -> None:
-        for name in ("bin_length", "min_width", "spacing", "end_blend"):
+        for name in ("bin_length", "min_width", "spacing", "end_blend", "max_gap"):
             check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0.0, hint="use a positive length")
         for name in ("degree", "min_points", "min_tracks"):
             check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0, strict=False,
@@ -139,6 +141,67 @@ def _lanes(build: "NetworkBuild", spacing: float) -> dict[LaneKey, _Lane]:
     return out
 
 
+def _crossing(xy: np.ndarray, origin: np.ndarray, tangent: np.ndarray, normal: np.ndarray, half_width: float,
+              after: float, max_gap: float) -> tuple[float, float] | None:
+    """Where a polyline first crosses (forwards, after fractional index ``after``) the cross-section of a
+    lane at ``origin`` (the line through it along ``normal``, ``half_width`` to each side): (fractional
+    index, lateral offset along ``normal``), or ``None``."""
+    a = (xy - origin) @ tangent
+    lat = (xy - origin) @ normal
+    start = max(0, int(math.floor(after)))
+    for i in np.flatnonzero((a[start:-1] < 0.0) & (a[start + 1:] >= 0.0)) + start:
+        if i + 1 <= after:
+            continue
+        f = float(-a[i] / (a[i + 1] - a[i]))
+        lateral = float(lat[i] + f * (lat[i + 1] - lat[i]))
+        if abs(lateral) <= half_width and math.dist(xy[i], xy[i + 1]) <= max_gap:
+            return i + f, lateral
+    return None
+
+
+def _at(xy: np.ndarray, f: float) -> np.ndarray:
+    """The point at fractional index ``f`` of a polyline."""
+    i = min(int(math.floor(f)), len(xy) - 2)
+    return xy[i] + (f - i) * (xy[i + 1] - xy[i])
+
+
+def _section(ln: _Lane, s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """A lane's cross-section at arc position ``s``: (point, tangent, left normal, lanelet width)."""
+    j = int(np.clip(np.searchsorted(ln.s, s), 0, len(ln.s) - 1))
+    point = np.array([np.interp(s, ln.s, ln.dense[:, 0]), np.interp(s, ln.s, ln.dense[:, 1])])
+    normal = ln.normal[j]
+    return point, np.array([normal[1], -normal[0]]), normal, float(ln.width[j])
+
+
+Crossing = tuple[float, float]  # (fractional index into the track's points, lateral offset at the section)
+
+
+def _route_crossings(xy: np.ndarray, route: Sequence[str], build: "NetworkBuild", lanes: dict[LaneKey, _Lane],
+                     max_gap: float) -> list[tuple[int, Crossing | None, Crossing | None]]:
+    """Per route edge (in order along the track): the lane driven, and where the track crossed that lane's
+    start and end cross-sections, each ``None`` when it did
+    not (the track began or ended on that edge, or left its lanelet there)."""
+    out: list[tuple[int, Crossing | None, Crossing | None]] = []
+    cursor = 0.0
+    for eid in route:
+        best: tuple[float, int, Crossing | None, Crossing | None] = (math.inf, 0, None, None)
+        for k in range(len(build.edges[eid]["lanes"])):
+            ln = lanes[(eid, k)]
+            s0, s1 = 0.0, float(ln.s[-1])
+            ends: list[Crossing | None] = []
+            for pos in (s0, s1):
+                after = ends[0][0] if ends and ends[0] else cursor
+                point, tangent, normal, width = _section(ln, pos)
+                ends.append(_crossing(xy, point, tangent, normal, width / 2.0, after, max_gap))
+            score = min((abs(c[1]) for c in ends if c), default=math.inf)
+            if k == 0 or score < best[0]:
+                best = (score, k, ends[0], ends[1])
+        _, k, c0, c1 = best
+        out.append((k, c0, c1))
+        cursor = c1[0] if c1 else (c0[0] if c0 else cursor)
+    return out
+
+
 def _thin(xy: np.ndarray, spacing: float) -> np.ndarray:
     keep = [0]
     for i in range(1, len(xy)):
@@ -150,24 +213,25 @@ def _thin(xy: np.ndarray, spacing: float) -> np.ndarray:
 # ---- fitting --------------------------------------------------------------------------------------------
 def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]]],
               cfg: TrafficLaneConfig = TrafficLaneConfig()) -> LaneFit:
-    """Fit lane offsets and junction passages to the tracks, each with its matched route (edge ids of
-    ``build``)."""
+    """Fit lane offsets, lane ends and junction passages to the tracks, each with its matched route (edge
+    ids of ``build``)."""
     lanes = _lanes(build, cfg.spacing)
     internal = {(c["from"], c["fromLane"], c["to"], c["toLane"]) for c in build.connections if c["internal"]}
     cos_tol = math.cos(math.radians(cfg.heading_tol_deg))
     lane_pts: dict[LaneKey, list[tuple[np.ndarray, np.ndarray, int]]] = defaultdict(list)
+    end_offsets: dict[tuple[LaneKey, int], list[tuple[float, int]]] = defaultdict(list)
     passage_paths: dict[PassageKey, list[np.ndarray]] = defaultdict(list)
     for n_tr, (tr, route) in enumerate(routed):
         xy_all = np.column_stack([tr.x, tr.y])
         keep = _thin(xy_all, cfg.spacing)
         xy, psi = xy_all[keep], np.asarray(tr.psi)[keep]
         head = np.column_stack([np.cos(psi), np.sin(psi)])
-        on_edge: list[tuple[int, int, int]] = []  # (point, route index, lane)
+        on_edge: dict[int, list[int]] = defaultdict(list)  # route index -> points on it
         for ri, eid in enumerate(route):
             best = np.full(len(xy), np.inf)
             best_k = np.full(len(xy), -1)
             best_off = np.zeros(len(xy))
-            best_u = np.zeros(len(xy))
+            best_s = np.zeros(len(xy))
             for k in range(len(build.edges[eid]["lanes"])):
                 ln = lanes[(eid, k)]
                 d, s, seg = project_onto_polyline(xy, ln.dense)
@@ -182,21 +246,31 @@ def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]
                 best = np.where(ok, d, best)
                 best_k = np.where(ok, k, best_k)
                 best_off = np.where(ok, off, best_off)
-                best_u = np.where(ok, s / max(length, 1e-9), best_u)
+                best_s = np.where(ok, s, best_s)
             for k in np.unique(best_k[best_k >= 0]):
                 sel = best_k == k
-                lane_pts[(eid, int(k))].append((best_u[sel], best_off[sel], n_tr))  # tracks of several recordings share ids
-            on_edge += [(int(i), ri, int(best_k[i])) for i in np.flatnonzero(best_k >= 0)]
-        # junction passages: from the last point on route edge i to the first on edge i + 1
-        by_ri: dict[int, list[tuple[int, int]]] = defaultdict(list)
-        for i, ri, k in sorted(on_edge):
-            by_ri[ri].append((i, k))
+                length = lanes[(eid, int(k))].s[-1]
+                lane_pts[(eid, int(k))].append((best_s[sel] / max(length, 1e-9), best_off[sel], n_tr))  # tracks of several recordings share ids
+            on_edge[ri] = [int(i) for i in np.flatnonzero(best_k >= 0)]
+        # lane ends: where the track crossed them; junction passages: from crossing the end of route edge
+        # i to crossing the start of edge i + 1 (else from its last point on edge i to its first on i + 1)
+        crossings = _route_crossings(xy, route, build, lanes, cfg.max_gap)
+        for ri, (k, c0, c1) in enumerate(crossings):
+            for end, c in ((0, c0), (1, c1)):
+                if c is not None:
+                    end_offsets[((route[ri], k), end)].append((c[1], n_tr))
         for ri in range(len(route) - 1):
-            if not by_ri.get(ri) or not by_ri.get(ri + 1):
-                continue
-            (i0, k0), (i1, k1) = max(by_ri[ri]), min(by_ri[ri + 1])
+            (k0, _, c_out), (k1, c_in, _) = crossings[ri], crossings[ri + 1]
             key = (route[ri], k0, route[ri + 1], k1)
-            if key in internal and i1 > i0:
+            if c_out is not None and c_in is not None and c_in[0] > c_out[0]:
+                if key in internal:
+                    inner = xy[int(math.floor(c_out[0])) + 1 : int(math.ceil(c_in[0]))]
+                    passage_paths[key].append(np.vstack([_at(xy, c_out[0]), inner, _at(xy, c_in[0])]))
+                continue
+            if not on_edge.get(ri) or not on_edge.get(ri + 1) or key not in internal:
+                continue
+            i0, i1 = max(on_edge[ri]), min(on_edge[ri + 1])
+            if i1 > i0:
                 passage_paths[key].append(xy[i0 : i1 + 1])
     fit = LaneFit()
     for key, parts in lane_pts.items():
@@ -209,6 +283,7 @@ def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]
         grid = ln.s / max(ln.s[-1], 1e-9)
         prof = _profile(grid, u, off, ln.s[-1], cfg)
         fit.lanes[key] = (grid, _limit(prof, ln.width, cfg.min_width), len(u), n_tracks)
+    _anchor_ends(lanes, fit, end_offsets, cfg)
     _blend_road_joins(build, lanes, fit, cfg)
     for key, paths in passage_paths.items():
         if len(paths) >= cfg.min_tracks:
@@ -231,6 +306,35 @@ def _profile(grid: np.ndarray, u: np.ndarray, off: np.ndarray, length: float, cf
         return np.full_like(grid, float(np.median(med[good])))
     coef = np.polyfit(centres[good], med[good], deg)
     return np.polyval(coef, np.clip(grid, centres[good].min(), centres[good].max()))
+
+
+def _anchor_ends(lanes: dict[LaneKey, _Lane], fit: LaneFit, end_offsets: dict[tuple[LaneKey, int], list[tuple[float, int]]],
+                 cfg: TrafficLaneConfig) -> None:
+    """Move each lane end to the median of where the traffic crossed it (at least ``min_tracks`` tracks),
+    blended over ``end_blend`` into the fitted profile; a lane without a fitted profile (too short, or
+    too little traffic inside it) runs straight between its anchored ends."""
+    anchors: dict[LaneKey, dict[int, float]] = defaultdict(dict)
+    for (key, end), values in end_offsets.items():
+        if len({t for _, t in values}) >= cfg.min_tracks:
+            anchors[key][end] = float(np.median([v for v, _ in values]))
+    for key, ends in sorted(anchors.items()):
+        ln = lanes[key]
+        grid = ln.s / max(ln.s[-1], 1e-9)
+        at = {0: 0.0, 1: float(ln.s[-1])}
+        f = fit.lanes.get(key)
+        if f is None:
+            a0, a1 = ends.get(0, ends.get(1, 0.0)), ends.get(1, ends.get(0, 0.0))
+            off = np.interp(ln.s, [at[0], at[1]], [a0, a1])
+            pts, trk = 0, max(len({t for _, t in end_offsets.get((key, e), [])}) for e in ends)
+        else:
+            off, pts, trk = f[1].copy(), f[2], f[3]
+            span = min(cfg.end_blend, (at[1] - at[0]) / 2.0)
+            for end, value in ends.items():
+                dist = np.abs(ln.s - at[end])
+                w = np.clip(1.0 - dist / max(span, 1e-9), 0.0, 1.0)
+                w = w * w * (3.0 - 2.0 * w)
+                off = off + w * (value - float(np.interp(at[end], ln.s, off)))
+        fit.lanes[key] = (grid, _limit(off, ln.width, cfg.min_width), pts, trk)
 
 
 def _limit(off: np.ndarray, width: np.ndarray, min_width: float) -> np.ndarray:

@@ -141,3 +141,56 @@ def test_the_manifest_says_which_geometry(tmp_path: Path) -> None:
     assert manifest["network"]["lane_geometry"] == {"kind": "lanelet", "lanes": {}, "passages": {}}
     on_disk = json.loads((tmp_path / "lanelet" / "manifest.json").read_text())
     assert on_disk["network"]["lane_geometry"]["kind"] == "lanelet"
+
+
+def test_a_lanelet_too_short_to_fit_moves_its_ends_to_where_the_traffic_crosses_them(tmp_path: Path) -> None:
+    """A 2 m lanelet between the wide arc and the wide straight has no recorded point far enough inside
+    it to fit an offset; its lane ends go where the traffic crosses them, so the lane runs with the
+    traffic instead of jogging out to the lanelet's centre line and back."""
+    m = mf.TinyMap("stub")
+    arc_id = mf._strip(m, mf.arc((0.0, 0.0), R, -math.pi / 2, 0.0, 31), WIDE, mf.CURB, mf.CURB)
+    _, l1, _, r1 = mf._ends(m, arc_id)
+    stub = mf._strip(m, mf.line((R, 0.0), (R, 2.0), 3), WIDE, mf.CURB, mf.CURB, left_ends=(l1, None), right_ends=(r1, None))
+    _, l2, _, r2 = mf._ends(m, stub)
+    straight = mf._strip(m, mf.line((R, 2.0), (R, 40.0), 9), WIDE, mf.CURB, mf.CURB, left_ends=(l2, None),
+                         right_ends=(r2, None))
+    m.successors = {arc_id: (stub,), stub: (straight,), straight: ()}
+    osm = m.write(tmp_path / "map")
+    csvs = {}
+    for k in range(6):
+        csvs[k] = tmp_path / f"vehicle_tracks_{k:03d}.csv"
+        write_track(csvs[k], inner_path(3.5 + 0.2 * (k - 3)), speed=7.0, track_id=1)
+    convert_scenario(ConvertRequest(osm, tmp_path / "out", csvs, lane_geometry="traffic"))
+    net = sumolib.net.readNet(str(tmp_path / "out" / "stub.net.xml"), withInternal=True)
+    (lane,) = _lane_of(net, stub)
+    x = np.array(lane.getShape())[:, 0]
+    assert np.all(np.abs(x - (R - 3.5)) < 0.6), x
+
+
+def test_routes_keep_their_edges_on_the_fitted_lanes(tmp_path: Path) -> None:
+    """Lanes moved to one stream of traffic must not pull another onto a wrong route: the traffic
+    geometry keeps every route matched where the lanes cover the lanelets and only re-places its depart
+    and arrival positions on the moved lanes; a route that does not exist on a network is refused."""
+    from lxml import etree
+
+    from converters.matching import Matcher
+    from converters.sumonet import read_sumo_net
+    from converters.tracks import read_tracks
+
+    routes = {}
+    for geometry in ("lanelet", "traffic"):
+        _, net_file, csvs = _convert(tmp_path / geometry, geometry)
+        rou = etree.parse(str(net_file.parent / "recordings" / "003.rou.xml")).getroot()
+        (veh,) = rou.iterfind("vehicle")
+        routes[geometry] = veh.find("route").get("edges").split()
+        net = sumolib.net.readNet(str(net_file))
+        first = net.getEdge(routes[geometry][0]).getLane(int(veh.get("departLane")))
+        assert 0.0 <= float(veh.get("departPos")) <= first.getLength() + 1e-6
+    assert routes["traffic"] == routes["lanelet"]
+    matcher = Matcher(read_sumo_net(net_file))
+    tr = read_tracks(csvs[3]).tracks[0]
+    result = matcher.match(tr)
+    assert matcher.reposition(tr, result).edges == result.edges
+    from dataclasses import replace
+
+    assert matcher.reposition(tr, replace(result, edges=result.edges + ("no_such_edge",))) is None
