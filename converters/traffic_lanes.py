@@ -56,8 +56,12 @@ class TrafficLaneConfig:
     spacing: float = 0.5  # resampling of lane shapes and thinning of recorded points
     samples: int = 24  # points of a fitted junction passage
     end_blend: float = 5.0
-    max_gap: float = 5.0
-  # a lane end counts as crossed between two recorded points at most this far apart
+    max_gap: float = 5.0  # a lane end counts as crossed between two recorded points at most this far apart
+    #: move lane ends to the median of where the traffic crosses them (off by default: on FT it halves the
+    #: route length error, 6 -> 3.5 % median, but where streams part the lane follows the larger one,
+    #: fewer recorded points lie in their lanes, 99.4 -> 97.9 %, and the SUMO driver fails more often,
+    #: B 77.8 -> 68.3 % success; see README "Lane geometry")
+    end_anchors: bool = False
 
     def __post_init__(self) -> None:
         for name in ("bin_length", "min_width", "spacing", "end_blend", "max_gap"):
@@ -68,6 +72,8 @@ class TrafficLaneConfig:
         if not 0.0 < self.heading_tol_deg <= 90.0:
             raise ConfigError(f"TrafficLaneConfig.heading_tol_deg={self.heading_tol_deg!r} must be in (0, 90]; "
                               "use an angle in degrees, e.g. 45")
+        if not isinstance(self.end_anchors, bool):
+            raise ConfigError(f"TrafficLaneConfig.end_anchors={self.end_anchors!r} must be True or False")
         if self.samples < 3:
             raise ConfigError(f"TrafficLaneConfig.samples={self.samples!r} must be >= 3; use e.g. 24")
 
@@ -283,7 +289,8 @@ def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]
         grid = ln.s / max(ln.s[-1], 1e-9)
         prof = _profile(grid, u, off, ln.s[-1], cfg)
         fit.lanes[key] = (grid, _limit(prof, ln.width, cfg.min_width), len(u), n_tracks)
-    _anchor_ends(lanes, fit, end_offsets, cfg)
+    if cfg.end_anchors:
+        _anchor_ends(lanes, fit, end_offsets, cfg)
     _blend_road_joins(build, lanes, fit, cfg)
     for key, paths in passage_paths.items():
         if len(paths) >= cfg.min_tracks:

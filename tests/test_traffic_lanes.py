@@ -16,6 +16,7 @@ import sumolib
 
 import maps_factory as mf
 from converters.scenario import ConvertRequest, convert_scenario
+from converters.traffic_lanes import TrafficLaneConfig
 from shail_sumo.errors import ConfigError, InputError
 from test_route_detours import write_track
 
@@ -143,10 +144,10 @@ def test_the_manifest_says_which_geometry(tmp_path: Path) -> None:
     assert on_disk["network"]["lane_geometry"]["kind"] == "lanelet"
 
 
-def test_a_lanelet_too_short_to_fit_moves_its_ends_to_where_the_traffic_crosses_them(tmp_path: Path) -> None:
+def test_end_anchors_move_a_lanelet_too_short_to_fit_to_where_the_traffic_crosses_it(tmp_path: Path) -> None:
     """A 2 m lanelet between the wide arc and the wide straight has no recorded point far enough inside
-    it to fit an offset; its lane ends go where the traffic crosses them, so the lane runs with the
-    traffic instead of jogging out to the lanelet's centre line and back."""
+    it to fit an offset; with ``end_anchors`` its lane ends go where the traffic crosses them, so the lane
+    runs with the traffic instead of jogging out towards the lanelet's centre line and back."""
     m = mf.TinyMap("stub")
     arc_id = mf._strip(m, mf.arc((0.0, 0.0), R, -math.pi / 2, 0.0, 31), WIDE, mf.CURB, mf.CURB)
     _, l1, _, r1 = mf._ends(m, arc_id)
@@ -160,11 +161,16 @@ def test_a_lanelet_too_short_to_fit_moves_its_ends_to_where_the_traffic_crosses_
     for k in range(6):
         csvs[k] = tmp_path / f"vehicle_tracks_{k:03d}.csv"
         write_track(csvs[k], inner_path(3.5 + 0.2 * (k - 3)), speed=7.0, track_id=1)
-    convert_scenario(ConvertRequest(osm, tmp_path / "out", csvs, lane_geometry="traffic"))
-    net = sumolib.net.readNet(str(tmp_path / "out" / "stub.net.xml"), withInternal=True)
-    (lane,) = _lane_of(net, stub)
-    x = np.array(lane.getShape())[:, 0]
-    assert np.all(np.abs(x - (R - 3.5)) < 0.6), x
+    offsets = {}
+    for anchors in (False, True):
+        out = tmp_path / f"anchors_{anchors}"
+        convert_scenario(ConvertRequest(osm, out, csvs, lane_geometry="traffic",
+                                        traffic=TrafficLaneConfig(end_anchors=anchors)))
+        net = sumolib.net.readNet(str(out / "stub.net.xml"), withInternal=True)
+        (lane,) = _lane_of(net, stub)
+        offsets[anchors] = np.array(lane.getShape())[:, 0] - R
+    assert np.all(np.abs(offsets[True] + 3.5) < 0.6), offsets
+    assert np.all(np.abs(offsets[False] + 3.5) > 1.0), offsets  # the default leaves the ends on the centre line's side
 
 
 def test_routes_keep_their_edges_on_the_fitted_lanes(tmp_path: Path) -> None:
