@@ -184,9 +184,9 @@ Crossing = tuple[float, float]  # (fractional index into the track's points, lat
 
 def _route_crossings(xy: np.ndarray, route: Sequence[str], build: "NetworkBuild", lanes: dict[LaneKey, _Lane],
                      max_gap: float) -> list[tuple[int, Crossing | None, Crossing | None]]:
-    """Per route edge (in order along the track): the lane driven, and where the track crossed that lane's
-    start and end cross-sections, each ``None`` when it did
-    not (the track began or ended on that edge, or left its lanelet there)."""
+    """Per route edge (in order along the track): the lane driven (of a multi-lane edge, the one crossed
+    nearest its centre line) and where the track crossed that lane's start and end cross-sections, each
+    ``None`` when it did not (the track began or ended on that edge, or left its lanelet there)."""
     out: list[tuple[int, Crossing | None, Crossing | None]] = []
     cursor = 0.0
     for eid in route:
