@@ -10,9 +10,11 @@ the track CSVs with the csv module and numpy) and measures, per scene and record
 2. points in route lanes - share of recorded points lying within the lanes (and junction-internal lanes)
                            of their track's route: of all points (informative) and of the points inside
                            some lanelet polygon of the map (target)
-3. route length error   - |route length along lanes / recorded path length - 1| (median and p90), and
-                           the routes more than 30 % longer than the recorded path; routes through a
-                           turnaround connection (informative)
+3. route length error   - |route length along lanes / recorded path length - 1| (median and p90): of
+                           whole tracks (informative) and of each track from its first to its last
+                           point inside some lanelet polygon (target; a route cannot run where the map
+                           has no lanelet), and the routes more than 30 % longer than the recorded
+                           path; routes through a turnaround connection (informative)
 4. right of way         - every Lanelet2 ``right_of_way`` regulatory element is mirrored by link states
                            (yield lanelet -> minor links, right_of_way lanelet -> major links)
 5. conversion time      - optional wall time of ``shail-sumo convert-scenario`` pinned to one core
@@ -1229,6 +1231,12 @@ class RecordingMetrics:
     # ... of those, within their route's lanes (the rule of points_inside)
     points_on_map_inside: int = 0
     points_on_map_share: float | None = None
+    # the length measure on the map: each track from its first to its last point inside some lanelet
+    # polygon (a route cannot run where the map has no lanelet); the targets apply to it when measured
+    length_errors_on_map: dict[str, float] = field(default_factory=dict)
+    length_off_map: int = 0  # tracks long enough to measure with no (or too short a) part on the map
+    length_error_on_map_median: float | None = None
+    length_error_on_map_p90: float | None = None
     error: str | None = None
     seconds: float = 0.0
 
@@ -1273,6 +1281,14 @@ def measure_recording(
             res.points_on_map_inside += int((on_map & inside).sum())
         if route_turnaround(index, edges):
             res.turnaround_routes.append(key)
+        if polygons is not None:
+            where = np.flatnonzero(on_map)
+            part = pts[where[0] : where[-1] + 1] if len(where) else pts[:0]
+            on_signed = route_length_error_signed(index, edges, part) if len(part) >= 2 else None
+            if on_signed is not None:
+                res.length_errors_on_map[key] = round(abs(on_signed), 6)
+            elif recorded_path_length(pts) >= MIN_PATH_LENGTH_M:  # short tracks count as skipped below
+                res.length_off_map += 1
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
             res.length_skipped_short += 1
             continue
@@ -1296,6 +1312,10 @@ def measure_recording(
         errs = np.fromiter(res.length_errors.values(), dtype=float)
         res.length_error_median = float(np.median(errs))
         res.length_error_p90 = float(np.percentile(errs, 90))
+    if res.length_errors_on_map:
+        errs = np.fromiter(res.length_errors_on_map.values(), dtype=float)
+        res.length_error_on_map_median = float(np.median(errs))
+        res.length_error_on_map_p90 = float(np.percentile(errs, 90))
     res.seconds = time.perf_counter() - t0
     return res
 
@@ -1486,9 +1506,13 @@ def recording_failures(scene: str, m: RecordingMetrics) -> list[str]:
     # map cannot be in any lane; the target is on the points inside the map's lanelets
     if m.points_on_map_share is None or m.points_on_map_share < POINTS_ON_MAP_TARGET:
         fails.append("points on map")
-    if m.length_error_median is None or m.length_error_median > LENGTH_ERROR_MEDIAN_TARGET:
+    # likewise the length targets apply to the part of each track on the map where it was measured
+    on_map = m.length_error_on_map_median is not None
+    median = m.length_error_on_map_median if on_map else m.length_error_median
+    p90 = m.length_error_on_map_p90 if on_map else m.length_error_p90
+    if median is None or median > LENGTH_ERROR_MEDIAN_TARGET:
         fails.append("length")
-    if m.length_error_p90 is None or m.length_error_p90 > LENGTH_ERROR_P90_TARGET:
+    if p90 is None or p90 > LENGTH_ERROR_P90_TARGET:
         fails.append("length p90")
     if m.routes_longer_count > 0:
         fails.append("longer")
@@ -1591,6 +1615,9 @@ def print_report(reports: Sequence[SceneReport]) -> None:
                 "—" if m.length_error_median is None
                 else f"{100 * m.length_error_median:.1f} / {100 * (m.length_error_p90 or 0.0):.1f} %"
             )
+            if m.length_error_on_map_median is not None:  # on the map (all points)
+                length = (f"{100 * m.length_error_on_map_median:.1f} / {100 * (m.length_error_on_map_p90 or 0.0):.1f} %"
+                          f" ({length.removesuffix(' %')})")
             table.add_row(
                 rep.scene, f"{m.recording:03d}", str(m.tracks),
                 f"{_fmt_pct(m.connected_share)} ({m.connected}/{m.tracks})",

@@ -835,3 +835,22 @@ def test_all_mode_with_a_stand_in_converter(tmp_path: Path, net_path: Path, monk
     assert "--recordings" in ws["conversion"]["command"] and "2" in ws["conversion"]["command"]
     assert ws["right_of_way_passed"] == 1 and ws["recordings"][0]["connected_share"] == 1.0
     assert ws["passed"] is True and rep["passed"] is True
+
+
+def test_length_error_on_the_map_leaves_out_what_was_driven_off_it(index: object) -> None:
+    """A route cannot run where the map has no lanelet: a track that drives on along the main road and
+    then 40 m off every lane counts as 31 % short of its recorded path, but as it should from its first
+    to its last point on the map; the length targets apply to that measure."""
+    polys = _junction_polygons(**{"150": _rect(0.0, -3.2, 200.0, 0.0)})
+    off = np.column_stack([np.full(41, 100.0), np.linspace(-0.6, 38.4, 41)])  # north, off the map
+    tracks = {1: np.vstack([_line(10.0, 100.0), off]), 2: off.copy(), 3: _line(10.0, 190.0)}
+    routes = {1: ROUTE_MAIN, 2: ROUTE_MAIN, 3: ROUTE_MAIN}
+    m = fb.measure_recording(index, tracks, routes, 0, polys)
+    assert m.length_errors["1"] > 0.25 and m.length_errors_on_map["1"] < 0.02
+    assert "2" not in m.length_errors_on_map and m.length_off_map == 1  # never on the map
+    assert m.length_errors_on_map["3"] == pytest.approx(m.length_errors["3"])
+    assert m.length_error_on_map_p90 < fb.LENGTH_ERROR_P90_TARGET < m.length_error_p90
+    fails = fb.recording_failures("X", m)
+    assert "length p90" not in fails and "length" not in fails
+    bare = fb.measure_recording(index, tracks, routes, 0)  # without the map: the all-points measure
+    assert bare.length_error_on_map_p90 is None and "length p90" in fb.recording_failures("X", bare)
