@@ -268,14 +268,14 @@ def test_configs_in_the_repository_are_valid() -> None:
     trains = [j for j in jobs if j.kind == "train"]
     evals = [j for j in jobs if j.kind == "eval"]
     # A: bc, gail, hail, shail smooth x 5; shail constant and three ablations x 3; B: bc, gail, hail, shail x 5;
-    # SHAIL smooth at 2 M steps, A, B and C x 5
-    assert len(trains) == 4 * 5 + 4 * 3 + 4 * 5 + 3 * 5
+    # SHAIL smooth at 2 M steps, A, B and C x 5; C: bc, gail, hail x 5
+    assert len(trains) == 4 * 5 + 4 * 3 + 4 * 5 + 3 * 5 + 3 * 5
     ab = [j for j in evals if j.experiment in ("A", "B") and j.test is None]
     c = [j for j in evals if j.experiment == "C"]
     zero = [j for j in evals if Path(j.dir).name.startswith("zero_shot_")]
-    assert len(ab) == len(trains) - 5 + 6  # A and B: one per training run, expert, idm, sumo once each
-    assert len(c) == 2 * (5 + 3)  # C: FT and EP of SHAIL (smooth, 2M) x 5 and of the 3 baselines
-    assert len(zero) == 3 + 3 * 5  # B on EP 0-4: 3 baselines, HAIL + SHAIL smooth + SHAIL 2M x 5
+    assert len(ab) == len(trains) - 4 * 5 + 6  # A and B: one per training run, expert, idm, sumo once each
+    assert len(c) == 2 * (4 * 5 + 3)  # C: FT and EP of BC, GAIL, HAIL, SHAIL (smooth, 2M) x 5 and of 3 baselines
+    assert len(zero) == 3 + 5 * 5  # B on EP 0-4: 3 baselines, BC, GAIL, HAIL, SHAIL smooth, SHAIL 2M x 5
     assert len(evals) == len(ab) + len(c) + len(zero)
     assert {Path(j.dir).name for j in c} == {"eval_FT", "eval_EP"}
     assert {Path(j.dir).name for j in zero} == {"zero_shot_EP_0-4"}
