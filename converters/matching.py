@@ -76,6 +76,11 @@ class MissingLink:
     turned: bool = False
 
 
+def _front(tr: Track) -> np.ndarray:
+    """The front bumper at the track's first point (SUMO's depart position is the vehicle's front)."""
+    return np.array([tr.x[0], tr.y[0]]) + 0.5 * tr.length * np.array([np.cos(tr.psi[0]), np.sin(tr.psi[0])])
+
+
 @dataclass(frozen=True)
 class State:
     """An edge (``to`` is None) or a passage from ``edge`` to ``to`` through internal lanes."""
@@ -354,8 +359,7 @@ class Matcher:
         route = result.edges
         if any(e not in self.net.edges for e in route) or any(b not in self.edge_succ.get(a, ()) for a, b in zip(route, route[1:])):
             return None
-        front = np.array([tr.x[0], tr.y[0]]) + 0.5 * tr.length * np.array([np.cos(tr.psi[0]), np.sin(tr.psi[0])])
-        depart_lane, depart_pos = self._position(route[0], front)
+        depart_lane, depart_pos = self._position(route[0], _front(tr))
         arrival_pos = self._position(route[-1], np.array([tr.x[-1], tr.y[-1]]))[1]
         return replace(result, depart_lane=depart_lane, depart_pos=depart_pos, arrival_pos=arrival_pos)
 
@@ -502,8 +506,7 @@ class Matcher:
 
     def _depart(self, tr: Track, first: State) -> tuple[int, float]:
         """Depart lane and front-bumper position on the route's first edge."""
-        front = np.array([tr.x[0], tr.y[0]]) + 0.5 * tr.length * np.array([np.cos(tr.psi[0]), np.sin(tr.psi[0])])
-        lane, pos = self._position(first.edge, front)
+        lane, pos = self._position(first.edge, _front(tr))
         if first.to is not None:  # starts inside a junction: enter at the end of the incoming edge
             pos = self.net.edges[first.edge][lane].length
         return lane, pos

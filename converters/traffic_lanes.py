@@ -193,9 +193,8 @@ def _route_crossings(xy: np.ndarray, route: Sequence[str], build: "NetworkBuild"
         best: tuple[float, int, Crossing | None, Crossing | None] = (math.inf, 0, None, None)
         for k in range(len(build.edges[eid]["lanes"])):
             ln = lanes[(eid, k)]
-            s0, s1 = 0.0, float(ln.s[-1])
             ends: list[Crossing | None] = []
-            for pos in (s0, s1):
+            for pos in (0.0, float(ln.s[-1])):
                 after = ends[0][0] if ends and ends[0] else cursor
                 point, tangent, normal, width = _section(ln, pos)
                 ends.append(_crossing(xy, point, tangent, normal, width / 2.0, after, max_gap))
@@ -327,20 +326,15 @@ def _anchor_ends(lanes: dict[LaneKey, _Lane], fit: LaneFit, end_offsets: dict[tu
     for key, ends in sorted(anchors.items()):
         ln = lanes[key]
         grid = ln.s / max(ln.s[-1], 1e-9)
-        at = {0: 0.0, 1: float(ln.s[-1])}
         f = fit.lanes.get(key)
         if f is None:
             a0, a1 = ends.get(0, ends.get(1, 0.0)), ends.get(1, ends.get(0, 0.0))
-            off = np.interp(ln.s, [at[0], at[1]], [a0, a1])
+            off = (1.0 - grid) * a0 + grid * a1
             pts, trk = 0, max(len({t for _, t in end_offsets.get((key, e), [])}) for e in ends)
         else:
-            off, pts, trk = f[1].copy(), f[2], f[3]
-            span = min(cfg.end_blend, (at[1] - at[0]) / 2.0)
+            off, pts, trk = f[1], f[2], f[3]
             for end, value in ends.items():
-                dist = np.abs(ln.s - at[end])
-                w = np.clip(1.0 - dist / max(span, 1e-9), 0.0, 1.0)
-                w = w * w * (3.0 - 2.0 * w)
-                off = off + w * (value - float(np.interp(at[end], ln.s, off)))
+                off = _blend_end(off, ln.s, end, value, cfg.end_blend)
         fit.lanes[key] = (grid, _limit(off, ln.width, cfg.min_width), pts, trk)
 
 
@@ -367,12 +361,17 @@ def _blend_road_joins(build: "NetworkBuild", lanes: dict[LaneKey, _Lane], fit: L
     for (key, end), value in sorted(target.items()):
         ln = lanes[key]
         grid, off, pts, trk = fit.lanes.get(key, (ln.s / max(ln.s[-1], 1e-9), np.zeros(len(ln.s)), 0, 0))
-        dist = ln.s if end == 0 else ln.s[-1] - ln.s
-        span = min(cfg.end_blend, ln.s[-1] / 2.0)
-        w = np.clip(1.0 - dist / max(span, 1e-9), 0.0, 1.0)
-        w = w * w * (3.0 - 2.0 * w)
-        off = off + w * (value - off[0 if end == 0 else -1])
-        fit.lanes[key] = (grid, off, pts, trk)
+        fit.lanes[key] = (grid, _blend_end(off, ln.s, end, value, cfg.end_blend), pts, trk)
+
+
+def _blend_end(off: np.ndarray, s: np.ndarray, end: int, value: float, blend: float) -> np.ndarray:
+    """An offset profile (arc positions ``s``) moved to ``value`` at its start (``end`` 0) or end (1),
+    the change fading out (smoothstep) over ``blend`` metres, at most half the lane."""
+    dist = s if end == 0 else s[-1] - s
+    span = min(blend, s[-1] / 2.0)
+    w = np.clip(1.0 - dist / max(span, 1e-9), 0.0, 1.0)
+    w = w * w * (3.0 - 2.0 * w)
+    return off + w * (value - off[0 if end == 0 else -1])
 
 
 # ---- applying ---------------------------------------------------------------------------------------------
