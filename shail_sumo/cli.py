@@ -348,6 +348,9 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                                                               "checkpoint (RUN/checkpoint) to its full step count")
     p.add_argument("--steps", type=int, default=None,
                    help="gail, hail, shail: low-level environment steps (default 1,000,000)")
+    p.add_argument("--max-epochs", type=int, default=None,
+                   help="bc: the most epochs before it stops (default 200; it stops earlier when the held-out "
+                        "NLL has not improved for 15 epochs)")
     p.add_argument("--options", choices=("constant", "smooth"), default="constant",
                    help="hail, shail: the options' controller family (default constant, the paper's)")
     p.add_argument("--speeds", type=_speed_list, default=None, metavar="V,V,...",
@@ -382,7 +385,7 @@ def _resume(run: Path) -> int:
                          "'shail-sumo train'") from None
     if model not in ("gail", "hail", "shail"):
         raise InputError(f"--resume {run}: a {model!r} run; --resume continues gail, hail and shail runs "
-                         "(bc trains in seconds: train it anew)")
+                         "(bc keeps no checkpoint: train it anew)")
     if (run / "status").is_file() and (run / "status").read_text().strip() == "done":
         print(f"{run}: already complete")
         return 0
@@ -444,6 +447,10 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
     if args.steps is not None and args.steps < 1:
         raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
+    if args.max_epochs is not None and args.model != "bc":
+        raise InputError(f"--max-epochs is for bc; {args.model} trains for --steps")
+    if args.max_epochs is not None and args.max_epochs < 1:
+        raise InputError(f"--max-epochs {args.max_epochs}: give a positive number of epochs, e.g. 200")
     scenarios = scenario_list(args.scenario)  # one directory given twice is refused before anything is written
     if args.experiment == "C" and len(scenarios) < 2:
         raise InputError(f"--experiment C trains on several scenes; give two or more after --scenario, e.g. "
@@ -483,7 +490,7 @@ def cmd_train(args: argparse.Namespace) -> int:
             _train_with_status(args.out, lambda: train_gail(scenarios, data, gcfg, args.out, progress=advance))
         print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
         return 0
-    cfg = BCConfig(seed=args.seed)
+    cfg = BCConfig(seed=args.seed, **({"max_epochs": args.max_epochs} if args.max_epochs else {}))
     with _progress(f"BC, experiment {args.experiment}, seed {args.seed} (epochs, early stopping)",
                    cfg.max_epochs) as advance:
         policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard", progress=advance)

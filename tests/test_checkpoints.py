@@ -85,12 +85,16 @@ def test_train_bad_input_exits_2_and_writes_nothing(tmp_path: Path) -> None:
         (["--model", "gail", "--scenario", str(SCN), "--steps", "0", "--out", str(tmp_path / "r2")], "--steps"),
         (["--resume", str(tmp_path / "nothing")], "config.json"),
         (["--model", "gail", "--out", str(tmp_path / "r3")], "--scenario"),
+        (["--model", "gail", "--scenario", str(SCN), "--max-epochs", "5", "--out", str(tmp_path / "r4")],
+         "--max-epochs is for bc"),
+        (["--model", "bc", "--scenario", str(SCN), "--max-epochs", "0", "--out", str(tmp_path / "r5")],
+         "--max-epochs 0"),
     ]
     for args, says in cases:
         proc = _cli("train", *args)
         assert proc.returncode == 2 and says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1
-    assert not any((tmp_path / r).exists() for r in ("r1", "r2", "r3"))
+    assert not any((tmp_path / r).exists() for r in ("r1", "r2", "r3", "r4", "r5"))
 
 
 def test_shail_resumes_from_its_checkpoint(tmp_path: Path) -> None:

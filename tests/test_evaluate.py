@@ -52,9 +52,11 @@ def test_train_bc_then_evaluate_the_run(tmp_path: Path) -> None:
     shutil.copytree(SYNTHETIC_SCENARIO, scn)
     run = tmp_path / "run"
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "train", "--model", "bc", "--experiment", "A",
-                           "--scenario", str(scn), "--seed", "3", "--out", str(run)], capture_output=True, text=True, cwd=REPO)
+                           "--scenario", str(scn), "--seed", "3", "--max-epochs", "4", "--out", str(run)], capture_output=True,
+                          text=True, cwd=REPO)
     assert proc.returncode == 0, proc.stderr
-    assert (run / "policy.pt").is_file() and json.loads((run / "config.json").read_text())["model"] == "bc"
+    run_cfg = json.loads((run / "config.json").read_text())
+    assert (run / "policy.pt").is_file() and run_cfg["model"] == "bc" and run_cfg["bc"]["max_epochs"] == 4
     out = tmp_path / "ev"
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--run", str(run), "--scenario", str(scn),
                            "--out", str(out), "--max-egos", "10"], capture_output=True, text=True, cwd=REPO)

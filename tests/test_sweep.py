@@ -43,6 +43,9 @@ model = "bc"
 """
 
 
+SLOW_TIMEOUT = 1800  # the slow tests' guard against a hang (the C test took 490 s on a machine ~3x slower than usual)
+
+
 def sweep(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "shail_sumo.cli", "sweep", *map(str, args)], capture_output=True,
                           text=True, timeout=timeout, cwd=REPO_ROOT)
@@ -223,6 +226,8 @@ steps = 30720   # checkpoints at 10,240 and 20,480 (every 5 rollouts), done at 3
     ("[models.foo]\nmodel = \"ppo\"\n", "models.foo.model: 'ppo' is unknown"),
     ("[models.bc2]\nmodel = \"bc\"\nsteps = 10\n", "models.bc2.steps: bc trains to early stopping"),
     ("[models.idm]\nseeds = [1]\n", "models.idm.seeds: idm is a baseline"),
+    ("[models.g]\nmodel = \"gail\"\nargs = [\"--max-epochs\", \"5\"]\n",
+     "models.g.args: --max-epochs is for bc; gail trains for 'steps'"),
     ("[models.h]\nmodel = \"hail\"\nargs = [\"--options\", \"wobbly\"]\n", "not valid for 'shail-sumo train'"),
     ("[models.h]\nmodel = \"hail\"\nargs = [\"--seed\", \"3\"]\n",
      "--seed is set by the sweep; set it with the key seeds"),
@@ -604,7 +609,7 @@ def test_tiny_sweep_on_one_node_and_on_a_two_node_cluster(tmp_path) -> None:
     from ray.cluster_utils import Cluster
 
     t0 = time.time()
-    res = sweep("--config", TINY, "--out", tmp_path / "one", "--cpus", 2)
+    res = sweep("--config", TINY, "--out", tmp_path / "one", "--cpus", 2, timeout=SLOW_TIMEOUT)
     one_s = time.time() - t0
     assert res.returncode == 0, res.stdout + res.stderr
     jobs = json.loads((tmp_path / "one" / "sweep.json").read_text())["jobs"]
@@ -615,7 +620,7 @@ def test_tiny_sweep_on_one_node_and_on_a_two_node_cluster(tmp_path) -> None:
         cluster.add_node(num_cpus=1)
         cluster.wait_for_nodes()
         t0 = time.time()
-        res = sweep("--config", TINY, "--out", tmp_path / "two", "--address", cluster.address)
+        res = sweep("--config", TINY, "--out", tmp_path / "two", "--address", cluster.address, timeout=SLOW_TIMEOUT)
         two_s = time.time() - t0
     finally:
         cluster.shutdown()
@@ -660,6 +665,7 @@ figure = false
 model = "expert"
 [models.bc]
 model = "bc"
+args = ["--max-epochs", "20"]   # 316,086 pairs from the two scenes: 200 epochs alone take ~10 min
 [[zero_shot]]
 experiment = "C"
 scenario = "{second}"
@@ -667,13 +673,14 @@ recordings = "3-4"
 """, second)
     out = tmp_path / "out"
     t0 = time.time()
-    res = sweep("--config", cfg, "--out", out, "--cpus", 2)
+    res = sweep("--config", cfg, "--out", out, "--cpus", 2, timeout=SLOW_TIMEOUT)
     seconds = time.time() - t0
     assert res.returncode == 0, res.stdout + res.stderr
     jobs = json.loads((out / "sweep.json").read_text())["jobs"]
     assert len(jobs) == 1 + 2 + 2 + 2 and all(status(Path(j["dir"])) == "done" for j in jobs)
     run = out / "C" / "bc" / "seed_1"
-    assert json.loads((run / "config.json").read_text())["experiment"] == "C"
+    run_cfg = json.loads((run / "config.json").read_text())
+    assert run_cfg["experiment"] == "C" and run_cfg["bc"]["max_epochs"] == 20
     for d in (run / "eval_SYN_Roundabout", run / "eval_SYN_Copy", run / "zero_shot_SYN_Copy_3-4",
               out / "C" / "expert" / "eval_SYN_Copy", out / "C" / "expert" / "zero_shot_SYN_Copy_3-4"):
         assert (d / "summary.json").is_file(), d

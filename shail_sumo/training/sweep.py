@@ -472,7 +472,8 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
         steps = m.get("steps")
         if steps is not None:
             if model == "bc":
-                raise _err(f"{mw}.steps", "bc trains to early stopping, not for a number of steps; remove 'steps'")
+                raise _err(f"{mw}.steps", "bc trains to early stopping, not for a number of steps; remove 'steps' "
+                                          "(args = [\"--max-epochs\", \"N\"] caps its epochs)")
             if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
                 raise _err(f"{mw}.steps", f"{steps!r} is not a positive number of low-level steps; use e.g. 1000000")
         m_scen = _resolve_scenario(f"{mw}.scenario", m["scenario"]) if "scenario" in m else scenario
@@ -498,6 +499,8 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
             scenario=m_scen)
         if learned:
             _check_args(f"{mw}.args", "train", ["--model", model], spec.train_args, TRAIN_OWNED)
+            if model != "bc" and any(a.split("=", 1)[0] == "--max-epochs" for a in spec.train_args):
+                raise _err(f"{mw}.args", f"--max-epochs is for bc; {model} trains for 'steps'")
         base = ["--model", model] if not learned else ["--run", "RUN"]
         _check_args(f"{mw}.eval_args", "evaluate", [*base, "--scenario", "S", "--out", "O"], spec.eval_args, EVAL_OWNED)
         models.append(spec)
