@@ -1472,7 +1472,8 @@ def run_conversion(
     ``extra_args`` (options about recorded traffic, e.g. ``--lane-geometry traffic``) are left out
     (map-only scene). A CLI that does not exist yet gives a non-zero return code, not an error.
     """
-    cmd = [find_cli(), "convert-scenario", "--scene", scene, "--data-root", str(data_root), "--out", str(out_dir)]
+    cli = find_cli()
+    cmd = [cli, "convert-scenario", "--scene", scene, "--data-root", str(data_root), "--out", str(out_dir)]
     if recordings:
         cmd[6:6] = ["--recordings", format_recordings(recordings)]
         cmd += list(extra_args)
@@ -1486,6 +1487,8 @@ def run_conversion(
     except subprocess.TimeoutExpired as exc:
         rc, err = -9, f"timed out after {timeout_s:.0f} s: {exc.stderr or ''}"
     seconds = time.perf_counter() - t0
+    if not Path(cli).resolve().is_relative_to(_REPO_ROOT):  # the report names no folder outside the project
+        cmd = [Path(cli).name if c == cli else c for c in cmd]
     return ConversionResult(cmd, seconds, rc, str(out_dir), bool(taskset), str(err)[-2000:])
 
 
@@ -1735,11 +1738,35 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"fidelity: {exc}", file=sys.stderr)
         return 2
     print_report(reports)
-    payload = report_to_json(reports)
+    roots = {_REPO_ROOT: ".", data_root: "<data-root>"}
+    if args.work is not None:
+        roots[args.work] = "<work>"
+    payload = portable_paths(report_to_json(reports), roots)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(payload, indent=2, default=_json_default), encoding="utf-8")
     return 0
+
+
+def portable_paths(obj: Any, roots: dict[Path, str]) -> Any:
+    """``obj`` (JSON data) with every string path under one of ``roots`` rewritten to start with that
+    root's label (the repository root: ``.``, the work folder: ``<work>``), so that a committed report
+    names no folder of the machine that measured it; the deepest root wins, other strings stay."""
+    labels = sorted(((str(Path(r).resolve()), lab) for r, lab in roots.items()), key=lambda t: -len(t[0]))
+
+    def one(value: Any) -> Any:
+        if isinstance(value, str) and value.startswith("/"):
+            for root, lab in labels:
+                if value == root or value.startswith(root + "/"):
+                    return lab + value[len(root):]
+            return value
+        if isinstance(value, dict):
+            return {k: one(v) for k, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [one(v) for v in value]
+        return value
+
+    return one(obj)
 
 
 def _json_default(obj: object) -> object:

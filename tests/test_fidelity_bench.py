@@ -835,6 +835,19 @@ def test_all_mode_with_a_stand_in_converter(tmp_path: Path, net_path: Path, monk
     assert "--recordings" in ws["conversion"]["command"] and "2" in ws["conversion"]["command"]
     assert ws["right_of_way_passed"] == 1 and ws["recordings"][0]["connected_share"] == 1.0
     assert ws["passed"] is True and rep["passed"] is True
+    # the report names no folder of this machine: the work folder and data root by label
+    assert str(tmp_path) not in out.read_text()
+    assert ws["scenario_dir"] == "<work>/WithTracks"
+    assert ws["conversion"]["command"][ws["conversion"]["command"].index("--data-root") + 1] == "<data-root>"
+
+
+def test_portable_paths_rewrites_only_paths_under_the_roots(tmp_path: Path) -> None:
+    work, inner = tmp_path / "w", tmp_path / "w" / "data"
+    data = {"a": [str(work / "FT"), str(inner / "maps"), str(tmp_path / "wx")], "b": str(work), "n": 3,
+            "c": "text /not/a/path", "d": "/usr/bin/taskset"}
+    got = fb.portable_paths(data, {work: "<work>", inner: "<data-root>"})
+    assert got == {"a": ["<work>/FT", "<data-root>/maps", str(tmp_path / "wx")], "b": "<work>", "n": 3,
+                   "c": "text /not/a/path", "d": "/usr/bin/taskset"}
 
 
 def test_length_error_on_the_map_leaves_out_what_was_driven_off_it(index: object) -> None:
