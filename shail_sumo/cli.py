@@ -427,6 +427,19 @@ def _train_with_status(run: Path, train: Callable):
     return value
 
 
+def check_train_budget(args: argparse.Namespace) -> None:
+    """The rules on a training budget that parsing alone does not check (``train`` and the sweep config's
+    ``args`` share them): --steps and --max-epochs positive, --max-epochs for bc only."""
+    from shail_sumo.errors import InputError
+
+    if args.steps is not None and args.steps < 1:
+        raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
+    if args.max_epochs is not None and args.model != "bc":
+        raise InputError(f"--max-epochs is for bc; {args.model} trains for a number of steps (--steps)")
+    if args.max_epochs is not None and args.max_epochs < 1:
+        raise InputError(f"--max-epochs {args.max_epochs}: give a positive number of epochs, e.g. 200")
+
+
 def cmd_train(args: argparse.Namespace) -> int:
     import json
     from dataclasses import asdict
@@ -445,12 +458,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         return _resume(args.resume)
     if not args.model or not args.scenario or not args.out:
         raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
-    if args.steps is not None and args.steps < 1:
-        raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
-    if args.max_epochs is not None and args.model != "bc":
-        raise InputError(f"--max-epochs is for bc; {args.model} trains for --steps")
-    if args.max_epochs is not None and args.max_epochs < 1:
-        raise InputError(f"--max-epochs {args.max_epochs}: give a positive number of epochs, e.g. 200")
+    check_train_budget(args)
     scenarios = scenario_list(args.scenario)  # one directory given twice is refused before anything is written
     if args.experiment == "C" and len(scenarios) < 2:
         raise InputError(f"--experiment C trains on several scenes; give two or more after --scenario, e.g. "

@@ -388,16 +388,21 @@ def _check_args(where: str, command: str, base: list[str], extra: tuple[str, ...
         flag = a.split("=", 1)[0]
         if flag in owned:
             raise _err(where, f"{flag} is set by the sweep; set it with the key {owned[flag]}, not in args")
-    from shail_sumo.cli import build_parser
+    from shail_sumo.cli import build_parser, check_train_budget
 
     buf = io.StringIO()
     try:
         with contextlib.redirect_stderr(buf):
-            build_parser().parse_args([command, *base, *extra])
+            ns = build_parser().parse_args([command, *base, *extra])
     except SystemExit:
         lines = [ln for ln in buf.getvalue().splitlines() if ln.strip()]
         msg = lines[-1].split("error: ", 1)[-1] if lines else "rejected"
         raise _err(where, f"{list(extra)} is not valid for 'shail-sumo {command}': {msg}") from None
+    if command == "train":  # the rules 'train' applies after parsing, so that a bad config fails before any run
+        try:
+            check_train_budget(ns)
+        except InputError as exc:
+            raise _err(where, str(exc)) from None
 
 
 def load_config(path: str | os.PathLike[str]) -> SweepConfig:
@@ -499,8 +504,6 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
             scenario=m_scen)
         if learned:
             _check_args(f"{mw}.args", "train", ["--model", model], spec.train_args, TRAIN_OWNED)
-            if model != "bc" and any(a.split("=", 1)[0] == "--max-epochs" for a in spec.train_args):
-                raise _err(f"{mw}.args", f"--max-epochs is for bc; {model} trains for 'steps'")
         base = ["--model", model] if not learned else ["--run", "RUN"]
         _check_args(f"{mw}.eval_args", "evaluate", [*base, "--scenario", "S", "--out", "O"], spec.eval_args, EVAL_OWNED)
         models.append(spec)
