@@ -11,7 +11,7 @@ emission cost, never break the route.
 
 from __future__ import annotations
 
-from collections import deque
+from collections import defaultdict, deque
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -213,6 +213,39 @@ class Matcher:
         first = np.concatenate([[True], st[1:] != st[:-1]])
         return st[first], cost[first], outside[first]
 
+    def _candidates_all(self, xy: np.ndarray, psi: np.ndarray, moving: np.ndarray
+                        ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """:meth:`_candidates` of every point of a track at once (the same numbers, one vectorised pass
+        over all (point, segment) pairs instead of one small one per point)."""
+        keys = np.floor((xy - self.origin) / self.cfg.cell).astype(int)
+        found = [self.grid.get((int(kx), int(ky))) for kx, ky in keys]
+        counts = np.array([0 if g is None else len(g) for g in found], dtype=int)
+        empty = (np.zeros(0, int), np.zeros(0), np.zeros(0))
+        if counts.sum() == 0:
+            return [empty] * len(xy)
+        pt = np.repeat(np.arange(len(xy)), counts)
+        segs = np.concatenate([g for g in found if g is not None])
+        a, b, p = self.seg_a[segs], self.seg_b[segs], xy[pt]
+        ab = b - a
+        denom = np.einsum("ij,ij->i", ab, ab)
+        denom = np.where(denom <= 0.0, 1.0, denom)
+        u = np.clip(np.einsum("ij,ij->i", p - a, ab) / denom, 0.0, 1.0)
+        proj = a + u[:, None] * ab
+        d = np.hypot(p[:, 0] - proj[:, 0], p[:, 1] - proj[:, 1])
+        outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
+        ok = outside <= self.cfg.search_radius
+        pt, segs, d, outside = pt[ok], segs[ok], d[ok], outside[ok]
+        cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
+        turn = self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi[pt])))
+        cost = np.where(moving[pt], cost + turn, cost)
+        st = self.seg_state[segs]
+        order = np.lexsort((cost, st, pt))
+        pt, st, cost, outside = pt[order], st[order], cost[order], outside[order]
+        first = np.concatenate([[True], (st[1:] != st[:-1]) | (pt[1:] != pt[:-1])])
+        pt, st, cost, outside = pt[first], st[first], cost[first], outside[first]
+        bounds = np.searchsorted(pt, np.arange(len(xy) + 1))
+        return [(st[i:j], cost[i:j], outside[i:j]) if j > i else empty for i, j in zip(bounds[:-1], bounds[1:])]
+
     def _thin(self, tr: Track) -> np.ndarray:
         xy = np.column_stack([tr.x, tr.y])
         keep = [0]
@@ -233,7 +266,7 @@ class Matcher:
         xy = np.column_stack([tr.x[idx], tr.y[idx]])
         psi = tr.psi[idx]
         speed = tr.speed[idx]
-        cands = [self._candidates(xy[i], psi[i], speed[i] > 1.0) for i in range(len(idx))]
+        cands = self._candidates_all(xy, psi, speed > 1.0)
         # Viterbi; an empty candidate set is an "off" state carrying the previous best forward
         prev_states: np.ndarray | None = None
         prev_cost: np.ndarray | None = None
@@ -379,19 +412,29 @@ class Matcher:
         cum = [0.0]
         for k in range(len(route) - 1):
             cum.append(cum[-1] + self.net.edges[route[k]][0].length + self._junction_length(route[k], route[k + 1]))
-        out = []
+        found: list[tuple[int, int]] = []  # (route index or -1, point index into xy)
         at = 0
         for t, s in pts:
-            st = self.states[s]
             try:
-                k = route.index(st.edge, at)
+                at = route.index(self.states[s].edge, at)
+                found.append((at, t))
             except ValueError:
+                found.append((-1, t))
+        on_edge: dict[str, list[int]] = defaultdict(list)  # edge -> indices into pts needing a position
+        for j, ((k, t), (_, s)) in enumerate(zip(found, pts)):
+            if k >= 0 and self.states[s].to is None:
+                on_edge[self.states[s].edge].append(j)
+        pos: dict[int, float] = {}
+        for edge, js in on_edge.items():
+            for j, (_, p) in zip(js, self._positions(edge, xy[[found[j][1] for j in js]])):
+                pos[j] = p
+        out = []
+        for j, ((k, _), (_, s)) in enumerate(zip(found, pts)):
+            if k < 0:
                 out.append((-1, 0.0))
                 continue
-            at = k
-            length = self.net.edges[st.edge][0].length
-            pos = length if st.to is not None else self._position(st.edge, xy[t])[1]
-            out.append((k, cum[k] + pos))
+            st = self.states[s]
+            out.append((k, cum[k] + (self.net.edges[st.edge][0].length if st.to is not None else pos[j])))
         return out
 
     def _cut_detours(self, route: list[str], pts: list[tuple[int, int]], xy: np.ndarray
@@ -493,16 +536,23 @@ class Matcher:
 
     def _position(self, edge: str, p: np.ndarray) -> tuple[int, float]:
         """Closest lane of ``edge`` to ``p`` and the position along it (clipped to the lane)."""
-        best = (np.inf, 0, 0.0)
+        return self._positions(edge, p[None, :])[0]
+
+    def _positions(self, edge: str, pts: np.ndarray) -> list[tuple[int, float]]:
+        """:meth:`_position` of each of the points ``pts`` (n, 2), all on one edge, in one pass per lane."""
+        best_d = np.full(len(pts), np.inf)
+        best = [(0, 0.0)] * len(pts)
         for ln in self.net.edges[edge]:
-            d, u = point_segment_distance(p[None, :], ln.shape[:-1], ln.shape[1:])
-            k = int(np.argmin(d[0]))
+            d, u = point_segment_distance(pts, ln.shape[:-1], ln.shape[1:])
+            ks = np.argmin(d, axis=1)
             seg = np.hypot(*np.diff(ln.shape, axis=0).T)
-            pos = float(seg[:k].sum() + u[0, k] * seg[k])
-            pos *= ln.length / max(seg.sum(), 1e-9)
-            if d[0, k] < best[0]:
-                best = (float(d[0, k]), ln.index, min(max(pos, 0.0), ln.length))
-        return best[1], best[2]
+            scale = ln.length / max(seg.sum(), 1e-9)
+            for i, k in enumerate(ks):
+                if d[i, k] < best_d[i]:
+                    pos = float(seg[:k].sum() + u[i, k] * seg[k]) * scale
+                    best_d[i] = d[i, k]
+                    best[i] = (ln.index, min(max(pos, 0.0), ln.length))
+        return best
 
     def _depart(self, tr: Track, first: State) -> tuple[int, float]:
         """Depart lane and front-bumper position on the route's first edge."""
