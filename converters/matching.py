@@ -191,32 +191,11 @@ class Matcher:
         self.grid = {key: np.array(v) for key, v in grid.items()}
 
     # ----------------------------------------------------------------------------------------
-    def _candidates(self, p: np.ndarray, psi: float, moving: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Candidate states of one point: (state ids, emission costs, distance outside lane)."""
-        key = tuple(np.floor((p - self.origin) / self.cfg.cell).astype(int))
-        segs = self.grid.get(key)
-        if segs is None:
-            return np.zeros(0, int), np.zeros(0), np.zeros(0)
-        d, _ = point_segment_distance(p[None, :], self.seg_a[segs], self.seg_b[segs])
-        d = d[0]
-        outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
-        ok = outside <= self.cfg.search_radius
-        if not ok.any():
-            return np.zeros(0, int), np.zeros(0), np.zeros(0)
-        segs, d, outside = segs[ok], d[ok], outside[ok]
-        cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
-        if moving:
-            cost = cost + self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi)))
-        st = self.seg_state[segs]
-        order = np.lexsort((cost, st))
-        st, cost, outside = st[order], cost[order], outside[order]
-        first = np.concatenate([[True], st[1:] != st[:-1]])
-        return st[first], cost[first], outside[first]
-
     def _candidates_all(self, xy: np.ndarray, psi: np.ndarray, moving: np.ndarray
                         ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-        """:meth:`_candidates` of every point of a track at once (the same numbers, one vectorised pass
-        over all (point, segment) pairs instead of one small one per point)."""
+        """Candidate states of each point of a track: per point (state ids, emission costs, distance
+        outside the lane), each state once with its best segment's cost, in state order. The lane segments
+        come from the grid cell of the point; all (point, segment) pairs are scored in one vectorised pass."""
         keys = np.floor((xy - self.origin) / self.cfg.cell).astype(int)
         found = [self.grid.get((int(kx), int(ky))) for kx, ky in keys]
         counts = np.array([0 if g is None else len(g) for g in found], dtype=int)
