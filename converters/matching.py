@@ -213,6 +213,8 @@ class Matcher:
         d = np.hypot(p[:, 0] - proj[:, 0], p[:, 1] - proj[:, 1])
         outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
         ok = outside <= self.cfg.search_radius
+        if not ok.any():  # segments in the points' cells, none near enough
+            return [empty] * len(xy)
         pt, segs, d, outside = pt[ok], segs[ok], d[ok], outside[ok]
         cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
         turn = self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi[pt])))

@@ -78,6 +78,20 @@ def test_candidates_of_points_off_the_network_are_empty(matcher: Matcher) -> Non
     far = np.array([[1e5, 1e5], [-1e5, 3.0]])
     for st, cost, outside in matcher._candidates_all(far, np.zeros(2), np.array([True, False])):
         assert len(st) == len(cost) == len(outside) == 0
+    # a track whose points all lie in cells of the grid index, none near enough to a lane (a recording
+    # of another scene): no candidates, not an error
+    rng = np.random.default_rng(11)
+    lo = np.minimum(matcher.seg_a, matcher.seg_b).min(axis=0) - 10.0
+    hi = np.maximum(matcher.seg_a, matcher.seg_b).max(axis=0) + 10.0
+    near_cells = []
+    for p in rng.uniform(lo, hi, size=(2000, 2)):
+        cell = tuple(np.floor((p - matcher.origin) / matcher.cfg.cell).astype(int))
+        if cell in matcher.grid and not reference_candidates(matcher, p, 0.0, False):
+            near_cells.append(p)
+    assert len(near_cells) >= 3, "the map has no grid cell with points out of every lane's reach"
+    pts = np.array(near_cells[:3])
+    got = matcher._candidates_all(pts, np.zeros(3), np.ones(3, bool))
+    assert [len(st) for st, _, _ in got] == [0, 0, 0]
 
 
 def test_positions_of_many_points_match_one_at_a_time(matcher: Matcher) -> None:
