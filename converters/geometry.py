@@ -53,6 +53,17 @@ def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple
     return d, u
 
 
+def point_segment_distance_pairs(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance of each point ``p[i]`` (n, 2) to its own segment ``a[i]``-``b[i]`` (n, 2): the diagonal of
+    :func:`point_segment_distance`, by the same arithmetic, without the (n, m) table."""
+    ab = b - a
+    denom = np.einsum("ij,ij->i", ab, ab)
+    denom = np.where(denom <= 0.0, 1.0, denom)
+    u = np.clip(np.einsum("ij,ij->i", p - a, ab) / denom, 0.0, 1.0)
+    proj = a + u[:, None] * ab
+    return np.hypot(p[:, 0] - proj[:, 0], p[:, 1] - proj[:, 1])
+
+
 def project_onto_polyline(p: np.ndarray, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Closest point on a polyline: (distance, arc-length position, segment index) for each point."""
     if len(xy) < 2:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from converters.geometry import point_segment_distance, wrap_angle
+from converters.geometry import point_segment_distance, point_segment_distance_pairs, wrap_angle
 from converters.sumonet import NetLane, SumoNet
 from converters.tracks import Track
 
@@ -204,13 +204,7 @@ class Matcher:
             return [empty] * len(xy)
         pt = np.repeat(np.arange(len(xy)), counts)
         segs = np.concatenate([g for g in found if g is not None])
-        a, b, p = self.seg_a[segs], self.seg_b[segs], xy[pt]
-        ab = b - a
-        denom = np.einsum("ij,ij->i", ab, ab)
-        denom = np.where(denom <= 0.0, 1.0, denom)
-        u = np.clip(np.einsum("ij,ij->i", p - a, ab) / denom, 0.0, 1.0)
-        proj = a + u[:, None] * ab
-        d = np.hypot(p[:, 0] - proj[:, 0], p[:, 1] - proj[:, 1])
+        d = point_segment_distance_pairs(xy[pt], self.seg_a[segs], self.seg_b[segs])
         outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
         ok = outside <= self.cfg.search_radius
         if not ok.any():  # segments in the points' cells, none near enough
