@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from shail_sumo.errors import InputError
-from shail_sumo.evaluation.curves import curves_figure, read_scalars, run_curves
+from shail_sumo.evaluation.curves import curves_figure, read_scalars, run_curves, seed_band
 
 
 def _run(folder: Path, model: str, seed: int, rewards: list[float], ll_per_step: int | None = None,
@@ -60,6 +60,20 @@ def test_curves_figure_groups_seeds(tmp_path: Path) -> None:
     runs.append(_run(tmp_path / "h1", "hail", 1, [0.5, 0.6, 0.7], ll_per_step=5, free=[0.2, 0.3, 0.4]))
     out = curves_figure(runs, tmp_path / "fig" / "curves.png")
     assert out.is_file() and out.stat().st_size > 10_000
+
+
+def test_seed_band_is_mean_and_two_sigma_and_a_share_band_stays_in_zero_one() -> None:
+    x = np.array([0.0, 10.0])
+    seeds = [(x, np.array([0.0, 1.0])), (x, np.array([1.0, 1.0])), (np.array([0.0, 20.0]), np.array([0.5, 0.5]))]
+    grid, mean, low, high = seed_band(seeds, points=3)
+    assert grid.tolist() == [0.0, 5.0, 10.0]  # the shortest run's end
+    assert mean.tolist() == pytest.approx([0.5, 2.0 / 3.0, 2.5 / 3.0])
+    sigma0 = np.std([0.0, 1.0, 0.5])
+    assert low[0] == pytest.approx(0.5 - 2 * sigma0) and high[0] == pytest.approx(0.5 + 2 * sigma0)
+    assert low[0] < 0.0 and high[0] > 1.0  # unclipped: a reward can go anywhere
+    _, mean_s, low_s, high_s = seed_band(seeds, points=3, share=True)
+    assert mean_s.tolist() == mean.tolist()
+    assert low_s.min() >= 0.0 and high_s.max() <= 1.0 and low_s[0] == 0.0 and high_s[0] == 1.0
 
 
 def test_a_folder_without_logs_is_bad_input(tmp_path: Path) -> None:

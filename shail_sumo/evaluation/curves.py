@@ -22,6 +22,9 @@ from shail_sumo.errors import InputError
 CURVES = (("gail/mean_reward", "discriminator reward (mean over a rollout's samples)"),
           ("train/collision_free", "training episodes ended without an ego collision"))
 
+#: Tags whose values are shares: their 2 sigma band is drawn clipped to [0, 1].
+SHARE_TAGS = frozenset({"train/collision_free"})
+
 
 def read_scalars(run: Path, tags: Sequence[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """tag -> (steps, values) of one run, from every event file under ``RUN/tensorboard`` (in step
@@ -66,6 +69,21 @@ def run_curves(run: Path) -> tuple[str, str, dict[str, tuple[np.ndarray, np.ndar
     return cfg.get("experiment", "?"), row, out
 
 
+def seed_band(seeds: Sequence[tuple[np.ndarray, np.ndarray]], points: int = 100,
+              share: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(grid, mean, mean - 2 sigma, mean + 2 sigma) of several seeds' (x, y) curves, each interpolated on
+    a common grid from 0 to the shortest run's last x; for a share (``share``) the band is clipped to
+    [0, 1], as no seed can leave it."""
+    end = min(x[-1] for x, _ in seeds)
+    grid = np.linspace(0.0, end, points)
+    ys = np.stack([np.interp(grid, x, y) for x, y in seeds])
+    mean, two_sigma = ys.mean(axis=0), 2.0 * ys.std(axis=0)
+    low, high = mean - two_sigma, mean + two_sigma
+    if share:
+        low, high = np.clip(low, 0.0, 1.0), np.clip(high, 0.0, 1.0)
+    return grid, mean, low, high
+
+
 def curves_figure(runs: Sequence[Path], path: str | Path, points: int = 100) -> Path:
     """One column per experiment, one row per curve: each table row's mean over its seeds (line) and
     2 sigma (band), every run interpolated on a common grid of low-level steps."""
@@ -92,13 +110,10 @@ def curves_figure(runs: Sequence[Path], path: str | Path, points: int = 100) -> 
                 seeds = [c[tag] for c in groups.get((exp, row), []) if tag in c]
                 if not seeds:
                     continue
-                end = min(s[0][-1] for s in seeds)
-                grid = np.linspace(0.0, end, points)
-                ys = np.stack([np.interp(grid, x, y) for x, y in seeds])
-                mean, two_sigma = ys.mean(axis=0), 2.0 * ys.std(axis=0)
+                grid, mean, low, high = seed_band(seeds, points, share=tag in SHARE_TAGS)
                 n = len(seeds)
                 ax.plot(grid, mean, color=colours[row], label=f"{row_name(row)} ({n} seed{'s' if n != 1 else ''})")
-                ax.fill_between(grid, mean - two_sigma, mean + two_sigma, color=colours[row], alpha=0.2, lw=0)
+                ax.fill_between(grid, low, high, color=colours[row], alpha=0.2, lw=0)
             ax.set_title(f"{exp}: {title}")
             ax.set_xlabel("low-level environment steps")
             if ax.lines:
