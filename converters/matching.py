@@ -207,8 +207,6 @@ class Matcher:
         d = point_segment_distance_pairs(xy[pt], self.seg_a[segs], self.seg_b[segs])
         outside = np.maximum(0.0, d - self.seg_w[segs] / 2)
         ok = outside <= self.cfg.search_radius
-        if not ok.any():  # segments in the points' cells, none near enough
-            return [empty] * len(xy)
         pt, segs, d, outside = pt[ok], segs[ok], d[ok], outside[ok]
         cost = (outside / self.cfg.sigma_out) ** 2 + 0.05 * (d / np.maximum(self.seg_w[segs] / 2, 0.5)) ** 2
         turn = self.cfg.heading_weight * (1.0 - np.cos(wrap_angle(self.seg_heading[segs] - psi[pt])))
@@ -216,7 +214,8 @@ class Matcher:
         st = self.seg_state[segs]
         order = np.lexsort((cost, st, pt))
         pt, st, cost, outside = pt[order], st[order], cost[order], outside[order]
-        first = np.concatenate([[True], (st[1:] != st[:-1]) | (pt[1:] != pt[:-1])])
+        first = np.ones(len(st), dtype=bool)  # each (point, state) once: its cheapest segment
+        first[1:] = (st[1:] != st[:-1]) | (pt[1:] != pt[:-1])
         pt, st, cost, outside = pt[first], st[first], cost[first], outside[first]
         bounds = np.searchsorted(pt, np.arange(len(xy) + 1))
         return [(st[i:j], cost[i:j], outside[i:j]) if j > i else empty for i, j in zip(bounds[:-1], bounds[1:])]
