@@ -14,7 +14,10 @@ the track CSVs with the csv module and numpy) and measures, per scene and record
                            whole tracks (informative) and of each track from its first to its last
                            point inside some lanelet polygon (target; a route cannot run where the map
                            has no lanelet), and the routes more than 30 % longer than the recorded
-                           path; routes through a turnaround connection (informative)
+                           path; routes through a turnaround connection (informative); per scene, the
+                           lanes that add most to the difference (summed along-lane minus recorded
+                           length over the tracks, informative: where a network's lanes depart from
+                           what was driven)
 4. right of way         - every Lanelet2 ``right_of_way`` regulatory element is mirrored by link states
                            (yield lanelet -> minor links, right_of_way lanelet -> major links)
 5. conversion time      - optional wall time of ``shail-sumo convert-scenario`` pinned to one core
@@ -765,11 +768,20 @@ class LaneChain:
     seg_b: np.ndarray
     seg_len: np.ndarray
     seg_start: np.ndarray
+    #: number of segments of each lane of ``lane_ids`` (they follow each other in ``seg_a``/``seg_b``)
+    piece_sizes: tuple[int, ...] = ()
 
     @property
     def length(self) -> float:
         """Total arc length of the chain."""
         return float(self.seg_len.sum())
+
+    def piece_lengths(self) -> np.ndarray:
+        """Arc length of each lane of ``lane_ids``, in order (``piece_sizes`` segments each; without
+        them, one piece holding every segment)."""
+        if not self.piece_sizes:
+            return np.array([self.length])
+        return np.add.reduceat(self.seg_len, np.concatenate([[0], np.cumsum(self.piece_sizes)[:-1]]).astype(int))
 
 
 def choose_lane(index: NetIndex, edge: Any, points: np.ndarray, margin: float = LANE_MARGIN_M) -> Any:
@@ -821,7 +833,7 @@ def build_lane_chain(index: NetIndex, edges: Sequence[str], points: np.ndarray) 
     b_all = np.concatenate(seg_b) if seg_b else np.zeros((0, 2))
     seg_len = np.linalg.norm(b_all - a_all, axis=1)
     seg_start = np.concatenate([[0.0], np.cumsum(seg_len)[:-1]]) if len(seg_len) else np.zeros(0)
-    return LaneChain([p.getID() for p in pieces], a_all, b_all, seg_len, seg_start)
+    return LaneChain([p.getID() for p in pieces], a_all, b_all, seg_len, seg_start, tuple(len(a) for a in seg_a))
 
 
 def monotone_projection(chain: LaneChain, points: np.ndarray) -> np.ndarray:
@@ -851,12 +863,11 @@ def monotone_projection(chain: LaneChain, points: np.ndarray) -> np.ndarray:
     return chain.seg_start[j] + t[rows, j] * chain.seg_len[j]
 
 
-def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
-    """Arc length along the route's lane chain between the projections of the first and last point.
-
-    ``None`` when no route edge is known. Long tracks are thinned to ``MAX_PROJECTION_POINTS`` (first
-    and last point always kept) for the projection.
-    """
+def _project_on_route(index: NetIndex, edges: Sequence[str], points: np.ndarray
+                      ) -> tuple[LaneChain, np.ndarray, np.ndarray] | None:
+    """(lane chain, the points projected, their monotone arc positions on the chain); ``None`` when no
+    route edge is known or there are no points. Long tracks are thinned to ``MAX_PROJECTION_POINTS``
+    (first and last point always kept)."""
     pts = np.asarray(points, dtype=float)
     chain = build_lane_chain(index, edges, pts)
     if len(chain.seg_len) == 0 or len(pts) == 0:
@@ -864,8 +875,41 @@ def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.n
     if len(pts) > MAX_PROJECTION_POINTS:
         keep = np.unique(np.linspace(0, len(pts) - 1, MAX_PROJECTION_POINTS).round().astype(int))
         pts = pts[keep]
-    s = monotone_projection(chain, pts)
+    return chain, pts, monotone_projection(chain, pts)
+
+
+def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
+    """Arc length along the route's lane chain between the projections of the first and last point.
+
+    ``None`` when no route edge is known. Long tracks are thinned to ``MAX_PROJECTION_POINTS`` (first
+    and last point always kept) for the projection.
+    """
+    projected = _project_on_route(index, edges, points)
+    if projected is None:
+        return None
+    s = projected[2]
     return max(0.0, float(s[-1] - s[0]))
+
+
+def route_length_excess_by_lane(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> dict[str, float]:
+    """Where a route's length differs from its track's: per lane of the chain (edge lanes and internal
+    lanes), the arc length the track's points advance along it minus the recorded chord length between
+    those points (each step between consecutive projected points counts for the lane holding the middle
+    of its arc). Positive: the lane is longer than what was driven there. The values sum to the along-lane
+    length minus the recorded length of the (thinned) points; empty when the route has no known edge."""
+    projected = _project_on_route(index, edges, points)
+    if projected is None or len(projected[1]) < 2:
+        return {}
+    chain, pts, s = projected
+    ends = np.cumsum(chain.piece_lengths())
+    mid = 0.5 * (s[1:] + s[:-1])
+    piece = np.minimum(np.searchsorted(ends, mid, side="right"), len(ends) - 1)
+    excess = np.diff(s) - np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    out: dict[str, float] = {}
+    for k in np.unique(piece):
+        lane = chain.lane_ids[int(k)]
+        out[lane] = out.get(lane, 0.0) + float(excess[piece == k].sum())
+    return out
 
 
 def route_length_error_signed(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
@@ -1237,6 +1281,9 @@ class RecordingMetrics:
     length_off_map: int = 0  # tracks long enough to measure with no (or too short a) part on the map
     length_error_on_map_median: float | None = None
     length_error_on_map_p90: float | None = None
+    # where the on-map length error comes from: lane -> [summed excess (m), tracks], as
+    # route_length_excess_by_lane measures it (positive: the lanes are longer than what was driven)
+    length_excess_by_lane: dict[str, list[float]] = field(default_factory=dict)
     error: str | None = None
     seconds: float = 0.0
 
@@ -1287,6 +1334,10 @@ def measure_recording(
             on_signed = route_length_error_signed(index, edges, part) if len(part) >= 2 else None
             if on_signed is not None:
                 res.length_errors_on_map[key] = round(abs(on_signed), 6)
+                for lane, metres in route_length_excess_by_lane(index, edges, part).items():
+                    acc = res.length_excess_by_lane.setdefault(lane, [0.0, 0])
+                    acc[0] += metres
+                    acc[1] += 1
             elif recorded_path_length(pts) >= MIN_PATH_LENGTH_M:  # short tracks count as skipped below
                 res.length_off_map += 1
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
@@ -1304,6 +1355,7 @@ def measure_recording(
     res.points_share_fixed_width = _percent(res.points_inside_fixed_width, res.points_total)
     if polygons is not None:
         res.points_on_map_share = _percent(res.points_on_map_inside, res.points_on_map)
+    res.length_excess_by_lane = {k: [round(v[0], 3), v[1]] for k, v in sorted(res.length_excess_by_lane.items())}
     res.turnaround_count = len(res.turnaround_routes)
     res.routes_longer_count = len(res.routes_longer)
     worst = sorted(per_track_inside.items(), key=lambda kv: kv[1])[:10]
@@ -1354,6 +1406,9 @@ class SceneReport:
     inferred_connections: int = 0  # connections inferred from traffic (not held to the rule)
     inferred_connection_list: list[str] = field(default_factory=list)
     internal_unchecked: int = 0  # internal lanes of inferred connections only
+    # the lanes that add most to the routes' length error, over every recording (largest |excess| first):
+    # {lane, excess_m (summed), tracks, per_track_m}
+    length_excess_worst: list[dict[str, Any]] = field(default_factory=list)
 
     @property
     def right_of_way_passed(self) -> int:
@@ -1443,7 +1498,21 @@ def measure_scene(
         if routes is None:
             metrics.error = f"route file {rou} missing"
         report.recordings.append(metrics)
+    report.length_excess_worst = worst_length_excess(report.recordings)
     return report
+
+
+def worst_length_excess(recordings: Sequence[RecordingMetrics], keep: int = WORST_LANES_KEPT) -> list[dict[str, Any]]:
+    """The ``keep`` lanes with the largest summed |length excess| over the recordings (ties: lane id)."""
+    total: dict[str, list[float]] = {}
+    for m in recordings:
+        for lane, (metres, tracks) in m.length_excess_by_lane.items():
+            acc = total.setdefault(lane, [0.0, 0])
+            acc[0] += metres
+            acc[1] += tracks
+    ranked = sorted(total.items(), key=lambda kv: (-abs(kv[1][0]), kv[0]))[:keep]
+    return [{"lane": lane, "excess_m": round(metres, 1), "tracks": int(tracks),
+             "per_track_m": round(metres / tracks, 2)} for lane, (metres, tracks) in ranked if tracks]
 
 
 # --------------------------------------------------------------------------------------------------
@@ -1651,6 +1720,15 @@ def print_report(reports: Sequence[SceneReport]) -> None:
         )
     if lane_table.row_count:
         console.print(lane_table)
+    excess_table = Table(title="Where the routes' length differs from the tracks' (on the map, all recordings)")
+    for col in ("scene", "lanes adding most (summed m over tracks, m per track)"):
+        excess_table.add_column(col)
+    for rep in reports:
+        if rep.length_excess_worst:
+            excess_table.add_row(rep.scene, "; ".join(
+                f"{w['lane']} {w['excess_m']:+.0f} m / {w['tracks']} ({w['per_track_m']:+.2f})" for w in rep.length_excess_worst))
+    if excess_table.row_count:
+        console.print(excess_table)
     row_table = Table(title="Right-of-way elements")
     for col in ("scene", "element", "junction", "result"):
         row_table.add_column(col)

@@ -477,6 +477,38 @@ def test_signed_route_length_error(index: object) -> None:
     assert fb.route_length_error_signed(index, ROUTE_MAIN, _line(10.0, 12.0)) is None
 
 
+def test_length_excess_by_lane_finds_the_lane_that_is_longer(index: object) -> None:
+    # along a straight route nothing is in excess
+    straight = fb.route_length_excess_by_lane(index, ROUTE_MAIN, _line(10.0, 190.0))
+    assert straight and set(straight) <= {ln.getID() for e in ROUTE_MAIN for ln in index.edge(e).getLanes()} | {
+        v.getID() for c in index.connections("in_b", "main_out") for v in index.via_chain(c)}
+    assert all(abs(v) < 1e-6 for v in straight.values())
+    # the track cuts the left turn WX -> XN with a chord: the excess is the turn's, on its internal lane
+    (left,) = index.connections("WX", "XN")
+    chain = index.via_chain(left)
+    turn = sum(float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum()) for lane in chain)
+    wx = np.asarray(index.edge("WX").getLanes()[0].getShape())
+    xn = np.asarray(index.edge("XN").getLanes()[0].getShape())
+    pts = np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+    excess = fb.route_length_excess_by_lane(index, ["WX", "XN"], pts)
+    internal = {lane.getID() for lane in chain}
+    assert set(excess) & internal
+    assert sum(v for k, v in excess.items() if k in internal) == pytest.approx(
+        turn - float(np.linalg.norm(xn[0] - wx[-1])), abs=1e-6)
+    assert all(abs(v) < 1e-6 for k, v in excess.items() if k not in internal)
+    along = fb.route_length_along_lanes(index, ["WX", "XN"], pts)
+    assert sum(excess.values()) == pytest.approx(along - fb.recorded_path_length(pts), abs=1e-6)
+    assert fb.route_length_excess_by_lane(index, ["nope"], pts) == {}
+
+
+def test_worst_length_excess_ranks_lanes_over_recordings() -> None:
+    a = fb.RecordingMetrics(recording=0, length_excess_by_lane={"x_0": [10.0, 4], "y_0": [-30.0, 3], "z_0": [1.0, 1]})
+    b = fb.RecordingMetrics(recording=1, length_excess_by_lane={"x_0": [30.0, 6]})
+    worst = fb.worst_length_excess([a, b], keep=2)
+    assert worst == [{"lane": "x_0", "excess_m": 40.0, "tracks": 10, "per_track_m": 4.0},
+                     {"lane": "y_0", "excess_m": -30.0, "tracks": 3, "per_track_m": -10.0}]
+
+
 def test_choose_lane_on_multi_lane_edge(index: object) -> None:
     wide = index.edge("wide")
     upper = _line(5.0, 95.0, y=98.4)
@@ -698,6 +730,11 @@ def test_measure_recording_points_on_map_and_longer_routes(index: object) -> Non
     assert set(m.routes_longer) == {"2"} and m.routes_longer_count == 1
     assert m.routes_longer["2"] == pytest.approx(m.length_errors["2"]) and m.routes_longer["2"] > 0.30
     assert m.turnaround_count == 0
+    # track 1 (straight) adds nothing to any lane; track 2 is off the map (not measured there); track 4's
+    # jump to the side road is recorded length with no advance along its lanes: negative, on in_b
+    excess = m.length_excess_by_lane
+    assert excess["in_a_0"] == [0.0, 2] and excess["in_b_0"][1] == 2 and excess["in_b_0"][0] < -15.0
+    assert all(abs(v) < 1e-3 and n == 1 for k, (v, n) in excess.items() if k not in ("in_a_0", "in_b_0"))
     fails = fb.recording_failures("DR_USA_Roundabout_FT", m)
     assert "longer" in fails and "points on map" not in fails
     # without the map's polygons the measure is missing, which fails its target
