@@ -571,12 +571,17 @@ def _add_curves(sub: argparse._SubParsersAction) -> None:
                                       "and experiment, mean and 2 sigma over seeds")
     p.add_argument("runs", type=Path, nargs="+", help="training run directories (shail-sumo train --out)")
     p.add_argument("--out", type=Path, required=True, help="PNG file")
+    p.add_argument("--save", action="store_true", help="also write each run's curves into RUN/curves.json (kilobytes; "
+                                                       "read in place of the logs where a folder has no TensorBoard logs)")
     p.set_defaults(func=cmd_curves)
 
 
 def cmd_curves(args: argparse.Namespace) -> int:
-    from shail_sumo.evaluation.curves import curves_figure
+    from shail_sumo.evaluation.curves import curves_figure, save_curves
 
+    if args.save:
+        for run in args.runs:
+            print(f"wrote {save_curves(run)}")
     print(curves_figure(args.runs, args.out))
     return 0
 

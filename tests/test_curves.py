@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from shail_sumo.errors import InputError
-from shail_sumo.evaluation.curves import curves_figure, read_scalars, run_curves, seed_band
+from shail_sumo.evaluation.curves import CURVES_FILE, curves_figure, read_scalars, run_curves, save_curves, seed_band
 
 
 def _run(folder: Path, model: str, seed: int, rewards: list[float], ll_per_step: int | None = None,
@@ -83,3 +83,36 @@ def test_a_folder_without_logs_is_bad_input(tmp_path: Path) -> None:
         run_curves(tmp_path / "r")
     with pytest.raises(InputError, match="no config.json"):
         run_curves(tmp_path)
+
+
+def test_saved_curves_stand_in_for_the_logs(tmp_path: Path) -> None:
+    run = _run(tmp_path / "s", "shail", 1, [1.0, 2.0, 3.0], ll_per_step=5, free=[0.5, 0.6, 0.7])
+    saved = save_curves(run)
+    assert saved == run / CURVES_FILE and saved.stat().st_size < 2_000
+    # a committed policy folder: config and curves, no logs
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    for name in ("config.json", CURVES_FILE):
+        (kept / name).write_text((run / name).read_text())
+    want, got = run_curves(run), run_curves(kept)
+    assert got[:2] == want[:2] and set(got[2]) == set(want[2]) == {"gail/mean_reward", "train/collision_free"}
+    for tag in want[2]:
+        assert got[2][tag][0].tolist() == want[2][tag][0].tolist() and got[2][tag][1].tolist() == want[2][tag][1].tolist()
+    # where the logs are there, they are read (a stale curves.json does not hide them)
+    (run / CURVES_FILE).write_text('{"format": "shail-sumo-curves/1", "curves": {}}')
+    assert run_curves(run)[2]["gail/mean_reward"][1].tolist() == [1.0, 2.0, 3.0]
+    # a broken file is bad input that says how to write it again
+    (kept / CURVES_FILE).write_text('{"format": "other"}')
+    with pytest.raises(InputError, match="not a curves file.*--save"):
+        run_curves(kept)
+    (kept / CURVES_FILE).write_text('{"format": "shail-sumo-curves/1", "curves": {"x": {"steps": [1], "values": []}}}')
+    with pytest.raises(InputError, match="differ in length"):
+        run_curves(kept)
+
+
+def test_cli_curves_save_writes_curves_beside_the_figure(tmp_path: Path) -> None:
+    from shail_sumo.cli import main
+
+    runs = [_run(tmp_path / f"g{s}", "gail", s, [s * 1.0, s + 1.0]) for s in (1, 2)]
+    assert main(["curves", *map(str, runs), "--save", "--out", str(tmp_path / "c.png")]) == 0
+    assert all((r / CURVES_FILE).is_file() for r in runs) and (tmp_path / "c.png").is_file()

@@ -6,6 +6,11 @@ reward), against low-level environment steps.
 ``shail-sumo curves RUN... --out curves.png``. Runs are grouped like the results table's rows (model,
 and for options models their variant); the x axis of options models is their low-level steps
 (``options/low_level_steps``), not SB3's count of decisions.
+
+TensorBoard logs are megabytes; a run's curves alone are kilobytes. ``--save`` writes them into
+``RUN/curves.json`` (:data:`CURVES_FILE`), and a folder with ``config.json`` and ``curves.json`` but no
+logs (a committed policy under ``docs/runs/``) is read from that file, so figures can be redrawn from a
+clean checkout.
 """
 
 from __future__ import annotations
@@ -24,6 +29,11 @@ CURVES = (("gail/mean_reward", "discriminator reward (mean over a rollout's samp
 
 #: Tags whose values are shares: their 2 sigma band is drawn clipped to [0, 1].
 SHARE_TAGS = frozenset({"train/collision_free"})
+
+#: A run's curves without its TensorBoard logs: {"format": ..., "curves": {tag: {"steps": [...], "values": [...]}}}
+#: (steps: low-level environment steps).
+CURVES_FILE = "curves.json"
+CURVES_FORMAT = "shail-sumo-curves/1"
 
 
 def read_scalars(run: Path, tags: Sequence[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -60,13 +70,44 @@ def run_curves(run: Path) -> tuple[str, str, dict[str, tuple[np.ndarray, np.ndar
         raise InputError(f"{run}: no config.json; pass a run directory of 'shail-sumo train'")
     cfg = json.loads(cfg_path.read_text())
     row = options_label(cfg) if cfg.get("model") in ("hail", "shail") else cfg.get("model", "?")
+    exp = cfg.get("experiment", "?")
+    saved = Path(run) / CURVES_FILE
+    if not any(Path(run).glob("tensorboard/**/events.out.tfevents*")) and saved.is_file():
+        return exp, row, _read_saved(saved)
     scalars = read_scalars(Path(run), [t for t, _ in CURVES] + ["options/low_level_steps"])
     ll = scalars.pop("options/low_level_steps", None)
     out = {}
     for tag, (steps, values) in scalars.items():
         x = np.interp(steps, ll[0], ll[1]) if ll is not None and len(ll[0]) else steps
         out[tag] = (x, values)
-    return cfg.get("experiment", "?"), row, out
+    return exp, row, out
+
+
+def save_curves(run: Path) -> Path:
+    """Write ``RUN/curves.json`` from the run's TensorBoard logs (what :func:`run_curves` reads: the
+    curves' tags against low-level steps, every logged point); returns its path."""
+    _, _, curves = run_curves(Path(run))
+    path = Path(run) / CURVES_FILE
+    doc = {"format": CURVES_FORMAT,
+           "curves": {tag: {"steps": x.tolist(), "values": y.tolist()} for tag, (x, y) in sorted(curves.items())}}
+    tmp = path.with_name(f".{CURVES_FILE}.tmp")
+    tmp.write_text(json.dumps(doc, separators=(",", ":")) + "\n")
+    tmp.replace(path)
+    return path
+
+
+def _read_saved(path: Path) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    try:
+        doc = json.loads(path.read_text())
+        if doc.get("format") != CURVES_FORMAT:
+            raise ValueError(f"format {doc.get('format')!r}")
+        out = {tag: (np.asarray(c["steps"], float), np.asarray(c["values"], float)) for tag, c in doc["curves"].items()}
+        if any(len(x) != len(y) or not len(x) for x, y in out.values()):
+            raise ValueError("steps and values differ in length or are empty")
+    except (ValueError, KeyError, TypeError, AttributeError) as exc:
+        raise InputError(f"{path}: not a curves file of shail-sumo ({exc}); write it again with "
+                         "'shail-sumo curves RUN --save --out FIG.png' from the run's TensorBoard logs") from None
+    return out
 
 
 def seed_band(seeds: Sequence[tuple[np.ndarray, np.ndarray]], points: int = 100,
