@@ -265,6 +265,10 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--no-reactive", action="store_true")
     p.add_argument("--max-egos", type=int, default=None, help="evaluate only the first N test egos (smoke runs)")
+    p.add_argument("--expert-from", type=Path, default=None, metavar="EVAL",
+                   help="reuse the expert episodes of an earlier evaluation of the same scenario, recordings and "
+                        "settings made by this code (e.g. of --model expert), instead of running them again: the "
+                        "expert is deterministic, the summary is the same, and it takes about half the time")
     rec = p.add_mutually_exclusive_group()
     rec.add_argument("--recordings", default=None, metavar="0-4",
                      help="test on these recordings of --scenario instead of the experiment's (any converted scene, "
@@ -317,7 +321,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
                      run_dir=run, test_recordings=recordings)
     with _progress(f"{model} on experiment {args.experiment}", None) as advance:
-        summary = evaluate(cfg, args.out, advance)
+        summary = evaluate(cfg, args.out, advance, expert_from=args.expert_from)
     failed = args.out / "failed_episodes.csv"
     if failed.is_file():
         lines = failed.read_text().splitlines()[1:]

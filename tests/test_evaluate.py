@@ -132,3 +132,27 @@ def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> Non
         assert (out / "figures" / fig).stat().st_size > 10_000, fig
     assert list((out / "figures").glob("episode_ego*.gif")) and (out / "table.json").is_file()
     assert "everything is in" in " ".join(proc.stdout.split())
+
+
+def test_expert_from_reuses_the_expert_episodes_and_gives_the_same_summary(tmp_path: Path) -> None:
+    from shail_sumo.errors import InputError
+
+    expert = EvalConfig(str(SYNTHETIC_SCENARIO), "A", "expert", max_egos=3)
+    evaluate(expert, tmp_path / "expert")
+    idm = EvalConfig(str(SYNTHETIC_SCENARIO), "A", "idm", max_egos=4)
+    evaluate(idm, tmp_path / "plain")
+    evaluate(idm, tmp_path / "reused", expert_from=tmp_path / "expert")  # 3 egos reused, the 4th run
+    for name in ("summary.json", "episodes.csv", "expert_episodes.csv"):
+        assert (tmp_path / "plain" / name).read_bytes() == (tmp_path / "reused" / name).read_bytes(), name
+    assert json.loads((tmp_path / "reused" / "config.json").read_text())["expert_episodes_from"] == str(
+        tmp_path / "expert")
+    assert "expert_episodes_from" not in json.loads((tmp_path / "plain" / "config.json").read_text())
+    # an evaluation of the model also carries the expert's episodes: reusable in turn
+    evaluate(idm, tmp_path / "again", expert_from=tmp_path / "reused")
+    assert (tmp_path / "plain" / "summary.json").read_bytes() == (tmp_path / "again" / "summary.json").read_bytes()
+    with pytest.raises(InputError, match="reactive=True"):
+        evaluate(EvalConfig(str(SYNTHETIC_SCENARIO), "A", "idm", reactive=False, max_egos=2), tmp_path / "x",
+                 expert_from=tmp_path / "expert")
+    with pytest.raises(InputError, match="no readable config.json"):
+        evaluate(idm, tmp_path / "y", expert_from=tmp_path / "nowhere")
+    assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()

@@ -262,12 +262,41 @@ def _run_isolated_episodes(cfg: EvalConfig, model: str, egos: list[int], progres
     return done, failed
 
 
-def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
+def reusable_expert_episodes(cfg: EvalConfig, source: Path) -> dict[tuple[int, int], object]:
+    """``{(recording, ego): EpisodeRecord}``: the expert episodes of an earlier evaluation ``source``
+    (its ``expert_episodes.csv``, or ``episodes.csv`` where it evaluated the expert), for reuse by an
+    evaluation of ``cfg``. The expert's episode depends only on the scenario, the recording, reactive
+    traffic and the time limit, so ``source`` must match ``cfg`` in those (else :class:`InputError`);
+    it must also have been made by the same code, which is the caller's to ensure."""
+    from shail_sumo.errors import InputError
+    from shail_sumo.evaluation.metrics import read_episodes_csv
+
+    source = Path(source)
+    cfg_file = source / "config.json"
+    try:
+        src = json.loads(cfg_file.read_text())
+        src_scn, src_reactive, src_limit = src["scenario"], src["reactive"], float(src["time_limit_s"])
+    except (OSError, ValueError, KeyError, TypeError):
+        raise InputError(f"--expert-from {source}: no readable config.json with scenario, reactive and "
+                         "time_limit_s; pass a directory written by 'shail-sumo evaluate --out'") from None
+    for what, mine, theirs in (("scenario", Path(cfg.scenario).resolve(), Path(src_scn).resolve()),
+                               ("reactive", cfg.reactive, src_reactive),
+                               ("time_limit_s", float(cfg.time_limit_s), src_limit)):
+        if mine != theirs:
+            raise InputError(f"--expert-from {source}: it evaluated {what}={theirs}, this evaluation uses "
+                             f"{what}={mine}; pass an evaluation of the same scenario and settings")
+    name = "episodes.csv" if src.get("model") == "expert" else "expert_episodes.csv"
+    return {(e.recording, e.ego): e for e in read_episodes_csv(source / name)}
+
+
+def evaluate(cfg: EvalConfig, out_dir: Path, progress=None, expert_from: Path | None = None) -> dict:
     """Run the model and the expert on every test ego; write and return the summary.
 
     Episodes run in worker processes (:func:`_run_isolated_episodes`): an episode whose SUMO crashes
     is recorded as failed, with the reason, in ``failed_episodes.csv`` (recording, ego, reason) and
-    left out of the metrics (with the expert's episode of that ego); the others go on in a fresh worker."""
+    left out of the metrics (with the expert's episode of that ego); the others go on in a fresh worker.
+    ``expert_from``: an earlier evaluation whose expert episodes are reused (the expert is
+    deterministic: :func:`reusable_expert_episodes`); egos it lacks get their expert episode run."""
     from shail_sumo.envs.shail_env import EnvConfig
     from shail_sumo.evaluation.metrics import summarize, write_episodes_csv
     from shail_sumo.sim.data import load_recording, scenario_manifest
@@ -293,6 +322,7 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
 
         return tick if progress else None
 
+    cached = reusable_expert_episodes(cfg, expert_from) if expert_from is not None and cfg.model != "expert" else {}
     policy_eps, expert_eps, decisions, failed_rows = [], [], [], []
     for r, egos in todo:
         rcfg = cfg.for_recording(r)
@@ -302,8 +332,11 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             expert = policy
         else:
             done[0] += len(egos) - len(policy)  # failed episodes never tick
-            expert, failed_expert = _run_isolated_episodes(rcfg, "expert", [e for e in egos if e in policy],
-                                                           ticker())
+            expert = {e: (cached[(r, e)], []) for e in egos if e in policy and (r, e) in cached}
+            done[0] += len(expert)
+            ran, failed_expert = _run_isolated_episodes(rcfg, "expert", [e for e in egos if e in policy
+                                                                         and e not in expert], ticker())
+            expert.update(ran)
             failed.update(failed_expert)
         kept = [e for e in egos if e in policy and e in expert]
         policy_eps += [policy[e][0] for e in kept]
@@ -326,7 +359,10 @@ def evaluate(cfg: EvalConfig, out_dir: Path, progress=None) -> dict:
             "recording,ego,reason\n" + "".join(f"{r},{e},\"{why}\"\n" for r, e, why in failed_rows))
     write_episodes_csv(out_dir / "episodes.csv", policy_eps)
     write_episodes_csv(out_dir / "expert_episodes.csv", expert_eps)
-    (out_dir / "config.json").write_text(json.dumps(asdict(cfg), indent=1) + "\n")
+    written = asdict(cfg)
+    if cached:  # provenance: where the expert episodes came from
+        written["expert_episodes_from"] = str(expert_from)
+    (out_dir / "config.json").write_text(json.dumps(written, indent=1) + "\n")
     tmp = out_dir / ".summary.json.tmp"
     tmp.write_text(json.dumps(summary, indent=1, sort_keys=True) + "\n")
     os.replace(tmp, out_dir / "summary.json")
