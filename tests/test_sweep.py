@@ -285,6 +285,14 @@ def test_configs_in_the_repository_are_valid() -> None:
     assert len(evals) == len(ab) + len(c) + len(zero)
     assert {Path(j.dir).name for j in c} == {"eval_FT", "eval_EP"}
     assert {Path(j.dir).name for j in zero} == {"zero_shot_EP_0-4"}
+    # [eval] reuse_expert: every other evaluation reuses the expert's episodes of its own test
+    experts = {j.dir: j for j in evals if j.model == "expert"}
+    assert len(experts) == 2 + 2 + 1 and all(j.expert_dir is None for j in experts.values())
+    for j in evals:
+        if j.model != "expert":
+            e = experts[j.expert_dir]
+            assert j.argv[-2:] == ("--expert-from", e.dir) and j.experiment == e.experiment and j.test == e.test
+            assert j.argv[j.argv.index("--scenario") + 1] == e.argv[e.argv.index("--scenario") + 1]
 
 
 # ------------------------------------------------------- experiment C and [[zero_shot]]: the plan only
@@ -446,6 +454,72 @@ def test_plan_of_zero_shot_tests(tmp_path, second_scene) -> None:
     assert cfg.zero_shot[1].models == ("expert", "bc") and cfg.zero_shot[1].tag == "SYN_Roundabout_0-2"
     more = [j.dir for j in plan(cfg, out) if Path(j.dir).name == "zero_shot_SYN_Roundabout_0-2"]
     assert more == [f"{o}/C/expert/zero_shot_SYN_Roundabout_0-2", f"{o}/C/bc/seed_1/zero_shot_SYN_Roundabout_0-2"]
+
+
+def test_plan_reusing_the_expert(tmp_path, second_scene) -> None:
+    """[eval] reuse_expert = true: each evaluation of a test set the expert evaluates (same scenario,
+    recordings, evaluate arguments) gets --expert-from that evaluation and waits for it."""
+    from shail_sumo.training.sweep import load_config, plan
+
+    text = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true') \
+        + '[models.idm]\nmodel = "idm"\neval_args = ["--no-reactive"]\n'
+    cfg = load_config(write_new(tmp_path, text, second_scene))
+    assert cfg.reuse_expert
+    out = tmp_path / "out"
+    o = str(out.resolve())
+    jobs = plan(cfg, out)
+    by_dir = {j.dir: j for j in jobs}
+    reusing = {j.dir: j.expert_dir for j in jobs if j.expert_dir}
+    assert reusing == {
+        f"{o}/A/gail/seed_1/eval": f"{o}/A/expert/eval", f"{o}/A/gail/seed_2/eval": f"{o}/A/expert/eval",
+        f"{o}/C/bc/seed_1/eval_SYN_Roundabout": f"{o}/C/expert/eval_SYN_Roundabout",
+        f"{o}/C/bc/seed_1/eval_SYN_Copy": f"{o}/C/expert/eval_SYN_Copy",
+        f"{o}/A/gail/seed_1/zero_shot_SYN_Copy_1,3": f"{o}/A/expert/zero_shot_SYN_Copy_1,3",
+        f"{o}/A/gail/seed_2/zero_shot_SYN_Copy_1,3": f"{o}/A/expert/zero_shot_SYN_Copy_1,3",
+    }  # idm evaluates with other arguments (--no-reactive): it runs its own expert episodes
+    for d, src in reusing.items():
+        j = by_dir[d]
+        assert j.argv[-2:] == ("--expert-from", src) and j.deps == (j.train_dir, src)
+        assert j.spec()["argv"][-2:] == ["--expert-from", "<EXPERT>"] and j.record()["expert_dir"] == src
+    assert "expert_dir" not in by_dir[f"{o}/A/expert/eval"].record()
+    from shail_sumo.cli import build_parser
+
+    for j in jobs:
+        build_parser().parse_args(list(j.argv))
+    plain = plan(load_config(write_new(tmp_path, NEW, second_scene, "plain.toml")), out)
+    assert all(j.expert_dir is None and "--expert-from" not in j.argv for j in plain)
+    bad = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = "yes"')
+    with pytest.raises(Exception, match="reuse_expert.*not true or false"):
+        load_config(write_new(tmp_path, bad, second_scene, "bad.toml"))
+
+
+def test_sweep_reusing_the_expert_gives_the_same_summary(tmp_path) -> None:
+    """A baseline's evaluation waits for the expert's and reuses its episodes: the same summary as a
+    plain evaluate."""
+    cfg = write(tmp_path, "reuse.toml", """
+scenario = "{scenario}"
+experiments = ["A"]
+seeds = [1]
+[eval]
+args = ["--max-egos", "3"]
+reuse_expert = true
+[table]
+figure = false
+[models.idm]
+model = "idm"
+[models.expert]
+model = "expert"
+""")
+    res = sweep("--config", cfg, "--out", tmp_path / "out", "--cpus", 2)
+    assert res.returncode == 0, res.stdout + res.stderr
+    idm = tmp_path / "out" / "A" / "idm" / "eval"
+    assert json.loads((idm / "config.json").read_text())["expert_episodes_from"] == str(
+        (tmp_path / "out" / "A" / "expert" / "eval").resolve())
+    plain = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--model", "idm", "--scenario",
+                            str(SYNTHETIC_SCENARIO), "--max-egos", "3", "--out", str(tmp_path / "plain")],
+                           capture_output=True, text=True, cwd=REPO_ROOT)
+    assert plain.returncode == 0, plain.stderr
+    assert (idm / "summary.json").read_bytes() == (tmp_path / "plain" / "summary.json").read_bytes()
 
 
 def _fake_done(jobs) -> None:

@@ -24,6 +24,8 @@ is the tests' small one)::
     [eval]
     cpus = 1
     args = []                    # extra 'shail-sumo evaluate' arguments, e.g. ["--max-egos", "3"]
+    reuse_expert = false         # true: evaluations of a test set the expert is evaluated on wait for it and
+                                 # reuse its episodes (evaluate --expert-from): about half the time each
     [table]
     format = "md"                # md | latex
     figure = true                # also OUT/table.png
@@ -91,7 +93,7 @@ import subprocess
 import sys
 import threading
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -107,7 +109,7 @@ EXPERIMENT_RECORDINGS = {"A": (0,), "B": (0, 1, 2, 3, 4), "C": (0, 1, 2, 3, 4)}
 TEST_RECORDING = {"A": 0, "B": 4, "C": 4}
 DEFAULT_STEPS = 1_000_000
 TOP_KEYS = ("scenario", "c_scenarios", "experiments", "seeds", "train", "eval", "table", "models", "zero_shot")
-SECTION_KEYS = {"train": ("cpus", "args"), "eval": ("cpus", "args"), "table": ("format", "figure")}
+SECTION_KEYS = {"train": ("cpus", "args"), "eval": ("cpus", "args", "reuse_expert"), "table": ("format", "figure")}
 MODEL_KEYS = ("model", "kind", "steps", "args", "eval_args", "experiments", "seeds", "cpus", "eval_cpus", "scenario")
 ZERO_SHOT_KEYS = ("experiment", "scenario", "recordings", "models")
 #: arguments the sweep sets itself, and the key that sets them
@@ -176,6 +178,10 @@ class SweepConfig:
     table_figure: bool = True
     c_scenarios: tuple[str, ...] = ()  # absolute; experiment C trains on all of them and tests on each
     zero_shot: tuple[ZeroShot, ...] = ()
+    #: ``[eval] reuse_expert``: every evaluation whose test set the expert baseline also evaluates (the
+    #: same scenario, recordings and evaluate arguments) waits for it and reuses its expert episodes
+    #: (``evaluate --expert-from``), about half of each evaluation's time
+    reuse_expert: bool = False
 
 
 @dataclass(frozen=True)
@@ -196,6 +202,13 @@ class Job:
     #: an evaluation that is not its experiment's one test: what it tests ("EP 004" of experiment C,
     #: "EP 000-004 (zero-shot)"); None otherwise
     test: str | None = None
+    #: ``[eval] reuse_expert``: the expert's evaluation of the same test, whose episodes this one reuses
+    expert_dir: str | None = None
+
+    @property
+    def deps(self) -> tuple[str, ...]:
+        """The runs this one waits for: its training run and the expert evaluation it reuses."""
+        return tuple(d for d in (self.train_dir, self.expert_dir) if d)
 
     @property
     def key(self) -> str:
@@ -206,14 +219,16 @@ class Job:
         """What ``sweep.json`` lists (``test`` only where set: a sweep without C or zero-shot tests
         writes what it wrote before)."""
         d = asdict(self)
-        if d["test"] is None:
-            del d["test"]
+        for k in ("test", "expert_dir"):
+            if d[k] is None:
+                del d[k]
         return d
 
     def spec(self) -> dict[str, Any]:
         """What ``sweep_run.json`` records: a run started under another spec is not silently reused."""
         def rel(a: str) -> str:  # the run's own paths as placeholders: a moved OUT is still the same run
             a = a.replace(self.dir, "<RUN>")
+            a = a.replace(self.expert_dir, "<EXPERT>") if self.expert_dir else a
             return a.replace(self.train_dir, "<TRAIN>") if self.train_dir else a
 
         return {"kind": self.kind, "experiment": self.experiment, "name": self.name, "model": self.model,
@@ -447,6 +462,9 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
     figure = table.get("figure", True)
     if not isinstance(figure, bool):
         raise _err(f"{where}: [table] figure", f"{figure!r} is not true or false")
+    reuse_expert = ev.get("reuse_expert", False)
+    if not isinstance(reuse_expert, bool):
+        raise _err(f"{where}: [eval] reuse_expert", f"{reuse_expert!r} is not true or false")
     models_raw = raw.get("models")
     if not isinstance(models_raw, dict) or not models_raw:
         raise _err(where, "no models; add at least one [models.NAME] table with model = \"gail\" (or expert, idm, "
@@ -508,7 +526,8 @@ def load_config(path: str | os.PathLike[str]) -> SweepConfig:
         _check_args(f"{mw}.eval_args", "evaluate", [*base, "--scenario", "S", "--out", "O"], spec.eval_args, EVAL_OWNED)
         models.append(spec)
     zero_shot = _zero_shot(f"{where}: [[zero_shot]]", raw["zero_shot"], models) if "zero_shot" in raw else ()
-    return SweepConfig(str(path.resolve()), scenario, tuple(models), fmt, figure, c_scenarios, zero_shot)
+    return SweepConfig(str(path.resolve()), scenario, tuple(models), fmt, figure, c_scenarios, zero_shot,
+                       reuse_expert)
 
 
 def plan(cfg: SweepConfig, out: Path) -> list[Job]:
@@ -558,7 +577,35 @@ def plan(cfg: SweepConfig, out: Path) -> list[Job]:
                                  ("evaluate", "--experiment", z.experiment, "--run", str(d), "--scenario", z.scenario,
                                   *recs, "--out", str(e), *m.eval_args), m.eval_cpus, train_dir=str(d), test=z.test))
     trains.sort(key=lambda j: -(j.steps or 0) * (2 if j.model == "gail" else 1))  # longest first: shorter makespan
-    return trains + evals
+    return trains + (_reusing_expert(evals) if cfg.reuse_expert else evals)
+
+
+def _test_set(job: Job) -> tuple:
+    """An evaluation's test, read off its argv: the experiment, the scenario, the recordings tested and
+    the extra evaluate arguments (after ``--out DIR``). (The expert's episodes do not depend on the
+    experiment; keeping it in the key has every evaluation reuse its own experiment's expert.)"""
+    a = job.argv
+    if "--recordings" in a:
+        from shail_sumo.paths import parse_recordings
+
+        recs = tuple(sorted(parse_recordings(a[a.index("--recordings") + 1])))
+    else:
+        recs = (TEST_RECORDING[job.experiment],)
+    return job.experiment, a[a.index("--scenario") + 1], recs, a[a.index("--out") + 2:]
+
+
+def _reusing_expert(evals: list[Job]) -> list[Job]:
+    """``evals`` with every evaluation of a test set the expert baseline evaluates (the first such
+    expert evaluation) reusing its episodes: ``--expert-from`` and ``expert_dir``."""
+    experts: dict[tuple, str] = {}
+    for j in evals:
+        if j.model == "expert":
+            experts.setdefault(_test_set(j), j.dir)
+    out = []
+    for j in evals:
+        src = experts.get(_test_set(j)) if j.model != "expert" else None
+        out.append(replace(j, argv=(*j.argv, "--expert-from", src), expert_dir=src) if src else j)
+    return out
 
 
 # ------------------------------------------------------------------------------------- run state
@@ -905,9 +952,9 @@ def run_sweep(config: str | os.PathLike[str], out: str | os.PathLike[str], addre
                     spec.write_text(json.dumps(job.spec(), indent=1) + "\n")
                 running[remote.options(num_cpus=job.cpus, name=job.key).remote(job)] = job
 
-            waiting = []  # evaluations of training runs not done yet
+            waiting = []  # evaluations whose training run (or expert evaluation) is not done yet
             for j in todo:
-                if j.kind == "eval" and j.train_dir is not None and j.train_dir not in done:
+                if any(d not in done for d in j.deps):
                     waiting.append(j)
                 else:
                     submit(j)
@@ -936,16 +983,17 @@ def run_sweep(config: str | os.PathLike[str], out: str | os.PathLike[str], addre
                         else:
                             failed[job.dir] = res["reason"]
                             bar.console.print(f"[red]failed[/] {escape(job.key)}: {escape(res['reason'])}")
-                        for w in [w for w in waiting if w.train_dir == job.dir]:
-                            waiting.remove(w)
-                            if job.dir in done:
-                                submit(w)
-                            else:
+                        for w in [w for w in waiting if job.dir in w.deps]:
+                            if job.dir not in done:  # what it waits for failed: not run
+                                waiting.remove(w)
                                 finished += 1
+                            elif all(d in done for d in w.deps):
+                                waiting.remove(w)
+                                submit(w)
                 bar.update(task, completed=finished, description="sweep")
         finally:
             ray.shutdown()
-    n_failed_eval = sum(1 for j in evals if j.dir in failed or (j.train_dir in failed))
+    n_failed_eval = sum(1 for j in evals if j.dir in failed or any(d in failed for d in j.deps))
     ok = write_table(cfg, out, [j for j in evals if j.dir in done], con)
     lock.close()
     n_train_failed = sum(1 for j in trains if j.dir in failed)
