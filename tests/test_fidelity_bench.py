@@ -444,13 +444,19 @@ def test_route_length_error_straight_and_zigzag(index: object) -> None:
     assert fb.route_length_error(index, ["nope"], straight) is None
 
 
-def test_route_length_through_turn_uses_internal_chain(index: object) -> None:
+def _left_turn_chord(index: object) -> tuple[list, float, np.ndarray, np.ndarray, np.ndarray]:
+    """The left turn WX -> XN: its internal lanes, their length, the two edges' lane shapes and a
+    recorded path of their four end points (which cuts the turn with a chord)."""
     (left,) = index.connections("WX", "XN")
     chain = index.via_chain(left)
     turn = sum(float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum()) for lane in chain)
     wx = np.asarray(index.edge("WX").getLanes()[0].getShape())
     xn = np.asarray(index.edge("XN").getLanes()[0].getShape())
-    pts = np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+    return chain, turn, wx, xn, np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+
+
+def test_route_length_through_turn_uses_internal_chain(index: object) -> None:
+    _, turn, wx, xn, pts = _left_turn_chord(index)
     along = fb.route_length_along_lanes(index, ["WX", "XN"], pts)
     expected = np.linalg.norm(wx[-1] - wx[0]) + turn + np.linalg.norm(xn[-1] - xn[0])
     assert along == pytest.approx(expected, abs=1e-6)
@@ -458,12 +464,7 @@ def test_route_length_through_turn_uses_internal_chain(index: object) -> None:
 
 def test_signed_route_length_error(index: object) -> None:
     # the recorded path cuts the left turn WX -> XN with a chord: the route along lanes is longer
-    (left,) = index.connections("WX", "XN")
-    turn = sum(float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum())
-               for lane in index.via_chain(left))
-    wx = np.asarray(index.edge("WX").getLanes()[0].getShape())
-    xn = np.asarray(index.edge("XN").getLanes()[0].getShape())
-    pts = np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+    _, turn, wx, xn, pts = _left_turn_chord(index)
     along = np.linalg.norm(wx[-1] - wx[0]) + turn + np.linalg.norm(xn[-1] - xn[0])
     recorded = float(np.linalg.norm(np.diff(pts, axis=0), axis=1).sum())
     signed = fb.route_length_error_signed(index, ["WX", "XN"], pts)
@@ -484,12 +485,7 @@ def test_length_excess_by_lane_finds_the_lane_that_is_longer(index: object) -> N
         v.getID() for c in index.connections("in_b", "main_out") for v in index.via_chain(c)}
     assert all(abs(v) < 1e-6 for v in straight.values())
     # the track cuts the left turn WX -> XN with a chord: the excess is the turn's, on its internal lane
-    (left,) = index.connections("WX", "XN")
-    chain = index.via_chain(left)
-    turn = sum(float(np.linalg.norm(np.diff(np.asarray(lane.getShape()), axis=0), axis=1).sum()) for lane in chain)
-    wx = np.asarray(index.edge("WX").getLanes()[0].getShape())
-    xn = np.asarray(index.edge("XN").getLanes()[0].getShape())
-    pts = np.vstack([wx[0], wx[-1], xn[0], xn[-1]])
+    chain, turn, wx, xn, pts = _left_turn_chord(index)
     excess = fb.route_length_excess_by_lane(index, ["WX", "XN"], pts)
     internal = {lane.getID() for lane in chain}
     assert set(excess) & internal
