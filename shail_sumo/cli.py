@@ -268,7 +268,7 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--expert-from", type=Path, default=None, metavar="EVAL",
                    help="reuse the expert episodes of an earlier evaluation of the same scenario, recordings and "
                         "settings made by this code (e.g. of --model expert), instead of running them again: the "
-                        "expert is deterministic, the summary is the same, and it takes about half the time")
+                        "expert is deterministic, the summary is the same, and the expert's share of the time is saved")
     rec = p.add_mutually_exclusive_group()
     rec.add_argument("--recordings", default=None, metavar="0-4",
                      help="test on these recordings of --scenario instead of the experiment's (any converted scene, "

@@ -25,7 +25,7 @@ is the tests' small one)::
     cpus = 1
     args = []                    # extra 'shail-sumo evaluate' arguments, e.g. ["--max-egos", "3"]
     reuse_expert = false         # true: evaluations of a test set the expert is evaluated on wait for it and
-                                 # reuse its episodes (evaluate --expert-from): about half the time each
+                                 # reuse its episodes (evaluate --expert-from): the expert's share of each
     [table]
     format = "md"                # md | latex
     figure = true                # also OUT/table.png
@@ -180,7 +180,7 @@ class SweepConfig:
     zero_shot: tuple[ZeroShot, ...] = ()
     #: ``[eval] reuse_expert``: every evaluation whose test set the expert baseline also evaluates (the
     #: same scenario, recordings and evaluate arguments) waits for it and reuses its expert episodes
-    #: (``evaluate --expert-from``), about half of each evaluation's time
+    #: (``evaluate --expert-from``): the expert's share of each evaluation (on FT A 46 of 75 s for IDM)
     reuse_expert: bool = False
 
 
