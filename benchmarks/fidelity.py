@@ -885,8 +885,11 @@ def route_length_along_lanes(index: NetIndex, edges: Sequence[str], points: np.n
     and last point always kept) for the projection.
     """
     projected = _project_on_route(index, edges, points)
-    if projected is None:
-        return None
+    return None if projected is None else _along(projected)
+
+
+def _along(projected: tuple[LaneChain, np.ndarray, np.ndarray]) -> float:
+    """The arc length between the first and the last projected point (never negative)."""
     s = projected[2]
     return max(0.0, float(s[-1] - s[0]))
 
@@ -897,7 +900,11 @@ def route_length_excess_by_lane(index: NetIndex, edges: Sequence[str], points: n
     those points (each step between consecutive projected points counts for the lane holding the middle
     of its arc). Positive: the lane is longer than what was driven there. The values sum to the along-lane
     length minus the recorded length of the (thinned) points; empty when the route has no known edge."""
-    projected = _project_on_route(index, edges, points)
+    return _excess_by_lane(_project_on_route(index, edges, points))
+
+
+def _excess_by_lane(projected: tuple[LaneChain, np.ndarray, np.ndarray] | None) -> dict[str, float]:
+    """:func:`route_length_excess_by_lane` of a route projection (:func:`_project_on_route`)."""
     if projected is None or len(projected[1]) < 2:
         return {}
     chain, pts, s = projected
@@ -916,13 +923,20 @@ def route_length_error_signed(index: NetIndex, edges: Sequence[str], points: np.
     """``route length along lanes / recorded path length - 1`` (positive: the route is longer than the
     recorded path); ``None`` when the recorded path is shorter than ``MIN_PATH_LENGTH_M`` or the route
     has no known edge."""
+    return _signed_error_and_projection(index, edges, points)[0]
+
+
+def _signed_error_and_projection(index: NetIndex, edges: Sequence[str], points: np.ndarray
+                                 ) -> tuple[float | None, tuple[LaneChain, np.ndarray, np.ndarray] | None]:
+    """:func:`route_length_error_signed` and the route projection it was measured on (``None`` where
+    the path is too short to measure or the route has no known edge), for callers that need both."""
     recorded = recorded_path_length(points)
     if recorded < MIN_PATH_LENGTH_M:
-        return None
-    along = route_length_along_lanes(index, edges, points)
-    if along is None:
-        return None
-    return along / recorded - 1.0
+        return None, None
+    projected = _project_on_route(index, edges, points)
+    if projected is None:
+        return None, None
+    return _along(projected) / recorded - 1.0, projected
 
 
 def route_length_error(index: NetIndex, edges: Sequence[str], points: np.ndarray) -> float | None:
@@ -1331,10 +1345,10 @@ def measure_recording(
         if polygons is not None:
             where = np.flatnonzero(on_map)
             part = pts[where[0] : where[-1] + 1] if len(where) else pts[:0]
-            on_signed = route_length_error_signed(index, edges, part) if len(part) >= 2 else None
+            on_signed, projected = _signed_error_and_projection(index, edges, part) if len(part) >= 2 else (None, None)
             if on_signed is not None:
                 res.length_errors_on_map[key] = round(abs(on_signed), 6)
-                for lane, metres in route_length_excess_by_lane(index, edges, part).items():
+                for lane, metres in _excess_by_lane(projected).items():  # on the same projection
                     acc = res.length_excess_by_lane.setdefault(lane, [0.0, 0])
                     acc[0] += metres
                     acc[1] += 1
