@@ -581,17 +581,12 @@ def plan(cfg: SweepConfig, out: Path) -> list[Job]:
 
 
 def _test_set(job: Job) -> tuple:
-    """An evaluation's test, read off its argv: the experiment, the scenario, the recordings tested and
-    the extra evaluate arguments (after ``--out DIR``). (The expert's episodes do not depend on the
-    experiment; keeping it in the key has every evaluation reuse its own experiment's expert.)"""
+    """An evaluation's test: its experiment, the scenario (read off its argv), what it tests beyond
+    its experiment's own test (``job.test``: C's scene, a zero-shot entry's recordings) and the extra
+    evaluate arguments (after ``--out DIR``). (The expert's episodes do not depend on the experiment;
+    keeping it in the key has every evaluation reuse its own experiment's expert.)"""
     a = job.argv
-    if "--recordings" in a:
-        from shail_sumo.paths import parse_recordings
-
-        recs = tuple(sorted(parse_recordings(a[a.index("--recordings") + 1])))
-    else:
-        recs = (TEST_RECORDING[job.experiment],)
-    return job.experiment, a[a.index("--scenario") + 1], recs, a[a.index("--out") + 2:]
+    return job.experiment, a[a.index("--scenario") + 1], job.test, a[a.index("--out") + 2:]
 
 
 def _reusing_expert(evals: list[Job]) -> list[Job]:
