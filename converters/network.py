@@ -59,11 +59,14 @@ class NetworkConfig:
     #: lane changes inside junctions: a passage that runs beside a lanelet across a virtual or dashed
     #: line also reaches the neighbouring lane that lanelet leads to (see _lane_change_passages)
     junction_lane_changes: bool = True
+    #: road pieces shorter than this (m) between two junctions become part of them (one junction): where
+    #: recorded streams cross a short piece at different places, its passages can then follow each stream
+    join_short_roads: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("sample_spacing", "min_road_piece", "width_tolerance", "min_width_piece"):
             check_number("NetworkConfig", name, getattr(self, name), minimum=0.0, hint="use a positive length")
-        for name in ("junction_pad", "overlap_margin", "successor_tolerance"):
+        for name in ("junction_pad", "overlap_margin", "successor_tolerance", "join_short_roads"):
             check_number("NetworkConfig", name, getattr(self, name), minimum=0.0, strict=False,
                          hint="use a non-negative length")
 
@@ -517,14 +520,18 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
     pieces = _make_pieces(units, cfg, cuts)
     uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
     done = _join_cuts(pieces, joins, uf)
-    # self-loops (a road piece starting and ending at one junction) become part of that junction
-    for _ in range(3):
+    # self-loops (a road piece starting and ending at one junction) become part of that junction, and so
+    # do road pieces shorter than join_short_roads between two junctions
+    for _ in range(3 if cfg.join_short_roads <= 0 else 8):
         loop = False
         for ui, lst in enumerate(pieces):
             for p in lst:
                 if not p.junction:
                     a, b = _piece_keys(m, units, pieces, p)
-                    if uf.find(a) == uf.find(b) and _is_junction_root(uf.find(a), uf, pieces):
+                    ra, rb = uf.find(a), uf.find(b)
+                    short = (units[ui].s[p.last] - units[ui].s[p.first] < cfg.join_short_roads
+                             and not units[ui].forced_road[p.first : p.last + 1].any())
+                    if (ra == rb or short) and _is_junction_root(ra, uf, pieces) and _is_junction_root(rb, uf, pieces):
                         units[ui].mark[p.first : p.last + 1] = True
                         loop = True
         if not loop:

@@ -192,6 +192,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_skipped": dict(lmap.skipped),
             "map_warnings": list(lmap.warnings),
             "lane_geometry": {"kind": req.lane_geometry, **fit.manifest()},
+            "join_short_roads_m": req.network.join_short_roads,
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "inferred_connections": _inferred_records(build, used_by, turned_by),
             "netconvert_warnings": warnings,

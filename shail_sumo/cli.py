@@ -35,6 +35,10 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--lane-geometry", choices=("lanelet", "traffic"), default="lanelet",
                    help="lane centre lines on the lanelets' centre lines (lanelet, default) or where the recorded "
                         "traffic drives within each lanelet (traffic; needs recordings)")
+    p.add_argument("--join-short-roads", type=float, default=0.0, metavar="M",
+                   help="road pieces shorter than M metres between two junctions become part of them, one junction "
+                        "(default 0: off); with --lane-geometry traffic its passages then follow each stream where "
+                        "streams cross a short piece at different places (FT: 6 halves the route length error)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -48,6 +52,12 @@ def _parse_origin(text: str):
     except ValueError:
         raise InputError(f"--origin {text!r} is not 'lat,lon'; use e.g. --origin 0,0") from None
     return Origin(lat, lon)
+
+
+def _network_config(args: argparse.Namespace):
+    from converters.network import NetworkConfig
+
+    return NetworkConfig(join_short_roads=args.join_short_roads)
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
@@ -70,7 +80,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
             numbers = parse_recordings(args.recordings)
         map_path, recs = recordings_from_root(root, args.scene, numbers)
         req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict,
-                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry)
+                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry,
+                             network=_network_config(args))
     else:
         if args.recordings is not None:
             raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
@@ -84,7 +95,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
                 raise InputError(f"{path}: recording number {n:03d} given twice; name files vehicle_tracks_NNN.csv")
             recs[n] = path
         req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict,
-                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry)
+                             infer_connections=args.infer_connections, lane_geometry=args.lane_geometry,
+                             network=_network_config(args))
     manifest = _run_with_progress(req, args.quiet)
     if not args.quiet:
         print_summary(manifest, args.out)

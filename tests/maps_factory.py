@@ -321,6 +321,29 @@ def diverge() -> TinyMap:
     return m
 
 
+def merge_then_diverge(gap: float = 1.0) -> TinyMap:
+    """A side lanelet merging into a main one, a ``gap`` m lanelet, then a diverge (straight on, bend
+    right): two junctions joined by a very short road, as on FT's ring; the side yields to the main."""
+    m = TinyMap(f"merge_then_diverge_{gap:g}")
+    w = MERGE_WIDTH
+    x0, y0 = 300.0, 200.0
+    main = _strip(m, line((x0, y0), (x0 + 80, y0), 9), w, SOLID, CURB)
+    ml0, ml1, mr0, mr1 = _ends(m, main)
+    side_c = bezier((x0, y0 - 22), (x0 + 30, y0 - 22), (x0 + 50, y0), (x0 + 80, y0), 33)
+    side = _strip(m, side_c, w, CURB, CURB, left_ends=(None, ml1), right_ends=(None, mr1))
+    x1 = x0 + 80 + gap
+    short = _strip(m, line((x0 + 80, y0), (x1, y0), 3), w, SOLID, CURB, left_ends=(ml1, None), right_ends=(mr1, None))
+    _, sl1, _, sr1 = _ends(m, short)
+    straight_on = _strip(m, line((x1, y0), (x1 + 80, y0), 9), w, SOLID, CURB,
+                         left_ends=(sl1, None), right_ends=(sr1, None))
+    bend = _strip(m, bezier((x1, y0), (x1 + 30, y0), (x1 + 50, y0 - 22), (x1 + 80, y0 - 22), 33), w,
+                  CURB, CURB, left_ends=(sl1, None), right_ends=(sr1, None))
+    stop = m.way([m.node((x0 + 40, y0 - 13)), m.node((x0 + 44, y0 - 16.5))], VIRTUAL)
+    m.right_of_way(priority=[main], yield_=[side], ref_line=stop)
+    m.successors = {main: (short,), side: (short,), short: (straight_on, bend), straight_on: (), bend: ()}
+    return m
+
+
 RING_CENTRE = (-150.0, -250.0)
 RING_RADIUS = 15.0
 RING_WIDTH = 4.0

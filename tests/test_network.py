@@ -25,7 +25,7 @@ from lxml import etree
 import maps_factory as mf
 from converters.geometry import project_onto_polyline
 from converters.lanelet2 import LaneletMap, read_lanelet_map
-from converters.network import NetworkBuild, build_network
+from converters.network import NetworkBuild, NetworkConfig, build_network
 from shail_sumo.sumo_home import sumo_binary
 
 MAPS = sorted(mf.FACTORIES)
@@ -581,3 +581,63 @@ def test_a_way_in_a_lanelet_role_warns_and_the_right_of_way_still_holds(tmp_path
                            "--out", str(strict)], capture_output=True, text=True, cwd=repo)
     assert proc.returncode == 2 and "names way" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert not strict.exists()
+
+
+# ----------------------------------------------------------------------------------------------
+# join_short_roads: two junctions joined by a very short road become one
+# ----------------------------------------------------------------------------------------------
+def _built_tiny(tm: mf.TinyMap, folder: Path, cfg: NetworkConfig) -> Built:
+    folder.mkdir(parents=True, exist_ok=True)
+    lm = read_lanelet_map(tm.write(folder))
+    path = folder / f"{tm.name}.net.xml"
+    plan, warnings = build_network(lm, path, cfg)
+    net = sumolib.net.readNet(str(path), withInternal=True)
+    return Built(tm.name, tm, lm, plan, warnings, path, net, etree.parse(str(path)).getroot())
+
+
+def test_a_short_road_between_two_junctions_joins_them_into_one(tmp_path: Path) -> None:
+    tm = mf.merge_then_diverge(1.0)
+    main, side, short, straight_on, bend = sorted(tm.successors)
+    apart = _built_tiny(tm, tmp_path / "apart", NetworkConfig())
+    assert apart.edges_of(short) == [str(short)]  # off by default: the 1 m road stays an edge
+    assert _states(apart) == {(str(main), str(short)): "M", (str(side), str(short)): "m",
+                              (str(short), str(straight_on)): "M", (str(short), str(bend)): "M"}
+    joined = _built_tiny(tm, tmp_path / "joined", NetworkConfig(join_short_roads=2.0))
+    assert joined.warnings == []
+    assert short not in joined.lanelets_with_lanes()
+    # every way through the short lanelet is one connection at one junction; the side still yields
+    assert _states(joined) == {(str(a), str(b)): ("M" if a == main else "m")
+                               for a in (main, side) for b in (straight_on, bend)}
+    node = joined.net.getEdge(str(main)).getToNode()
+    assert node is joined.net.getEdge(str(side)).getToNode() is joined.net.getEdge(str(bend)).getFromNode()
+    (row,) = joined.plan.right_of_way
+    assert row["junction"] == node.getID() and row["yield_edges"] == [str(side)]
+    for c in joined.connections():  # the internal lanes pass the short lanelet: as long as both passages
+        via = joined.net.getLane(c.getViaLaneID())
+        before = [x for x in apart.connections() if x.getFrom().getID() == c.getFrom().getID()][0]
+        after = [x for x in apart.connections() if x.getTo().getID() == c.getTo().getID()][0]
+        expected = sum(apart.net.getLane(x.getViaLaneID()).getLength() for x in (before, after)) + 1.0
+        assert abs(via.getLength() - expected) < 1.0, (c.getFrom().getID(), c.getTo().getID(), via.getLength(), expected)
+        assert str(short) in (c.getParam("via") or "").split()  # the manifest's via lanelets name it
+
+
+@pytest.mark.parametrize("gap", [1.0, 6.0])
+def test_join_short_roads_keeps_roads_as_long_as_the_limit(tmp_path: Path, gap: float) -> None:
+    tm = mf.merge_then_diverge(gap)
+    short = sorted(tm.successors)[2]
+    b = _built_tiny(tm, tmp_path, NetworkConfig(join_short_roads=4.0))
+    assert (short in b.lanelets_with_lanes()) == (gap >= 4.0)
+
+
+def test_cli_join_short_roads_in_the_manifest_and_a_bad_value_exits_2(tmp_path: Path) -> None:
+    tm = mf.merge_then_diverge(1.0)
+    osm = tm.write(tmp_path / "maps")
+    out = tmp_path / "scen"
+    proc = _cli("--map", osm, "--out", out, "--quiet", "--join-short-roads", "2", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["network"]["join_short_roads_m"] == 2.0
+    assert str(sorted(tm.successors)[2]) not in manifest["network"]["edges"]
+    bad = _cli("--map", osm, "--out", tmp_path / "bad", "--quiet", "--join-short-roads", "-1", cwd=tmp_path)
+    _assert_one_line_error(bad, "join_short_roads=-1.0", "non-negative")
+    assert not (tmp_path / "bad").exists()
