@@ -322,8 +322,10 @@ class Matcher:
             if s < 0:
                 continue
             state = self.states[s]
-            if pending is not None and not (state.to is not None and state.edge == cur[-1]) and state.edge != pending:
-                add(pending, t)  # left the passage: commit where it led
+            if (pending is not None and not (state.to is not None and state.edge == cur[-1]) and state.edge != pending
+                    and state.edge not in self.edge_succ.get(cur[-1], ())):
+                add(pending, t)  # left the passage: commit where it led (unless it went straight on to another
+                # successor of the passage's own edge: then the passage was an overlapping one of that edge)
             if pending is not None and state.edge == pending:
                 pending = None
             add(state.edge, t)

@@ -114,6 +114,22 @@ def test_missing_recording_is_an_input_error() -> None:
 
 
 @needs_data
+def test_a_joined_junction_keeps_the_passage_that_was_driven(tmp_path: Path) -> None:
+    """EP 004 track 25 turns right from lanelet 30056 onto 30022. With --join-short-roads 6 the 3.3 m
+    connector between them is part of the junction, where the passage 30056 -> 30022 overlaps the one
+    onto the ring (30025). The matcher held to the overlapping passage and bridged round the whole ring
+    (+151 %); it must take the passage the vehicle went on from."""
+    from converters.network import NetworkConfig
+
+    map_path, recs = recordings_from_root(DATA, "DR_USA_Roundabout_EP", [4])
+    out = tmp_path / "EP"
+    convert_scenario(ConvertRequest(map_path, out, recs, scene="DR_USA_Roundabout_EP",
+                                    network=NetworkConfig(join_short_roads=6.0)))
+    route = _routes(out / "recordings" / "004.rou.xml")["25"]
+    assert route[:2] == ["30056", "30022"] and "30025" not in route, route
+
+
+@needs_data
 def test_ft_conversion(tmp_path: Path) -> None:
     out = tmp_path / "FT"
     map_path, recs = recordings_from_root(DATA, "DR_USA_Roundabout_FT", [0])
