@@ -31,7 +31,7 @@ import subprocess
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 from lxml import etree
@@ -474,14 +474,21 @@ def _lanes_off_length(net_path: Path) -> set[int]:
     return out
 
 
+#: Stretches of units (unit id -> (from, to) metres along the unit) that become junction: where recorded
+#: streams part or meet inside one lanelet (:func:`converters.traffic_lanes.stream_partings`).
+JunctionStretches = Mapping[str, Sequence[tuple[float, float]]]
+
+
 def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig(), apart: frozenset[int] = frozenset(),
-                       turns: Sequence[MidRoadTurn] = ()) -> NetworkBuild:
+                       turns: Sequence[MidRoadTurn] = (), stretches: JunctionStretches | None = None) -> NetworkBuild:
     """Compute units, junction runs, edges, nodes and connections (no I/O); lanelets in ``apart`` are
-    not bundled with their neighbours; ``turns`` cut roads and join them where traffic turned mid-road."""
-    return _plan(m, cfg, apart, turns)
+    not bundled with their neighbours; ``turns`` cut roads and join them where traffic turned mid-road;
+    ``stretches`` of units become junction."""
+    return _plan(m, cfg, apart, turns, stretches)
 
 
-def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Sequence["MidRoadTurn"] = ()) -> NetworkBuild:
+def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Sequence["MidRoadTurn"] = (),
+          stretches: JunctionStretches | None = None) -> NetworkBuild:
     succ = lanelet_successors(m, cfg.successor_tolerance)
     units, where = build_units(m, cfg, apart)
     related: set[tuple[int, int]] = set()
@@ -495,6 +502,8 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
         units[a].mark[i] = True
         units[b].mark[j] = True
     for u in units:
+        for lo, hi in (stretches or {}).get(u.id, ()):
+            u.mark |= (u.s >= lo - 1e-9) & (u.s <= hi + 1e-9)
         _pad_and_close(u, cfg)
     cuts: dict[int, set[int]] = defaultdict(set)
     joins: list[tuple[int, int, int, int]] = []
@@ -1105,7 +1114,8 @@ def _own_internal_lengths(root: etree._Element) -> None:
 
 def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkConfig(), keep_plain: bool = False,
                   inferred: Sequence[InferredConnection] = (), lanes: "Callable[[NetworkBuild], None] | None" = None,
-                  turns: Sequence[MidRoadTurn] = ()) -> tuple[NetworkBuild, list[str]]:
+                  turns: Sequence[MidRoadTurn] = (), stretches: JunctionStretches | None = None
+                  ) -> tuple[NetworkBuild, list[str]]:
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
     ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
     they carry ``<param key="inferred" value="traffic"/>`` in the net. ``lanes`` may move the plan's
@@ -1113,7 +1123,7 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
     for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
-        build = build_network_plan(m, cfg, apart, turns)
+        build = build_network_plan(m, cfg, apart, turns, stretches)
         add_inferred_connections(build, inferred)
         if lanes is not None:
             lanes(build)

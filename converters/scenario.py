@@ -33,7 +33,7 @@ from converters.matching import MatchConfig, Matcher, MatchResult
 from converters.network import InferredConnection, MidRoadTurn, NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, Track, read_tracks
-from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes
+from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes, stream_partings
 from shail_sumo.errors import ConversionError, InputError
 
 #: Lane centre-line geometries (``ConvertRequest.lane_geometry``).
@@ -77,6 +77,9 @@ class ConvertRequest:
         if self.lane_geometry == "traffic" and not self.recordings:
             raise InputError("lane geometry 'traffic' fits lanes to recorded traffic and needs recordings; "
                              "give --recordings (or --tracks), or use --lane-geometry lanelet")
+        if self.traffic.stream_tolerance > 0 and self.lane_geometry != "traffic":
+            raise InputError(f"stream junctions ({self.traffic.stream_tolerance:g} m) are found in the recorded traffic "
+                             "and go with the traffic lane geometry; add --lane-geometry traffic or drop --stream-junctions")
 
     @property
     def scene_name(self) -> str:
@@ -166,11 +169,20 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
         again = None if turns else {(n, r.track_id) for n, rs in results.items() for r in rs if r.missing}
         results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2, results, again)
     fit = LaneFit()
+    stretches = (stream_partings(build, _routed(recordings, results), req.traffic, keep_road=req.network.join_short_roads)
+                 if req.lane_geometry == "traffic" else {})
+    if stretches:
+        # where streams part or meet inside a lanelet, that stretch becomes junction (a passage per stream)
+        say("making junctions where streams part", 0.6)
+        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns, stretches=stretches)
+        net = read_sumo_net(net_path)
+        # the topology stays but for the stretches: routes keep their edges (those that lost one are matched again)
+        results = _reposition_all(recordings, Matcher(net, req.matching), results)
     if req.lane_geometry == "traffic":
         say("fitting lanes to the recorded traffic", 0.7)
         fit = fit_lanes(build, _routed(recordings, results), req.traffic)
         build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns,
-                                        lanes=lambda b: apply_lanes(b, fit, req.traffic))
+                                        lanes=lambda b: apply_lanes(b, fit, req.traffic), stretches=stretches)
         net = read_sumo_net(net_path)
         # the topology stays: every route keeps its edges (matched where the lanes cover the lanelets, so
         # a lane moved to one stream of traffic cannot pull another stream onto a wrong route) and takes
@@ -193,6 +205,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_warnings": list(lmap.warnings),
             "lane_geometry": {"kind": req.lane_geometry, **fit.manifest()},
             "join_short_roads_m": req.network.join_short_roads,
+            "stream_junctions": {uid: [[round(a, 2), round(b, 2)] for a, b in v] for uid, v in sorted(stretches.items())},
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "inferred_connections": _inferred_records(build, used_by, turned_by),
             "netconvert_warnings": warnings,

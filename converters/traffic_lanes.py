@@ -62,8 +62,15 @@ class TrafficLaneConfig:
     #: fewer recorded points lie in their lanes, 99.4 -> 97.9 %, and the SUMO driver fails more often,
     #: B 77.8 -> 68.3 % success; see README "Lane geometry")
     end_anchors: bool = False
+    #: streams through one lane whose median lines differ by more than this (m) do not share it there: that
+    #: stretch of the lane becomes junction, each stream with its own passage (0: off; see stream_partings)
+    stream_tolerance: float = 0.0
+    min_road: float = 2.0  # of a lane cut by stream_tolerance, at least this much stays road
 
     def __post_init__(self) -> None:
+        for name in ("stream_tolerance", "min_road"):
+            check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0.0, strict=False,
+                         hint="use a non-negative length")
         for name in ("bin_length", "min_width", "spacing", "end_blend", "max_gap"):
             check_number("TrafficLaneConfig", name, getattr(self, name), minimum=0.0, hint="use a positive length")
         for name in ("degree", "min_points", "min_tracks"):
@@ -215,6 +222,115 @@ def _thin(xy: np.ndarray, spacing: float) -> np.ndarray:
     return np.array(keep, dtype=int)
 
 
+def _edge_points(xy: np.ndarray, head: np.ndarray, eid: str, build: "NetworkBuild", lanes: dict[LaneKey, _Lane],
+                 spacing: float, cos_tol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Which recorded points count for a lane of edge ``eid``: within its lanelet's band, inside the lane
+    (not its first or last ``spacing``) and heading its way; of several lanes, the nearest. Per point
+    (lane index or -1, lateral offset from the centre line, arc position on it)."""
+    best = np.full(len(xy), np.inf)
+    best_k = np.full(len(xy), -1)
+    best_off = np.zeros(len(xy))
+    best_s = np.zeros(len(xy))
+    for k in range(len(build.edges[eid]["lanes"])):
+        ln = lanes[(eid, k)]
+        d, s, _ = project_onto_polyline(xy, ln.dense)
+        j = np.clip(np.searchsorted(ln.s, s), 0, len(ln.s) - 1)
+        ok = (d <= ln.width[j] / 2.0) & (s > spacing) & (s < ln.s[-1] - spacing)
+        tangent = np.column_stack([ln.normal[j, 1], -ln.normal[j, 0]])
+        ok &= np.einsum("ij,ij->i", head, tangent) >= cos_tol
+        ok &= d < best
+        centre = np.column_stack([np.interp(s, ln.s, ln.dense[:, 0]), np.interp(s, ln.s, ln.dense[:, 1])])
+        off = np.einsum("ij,ij->i", xy - centre, ln.normal[j])
+        best = np.where(ok, d, best)
+        best_k = np.where(ok, k, best_k)
+        best_off = np.where(ok, off, best_off)
+        best_s = np.where(ok, s, best_s)
+    return best_k, best_off, best_s
+
+
+def _thinned(tr: Track, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """A track's points thinned to ``spacing`` and their unit headings."""
+    xy_all = np.column_stack([tr.x, tr.y])
+    keep = _thin(xy_all, spacing)
+    psi = np.asarray(tr.psi)[keep]
+    return xy_all[keep], np.column_stack([np.cos(psi), np.sin(psi)])
+
+
+# ---- where streams part ---------------------------------------------------------------------------------
+def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]]],
+                    cfg: TrafficLaneConfig = TrafficLaneConfig(), keep_road: float | None = None
+                    ) -> dict[str, list[tuple[float, float]]]:
+    """Where the streams of traffic through one edge lane do not share a line: the stretches (unit id ->
+    (from, to) metres along the unit) that should be junction, so that each stream gets its own passage.
+
+    The tracks on a lane are grouped by the edge they go on to (and, apart, by the edge they came from);
+    per ``bin_length`` bin, each group's median lateral offset. Streams are together in a bin when those
+    medians lie within ``stream_tolerance`` of each other and every stream still has points there. Past
+    the last bin where the streams going on to different edges are together (before the first where
+    those coming from different edges are), the lane is junction. At least ``keep_road`` (default
+    ``min_road``; pass more where shorter roads are joined into junctions) of each edge stays road; where
+    both ends would leave less, only the longer stretch is taken. Only groups of at least ``min_tracks``
+    tracks and ``min_points`` points count."""
+    if cfg.stream_tolerance <= 0:
+        return {}
+    keep_road = cfg.min_road if keep_road is None else max(cfg.min_road, keep_road)
+    lanes = _lanes(build, cfg.spacing)
+    cos_tol = math.cos(math.radians(cfg.heading_tol_deg))
+    groups: dict[tuple[LaneKey, int], dict[str, list[tuple[np.ndarray, np.ndarray, int]]]] = defaultdict(
+        lambda: defaultdict(list))
+    for n_tr, (tr, route) in enumerate(routed):
+        xy, head = _thinned(tr, cfg.spacing)
+        for ri, eid in enumerate(route):
+            best_k, best_off, best_s = _edge_points(xy, head, eid, build, lanes, cfg.spacing, cos_tol)
+            for k in np.unique(best_k[best_k >= 0]):
+                sel = best_k == k
+                if ri + 1 < len(route):
+                    groups[((eid, int(k)), 1)][route[ri + 1]].append((best_s[sel], best_off[sel], n_tr))
+                if ri > 0:
+                    groups[((eid, int(k)), 0)][route[ri - 1]].append((best_s[sel], best_off[sel], n_tr))
+    cuts: dict[str, list[float]] = {}
+    for (key, end), by_edge in sorted(groups.items()):
+        streams = [parts for parts in by_edge.values()
+                   if len({t for _, _, t in parts}) >= cfg.min_tracks and sum(len(p[0]) for p in parts) >= cfg.min_points]
+        if len(streams) < 2:
+            continue
+        length = float(lanes[key].s[-1])
+        n_bins = max(1, int(math.ceil(length / cfg.bin_length)))
+        med = np.full((len(streams), n_bins), np.nan)
+        for g, parts in enumerate(streams):
+            s_all = np.concatenate([p[0] for p in parts])
+            off = np.concatenate([p[1] for p in parts])
+            b = np.minimum((s_all / max(length, 1e-9) * n_bins).astype(int), n_bins - 1)
+            for k in range(n_bins):
+                if np.count_nonzero(b == k) >= 3:
+                    med[g, k] = float(np.median(off[b == k]))
+        full = ~np.isnan(med).any(axis=0)
+        spread = np.where(full, np.nanmax(med, axis=0) - np.nanmin(med, axis=0), np.inf)
+        together = np.flatnonzero(spread <= cfg.stream_tolerance)
+        cut = cuts.setdefault(key[0], [length, 0.0, length])  # [junction from (diverge), to (merge), length]
+        if end == 1:  # going on to different edges: junction from where they part to the lane's end
+            cut[0] = min(cut[0], (int(together.max()) + 1) * length / n_bins if len(together) else 0.0)
+        else:  # coming from different edges: junction from the lane's start to where they meet
+            cut[1] = max(cut[1], int(together.min()) * length / n_bins if len(together) else length)
+    out: dict[str, list[tuple[float, float]]] = defaultdict(list)
+    for eid, (lo, hi, length) in sorted(cuts.items()):
+        stretches = [(lo, length)] if length - lo >= cfg.bin_length else []
+        if hi >= cfg.bin_length:
+            stretches.append((0.0, hi))
+        if len(stretches) == 2 and lo - hi < keep_road:  # keep the longer one
+            stretches = [max(stretches, key=lambda ab: ab[1] - ab[0])]
+        e = build.edges[eid]
+        u = build.units[e["unit"]]
+        piece = next(p for p in build.pieces[e["unit"]] if p.edge_id == eid)
+        a, z = float(u.s[piece.first]), float(u.s[piece.last])
+        scale = (z - a) / max(length, 1e-9)
+        for x0, x1 in stretches:  # at least keep_road stays road
+            x0, x1 = (max(x0, keep_road), x1) if x1 >= length else (x0, min(x1, length - keep_road))
+            if x1 - x0 >= cfg.bin_length:
+                out[u.id].append((a + x0 * scale, a + x1 * scale))
+    return dict(out)
+
+
 # ---- fitting --------------------------------------------------------------------------------------------
 def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]]],
               cfg: TrafficLaneConfig = TrafficLaneConfig()) -> LaneFit:
@@ -227,31 +343,10 @@ def fit_lanes(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]
     end_offsets: dict[tuple[LaneKey, int], list[tuple[float, int]]] = defaultdict(list)
     passage_paths: dict[PassageKey, list[np.ndarray]] = defaultdict(list)
     for n_tr, (tr, route) in enumerate(routed):
-        xy_all = np.column_stack([tr.x, tr.y])
-        keep = _thin(xy_all, cfg.spacing)
-        xy, psi = xy_all[keep], np.asarray(tr.psi)[keep]
-        head = np.column_stack([np.cos(psi), np.sin(psi)])
+        xy, head = _thinned(tr, cfg.spacing)
         on_edge: dict[int, list[int]] = defaultdict(list)  # route index -> points on it
         for ri, eid in enumerate(route):
-            best = np.full(len(xy), np.inf)
-            best_k = np.full(len(xy), -1)
-            best_off = np.zeros(len(xy))
-            best_s = np.zeros(len(xy))
-            for k in range(len(build.edges[eid]["lanes"])):
-                ln = lanes[(eid, k)]
-                d, s, seg = project_onto_polyline(xy, ln.dense)
-                j = np.clip(np.searchsorted(ln.s, s), 0, len(ln.s) - 1)
-                length = ln.s[-1]
-                ok = (d <= ln.width[j] / 2.0) & (s > cfg.spacing) & (s < length - cfg.spacing)
-                tangent = np.column_stack([ln.normal[j, 1], -ln.normal[j, 0]])
-                ok &= np.einsum("ij,ij->i", head, tangent) >= cos_tol
-                ok &= d < best
-                centre = np.column_stack([np.interp(s, ln.s, ln.dense[:, 0]), np.interp(s, ln.s, ln.dense[:, 1])])
-                off = np.einsum("ij,ij->i", xy - centre, ln.normal[j])
-                best = np.where(ok, d, best)
-                best_k = np.where(ok, k, best_k)
-                best_off = np.where(ok, off, best_off)
-                best_s = np.where(ok, s, best_s)
+            best_k, best_off, best_s = _edge_points(xy, head, eid, build, lanes, cfg.spacing, cos_tol)
             for k in np.unique(best_k[best_k >= 0]):
                 sel = best_k == k
                 length = lanes[(eid, int(k))].s[-1]

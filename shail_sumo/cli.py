@@ -39,6 +39,10 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
                    help="road pieces shorter than M metres between two junctions become part of them, one junction "
                         "(default 0: off); with --lane-geometry traffic its passages then follow each stream where "
                         "streams cross a short piece at different places (FT: 6 halves the route length error)")
+    p.add_argument("--stream-junctions", type=float, default=0.0, metavar="M",
+                   help="with --lane-geometry traffic: where the streams through one lanelet (grouped by where "
+                        "they go on to, or came from) drive lines more than M metres apart, that stretch becomes "
+                        "junction, with a passage per stream (default 0: off; FT: 3, with --join-short-roads 6)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -58,6 +62,12 @@ def _network_config(args: argparse.Namespace):
     from converters.network import NetworkConfig
 
     return NetworkConfig(join_short_roads=args.join_short_roads)
+
+
+def _traffic_config(args: argparse.Namespace):
+    from converters.traffic_lanes import TrafficLaneConfig
+
+    return TrafficLaneConfig(stream_tolerance=args.stream_junctions)
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
@@ -81,7 +91,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
         map_path, recs = recordings_from_root(root, args.scene, numbers)
         req = ConvertRequest(map_path, args.out, recs, scene=args.scene, origin=origin, strict=args.strict,
                              infer_connections=args.infer_connections, lane_geometry=args.lane_geometry,
-                             network=_network_config(args))
+                             network=_network_config(args), traffic=_traffic_config(args))
     else:
         if args.recordings is not None:
             raise InputError("--recordings goes with --scene; with --map list the CSV files after --tracks")
@@ -96,7 +106,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
             recs[n] = path
         req = ConvertRequest(args.map, args.out, recs, origin=origin, strict=args.strict,
                              infer_connections=args.infer_connections, lane_geometry=args.lane_geometry,
-                             network=_network_config(args))
+                             network=_network_config(args), traffic=_traffic_config(args))
     manifest = _run_with_progress(req, args.quiet)
     if not args.quiet:
         print_summary(manifest, args.out)

@@ -15,6 +15,7 @@ import pytest
 import sumolib
 
 import maps_factory as mf
+from converters.network import NetworkConfig
 from converters.scenario import ConvertRequest, convert_scenario
 from converters.traffic_lanes import TrafficLaneConfig
 from shail_sumo.errors import ConfigError, InputError
@@ -200,3 +201,106 @@ def test_routes_keep_their_edges_on_the_fitted_lanes(tmp_path: Path) -> None:
     from dataclasses import replace
 
     assert matcher.reposition(tr, replace(result, edges=result.edges + ("no_such_edge",))) is None
+
+
+# ---- where streams part inside a lanelet (TrafficLaneConfig.stream_tolerance, --stream-junctions) ----------------
+SPLIT_W = 8.0  # a wide lanelet, then a diverge: straight on, or bend right
+
+
+def wide_diverge() -> tuple[mf.TinyMap, int, int, int]:
+    m = mf.TinyMap("wide_diverge")
+    before = mf._strip(m, mf.line((0.0, 0.0), (80.0, 0.0), 17), SPLIT_W, mf.CURB, mf.CURB)
+    _, l1, _, r1 = mf._ends(m, before)
+    straight_on = mf._strip(m, mf.line((80.0, 0.0), (160.0, 0.0), 17), SPLIT_W, mf.CURB, mf.CURB,
+                            left_ends=(l1, None), right_ends=(r1, None))
+    bend = mf._strip(m, mf.bezier((80.0, 0.0), (110.0, 0.0), (130.0, -30.0), (160.0, -30.0), 33), SPLIT_W,
+                     mf.CURB, mf.CURB, left_ends=(l1, None), right_ends=(r1, None))
+    m.successors = {before: (straight_on, bend), straight_on: (), bend: ()}
+    return m, before, straight_on, bend
+
+
+def stream_path(side: float, jitter: float) -> np.ndarray:
+    """Along the middle of ``before`` to x = 40, then (by x = 60) ``side`` metres to the left (+) or right (-);
+    straight on (side > 0) or along the bend (side < 0), offset by ``jitter``."""
+    x = np.linspace(2.0, 80.0, 157)
+    y = side * np.clip((x - 40.0) / 20.0, 0.0, 1.0) + jitter
+    first = np.column_stack([x, y])
+    if side > 0:
+        rest = mf.line((80.5, side + jitter), (158.0, side + jitter), 156)
+    else:
+        b = mf.bezier((80.0, side), (110.0, side), (130.0, -30.0 + side), (158.0, -30.0 + side), 200)
+        rest = b[1:] + jitter
+    return np.vstack([first, rest])
+
+
+def _convert_streams(tmp_path: Path, tolerance: float, keep_road: float = 0.0) -> tuple[dict, Path, dict[int, np.ndarray]]:
+    m, *_ = wide_diverge()
+    osm = m.write(tmp_path / "map")
+    csvs, paths = {}, {}
+    for k in range(8):  # four cars each way
+        paths[k] = stream_path(2.0 if k % 2 == 0 else -2.5, 0.15 * (k // 2 - 1.5))
+        csvs[k] = tmp_path / f"vehicle_tracks_{k:03d}.csv"
+        write_track(csvs[k], paths[k], speed=7.0, track_id=1)
+    out = tmp_path / f"tol_{tolerance:g}_{keep_road:g}"
+    manifest = convert_scenario(ConvertRequest(osm, out, csvs, lane_geometry="traffic",
+                                               network=NetworkConfig(join_short_roads=keep_road),
+                                               traffic=TrafficLaneConfig(stream_tolerance=tolerance)))
+    return manifest, out / "wide_diverge.net.xml", paths
+
+
+def _distance(pts: np.ndarray, shape: list) -> np.ndarray:
+    from converters.geometry import project_onto_polyline
+
+    return project_onto_polyline(pts, np.asarray(shape, float))[0]
+
+
+def test_where_streams_part_inside_a_lanelet_each_gets_its_own_passage(tmp_path: Path) -> None:
+    m, before, straight_on, bend = wide_diverge()
+    shared, net_shared, paths = _convert_streams(tmp_path, 0.0)
+    parted, net_parted, _ = _convert_streams(tmp_path, 3.0)
+    assert shared["network"]["stream_junctions"] == {}
+    # the streams are 4.5 m apart from x = 60 on and more than 3 m from x = 53.3: the lanelet is junction from
+    # the end of the last 2 m bin where they were within 3 m (52 m) to its end
+    (stretch,) = parted["network"]["stream_junctions"][str(before)]
+    assert 50.0 <= stretch[0] <= 56.0 and stretch[1] == pytest.approx(80.0, abs=0.5)
+    a = sumolib.net.readNet(str(net_shared), withInternal=True)
+    b = sumolib.net.readNet(str(net_parted), withInternal=True)
+    assert np.array(b.getEdge(str(before)).getLanes()[0].getShape())[-1, 0] < 57.0
+    assert np.array(a.getEdge(str(before)).getLanes()[0].getShape())[-1, 0] > 70.0
+    for k, pts in paths.items():
+        late = pts[(pts[:, 0] > 62.0) & (pts[:, 0] < 78.0)]  # where the streams drive apart inside the lanelet
+        to = str(straight_on if k % 2 == 0 else bend)
+        (conn,) = b.getEdge(str(before)).getConnections(b.getEdge(to))
+        own = _distance(late, b.getLane(conn.getViaLaneID()).getShape())
+        one_lane = _distance(late, a.getEdge(str(before)).getLanes()[0].getShape())
+        # on one shared lane both streams are 2-2.5 m off their lines; on their own passages, which part from the
+        # lane end where they were still within 3 m of each other, less than half of that
+        assert one_lane.mean() > 1.9 and own.mean() < 0.65 * one_lane.mean(), (k, own.mean(), one_lane.mean())
+    # every route as before: before -> its exit
+    for man in (shared, parted):
+        assert all(q["ok"] for rec in man["recordings"].values() for q in rec["match_quality"].values())
+
+
+def test_stream_junctions_leave_as_much_road_as_short_roads_need(tmp_path: Path) -> None:
+    """Roads shorter than --join-short-roads become junction; a stream stretch leaves at least that much
+    road, so that it cannot merge two junctions through a lanelet."""
+    m, before, *_ = wide_diverge()
+    manifest, net_file, _ = _convert_streams(tmp_path, 3.0, keep_road=70.0)
+    (stretch,) = manifest["network"]["stream_junctions"][str(before)]
+    assert stretch[0] == pytest.approx(70.0, abs=0.5) and stretch[1] == pytest.approx(80.0, abs=0.5)
+    net = sumolib.net.readNet(str(net_file))
+    assert 68.0 < np.array(net.getEdge(str(before)).getLanes()[0].getShape())[-1, 0] < 71.0
+
+
+def test_stream_junctions_need_the_traffic_geometry(tmp_path: Path) -> None:
+    m, *_ = wide_diverge()
+    osm = m.write(tmp_path)
+    with pytest.raises(InputError, match="--lane-geometry traffic"):
+        ConvertRequest(osm, tmp_path / "out", {}, traffic=TrafficLaneConfig(stream_tolerance=3.0))
+    with pytest.raises(ConfigError, match="stream_tolerance"):
+        TrafficLaneConfig(stream_tolerance=-1.0)
+    repo = Path(__file__).resolve().parents[1]
+    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "convert-scenario", "--map", str(osm), "--out",
+                           str(tmp_path / "cli"), "--stream-junctions", "3"], capture_output=True, text=True, cwd=repo)
+    assert proc.returncode == 2 and "--lane-geometry traffic" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "cli").exists()
