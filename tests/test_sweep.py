@@ -493,6 +493,36 @@ def test_plan_reusing_the_expert(tmp_path, second_scene) -> None:
         load_config(write_new(tmp_path, bad, second_scene, "bad.toml"))
 
 
+def test_status_says_not_run_where_the_reused_expert_evaluation_failed(tmp_path, second_scene) -> None:
+    """An evaluation waiting for the expert evaluation it reuses is pending while that may still come,
+    and not run once it failed (its training run done or not)."""
+    import io
+
+    from rich.console import Console
+
+    from shail_sumo.training.sweep import load_config, plan, print_status, run_sweep, status_rows
+
+    text = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true')
+    cfg_path = write_new(tmp_path, text, second_scene)
+    out = tmp_path / "out"
+    jobs = plan(load_config(cfg_path), out)
+    _fake_done(jobs)
+    assert run_sweep(cfg_path, out, console=Console(file=io.StringIO())) == 0
+    expert = out / "A" / "expert" / "eval"
+    shutil.rmtree(out / "A" / "gail" / "seed_1" / "eval")  # reuses A's expert evaluation
+    for state, shown in ((None, "pending"), ("running", "pending"), ("failed: no SUMO", "not run")):
+        shutil.rmtree(expert, ignore_errors=True)
+        if state:
+            expert.mkdir(parents=True)
+            (expert / "status").write_text(state + "\n")
+        rows = {(r["model"], r["seed"], r["test"]): r["eval"] for r in status_rows(out) if r["experiment"] == "A"}
+        assert rows[("gail", 1, "SYN_Roundabout 000")] == shown, state
+        assert rows[("gail", 2, "SYN_Roundabout 000")] == "done"  # already evaluated: as it is
+    buf = io.StringIO()
+    print_status(out, Console(file=buf, width=200))
+    assert "1 not run" in buf.getvalue()
+
+
 def test_sweep_reusing_the_expert_gives_the_same_summary(tmp_path) -> None:
     """A baseline's evaluation waits for the expert's and reuses its episodes: the same summary as a
     plain evaluate."""

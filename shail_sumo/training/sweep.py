@@ -1088,8 +1088,11 @@ def status_rows(out: str | os.PathLike[str]) -> list[dict[str, Any]]:
                    "test": None, "own_test": True, "eval": None, "success": None}
             if ev is not None:
                 row["test"], row["own_test"] = tested_on(ev), ev.test is None
+                # not started: pending while what it waits for (its training run, the expert evaluation
+                # it reuses) may still come; not run once one of those failed
+                waits = [read_status(d) or "pending" for d in ev.deps]
                 row["eval"] = read_status(ev.dir) or \
-                    ("pending" if (train or "done") in ("done", "running", "pending") else "not run")
+                    ("pending" if all(w in ("done", "running", "pending") for w in waits) else "not run")
                 try:
                     row["success"] = 100.0 * json.loads((Path(ev.dir) / "summary.json").read_text())["success_rate"]
                 except (OSError, ValueError, KeyError, TypeError):
