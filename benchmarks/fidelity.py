@@ -1349,9 +1349,7 @@ def measure_recording(
             if on_signed is not None:
                 res.length_errors_on_map[key] = round(abs(on_signed), 6)
                 for lane, metres in _excess_by_lane(projected).items():  # on the same projection
-                    acc = res.length_excess_by_lane.setdefault(lane, [0.0, 0])
-                    acc[0] += metres
-                    acc[1] += 1
+                    _add_excess(res.length_excess_by_lane, lane, metres, 1)
             elif recorded_path_length(pts) >= MIN_PATH_LENGTH_M:  # short tracks count as skipped below
                 res.length_off_map += 1
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
@@ -1516,14 +1514,19 @@ def measure_scene(
     return report
 
 
+def _add_excess(total: dict[str, list[float]], lane: str, metres: float, tracks: int) -> None:
+    """Add ``metres`` of length excess over ``tracks`` tracks to a lane's [metres, tracks]."""
+    acc = total.setdefault(lane, [0.0, 0])
+    acc[0] += metres
+    acc[1] += tracks
+
+
 def worst_length_excess(recordings: Sequence[RecordingMetrics], keep: int = WORST_LANES_KEPT) -> list[dict[str, Any]]:
     """The ``keep`` lanes with the largest summed |length excess| over the recordings (ties: lane id)."""
     total: dict[str, list[float]] = {}
     for m in recordings:
         for lane, (metres, tracks) in m.length_excess_by_lane.items():
-            acc = total.setdefault(lane, [0.0, 0])
-            acc[0] += metres
-            acc[1] += tracks
+            _add_excess(total, lane, metres, tracks)
     ranked = sorted(total.items(), key=lambda kv: (-abs(kv[1][0]), kv[0]))[:keep]
     return [{"lane": lane, "excess_m": round(metres, 1), "tracks": int(tracks),
              "per_track_m": round(metres / tracks, 2)} for lane, (metres, tracks) in ranked if tracks]
