@@ -1342,9 +1342,11 @@ def measure_recording(
             res.points_on_map_inside += int((on_map & inside).sum())
         if route_turnaround(index, edges):
             res.turnaround_routes.append(key)
+        on_whole = False  # the on-map part is the whole track: its error is the whole track's too
         if polygons is not None:
             where = np.flatnonzero(on_map)
             part = pts[where[0] : where[-1] + 1] if len(where) else pts[:0]
+            on_whole = len(part) == len(pts) >= 2
             on_signed, projected = _signed_error_and_projection(index, edges, part) if len(part) >= 2 else (None, None)
             if on_signed is not None:
                 res.length_errors_on_map[key] = round(abs(on_signed), 6)
@@ -1355,7 +1357,7 @@ def measure_recording(
         if recorded_path_length(pts) < MIN_PATH_LENGTH_M:
             res.length_skipped_short += 1
             continue
-        signed = route_length_error_signed(index, edges, pts)
+        signed = on_signed if on_whole else route_length_error_signed(index, edges, pts)
         if signed is None:
             res.length_unmeasured += 1
         else:
