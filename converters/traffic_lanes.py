@@ -31,7 +31,8 @@ from typing import TYPE_CHECKING, Iterable, Sequence
 
 import numpy as np
 
-from converters.geometry import cumulative_length, project_onto_polyline, simplify_keep
+from converters import kernels
+from converters.geometry import cumulative_length, simplify_keep
 from converters.tracks import Track
 from shail_sumo.checks import check_number
 from shail_sumo.errors import ConfigError
@@ -215,11 +216,8 @@ def _route_crossings(xy: np.ndarray, route: Sequence[str], build: "NetworkBuild"
 
 
 def _thin(xy: np.ndarray, spacing: float) -> np.ndarray:
-    keep = [0]
-    for i in range(1, len(xy)):
-        if math.dist(xy[i], xy[keep[-1]]) >= spacing:
-            keep.append(i)
-    return np.array(keep, dtype=int)
+    """Indices of the points kept at least ``spacing`` apart (:func:`converters.kernels.thin`)."""
+    return kernels.thin(np.ascontiguousarray(xy, dtype=float), float(spacing))
 
 
 def _edge_points(xy: np.ndarray, head: np.ndarray, eid: str, build: "NetworkBuild", lanes: dict[LaneKey, _Lane],
@@ -233,18 +231,8 @@ def _edge_points(xy: np.ndarray, head: np.ndarray, eid: str, build: "NetworkBuil
     best_s = np.zeros(len(xy))
     for k in range(len(build.edges[eid]["lanes"])):
         ln = lanes[(eid, k)]
-        d, s, _ = project_onto_polyline(xy, ln.dense)
-        j = np.clip(np.searchsorted(ln.s, s), 0, len(ln.s) - 1)
-        ok = (d <= ln.width[j] / 2.0) & (s > spacing) & (s < ln.s[-1] - spacing)
-        tangent = np.column_stack([ln.normal[j, 1], -ln.normal[j, 0]])
-        ok &= np.einsum("ij,ij->i", head, tangent) >= cos_tol
-        ok &= d < best
-        centre = np.column_stack([np.interp(s, ln.s, ln.dense[:, 0]), np.interp(s, ln.s, ln.dense[:, 1])])
-        off = np.einsum("ij,ij->i", xy - centre, ln.normal[j])
-        best = np.where(ok, d, best)
-        best_k = np.where(ok, k, best_k)
-        best_off = np.where(ok, off, best_off)
-        best_s = np.where(ok, s, best_s)
+        kernels.lane_points(xy, head, ln.dense, ln.s, ln.normal, ln.width, float(spacing), float(cos_tol), k,
+                            best, best_k, best_off, best_s)
     return best_k, best_off, best_s
 
 
@@ -305,7 +293,8 @@ def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequenc
                 if np.count_nonzero(b == k) >= 3:
                     med[g, k] = float(np.median(off[b == k]))
         full = ~np.isnan(med).any(axis=0)
-        spread = np.where(full, np.nanmax(med, axis=0) - np.nanmin(med, axis=0), np.inf)
+        spread = np.full(n_bins, np.inf)  # where every stream has a median (no all-NaN reductions)
+        spread[full] = med[:, full].max(axis=0) - med[:, full].min(axis=0)
         together = np.flatnonzero(spread <= cfg.stream_tolerance)
         cut = cuts.setdefault(key[0], [length, 0.0, length])  # [junction from (diverge), to (merge), length]
         if end == 1:  # going on to different edges: junction from where they part to the lane's end

@@ -304,3 +304,55 @@ def test_stream_junctions_need_the_traffic_geometry(tmp_path: Path) -> None:
                            str(tmp_path / "cli"), "--stream-junctions", "3"], capture_output=True, text=True, cwd=repo)
     assert proc.returncode == 2 and "--lane-geometry traffic" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "cli").exists()
+
+
+def _lane_points_numpy(xy, head, dense, s, normal, width, spacing, cos_tol, best):
+    """The numpy computation that ``converters.kernels.lane_points`` replaced (session 17)."""
+    from converters.geometry import project_onto_polyline
+
+    d, pos, _ = project_onto_polyline(xy, dense)
+    j = np.clip(np.searchsorted(s, pos), 0, len(s) - 1)
+    ok = (d <= width[j] / 2.0) & (pos > spacing) & (pos < s[-1] - spacing)
+    ok &= np.einsum("ij,ij->i", head, np.column_stack([normal[j, 1], -normal[j, 0]])) >= cos_tol
+    ok &= d < best
+    centre = np.column_stack([np.interp(pos, s, dense[:, 0]), np.interp(pos, s, dense[:, 1])])
+    return ok, d, np.einsum("ij,ij->i", xy - centre, normal[j]), pos
+
+
+def test_the_compiled_lane_point_loop_gives_numpys_numbers_bit_for_bit() -> None:
+    from converters import kernels
+    from converters.geometry import cumulative_length
+
+    rng = np.random.default_rng(7)
+    t = np.linspace(0.0, 1.5 * math.pi, 60)
+    dense = np.column_stack([30.0 * np.cos(t), 30.0 * np.sin(t)]) + rng.normal(0, 0.05, (60, 2))
+    dense[10] = dense[9]  # a zero-length segment
+    s = cumulative_length(dense)
+    tan = np.gradient(dense, axis=0)
+    tan /= np.hypot(*tan.T)[:, None]
+    normal = np.column_stack([-tan[:, 1], tan[:, 0]])
+    width = rng.uniform(3.0, 12.0, 60)
+    at = rng.integers(0, 60, 500)  # points about the lane, of every heading near its own
+    xy = dense[at] + normal[at] * rng.uniform(-8.0, 8.0, 500)[:, None] + rng.normal(0, 0.5, (500, 2))
+    psi = np.arctan2(tan[at, 1], tan[at, 0]) + rng.normal(0.0, 1.2, 500)
+    head = np.column_stack([np.cos(psi), np.sin(psi)])
+    best0 = np.where(rng.random(500) < 0.3, rng.uniform(0.0, 4.0, 500), np.inf)
+    ok, d, off, pos = _lane_points_numpy(xy, head, dense, s, normal, width, 1.0, 0.5, best0)
+    best, k = best0.copy(), np.full(500, -1)
+    o, p = np.zeros(500), np.zeros(500)
+    kernels.lane_points(xy, head, dense, s, normal, width, 1.0, 0.5, 3, best, k, o, p)
+    assert 50 < ok.sum() < 450  # both outcomes are exercised
+    assert np.array_equal(k == 3, ok)
+    assert np.array_equal(best[ok], d[ok]) and np.array_equal(best[~ok], best0[~ok])
+    assert np.array_equal(o[ok], off[ok]) and np.array_equal(p[ok], pos[ok])
+
+
+def test_the_compiled_thinning_keeps_the_points_the_python_loop_kept() -> None:
+    from converters import kernels
+
+    xy = np.cumsum(np.random.default_rng(3).uniform(-0.4, 1.0, (400, 2)), axis=0)
+    keep = [0]
+    for i in range(1, len(xy)):
+        if math.dist(xy[i], xy[keep[-1]]) >= 1.5:
+            keep.append(i)
+    assert kernels.thin(xy, 1.5).tolist() == keep and 30 < len(keep) < 400
