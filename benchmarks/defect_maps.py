@@ -4,7 +4,7 @@ Each map (and, where the defect is about routes, a recorded track on it) is writ
 laid out as INTERACTION's (``maps/<name>.osm``, ``recorded_trackfiles/<name>/vehicle_tracks_000.csv``),
 then ``fidelity.py --all`` converts and measures every one of them:
 
-    python benchmarks/defect_maps.py --work /tmp/defects [--json benchmarks/results/defect_maps.json] [--lane-geometry traffic] [--convert-args "..."]
+    python benchmarks/defect_maps.py --work /tmp/defects [--json benchmarks/results/defect_maps.json] [--lane-geometry lanelet] [--convert-args "..."]
 
 Maps: a right_of_way element with a way in a lanelet role, with a missing member, with a member in an
 unknown role; two neighbour lanelets of very different lengths (a tight two-lane curve); a junction
@@ -89,7 +89,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--work", type=Path, required=True, help="folder for the data root and the conversions")
     ap.add_argument("--json", type=Path, help="write fidelity's JSON report here")
-    ap.add_argument("--lane-geometry", choices=("lanelet", "traffic"), default="lanelet")
+    ap.add_argument("--lane-geometry", choices=("auto", "lanelet", "traffic"), default="auto",
+                    help="of the maps with recordings (default auto, as convert-scenario: traffic)")
     ap.add_argument("--convert-args", default="", help="more convert-scenario options for the maps with "
                     "recordings, e.g. '--join-short-roads 6 --stream-junctions 3'")
     args = ap.parse_args(argv)

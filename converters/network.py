@@ -503,7 +503,14 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
         units[b].mark[j] = True
     for u in units:
         for lo, hi in (stretches or {}).get(u.id, ()):
+            free = ~u.mark
             u.mark |= (u.s >= lo - 1e-9) & (u.s <= hi + 1e-9)
+            # the road left beside a stretch (min_road_piece of it) stays road: not padded over, and not
+            # joined into a junction by join_short_roads, which would merge two junctions through it
+            if lo > u.s[0] + 1e-9:
+                u.forced_road |= free & (u.s >= lo - cfg.min_road_piece - 1e-9) & (u.s < lo - 1e-9)
+            if hi < u.s[-1] - 1e-9:
+                u.forced_road |= free & (u.s > hi + 1e-9) & (u.s <= hi + cfg.min_road_piece + 1e-9)
         _pad_and_close(u, cfg)
     cuts: dict[int, set[int]] = defaultdict(set)
     joins: list[tuple[int, int, int, int]] = []

@@ -36,8 +36,17 @@ from converters.tracks import Recording, Track, read_tracks
 from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes, stream_partings
 from shail_sumo.errors import ConversionError, InputError
 
-#: Lane centre-line geometries (``ConvertRequest.lane_geometry``).
-LANE_GEOMETRIES = ("lanelet", "traffic")
+#: Lane centre-line geometries (``ConvertRequest.lane_geometry``); ``auto``: ``traffic`` where there are
+#: recordings, else ``lanelet``.
+LANE_GEOMETRIES = ("auto", "lanelet", "traffic")
+
+#: What the traffic geometry comes with unless a config says otherwise (measured on FT 000-004, session 16:
+#: route length error median 2.5-3.4 %, p90 6.7-7.5 %, against 5.0-6.4 / 12.1-14.5 % without them):
+#: road pieces shorter than this between two junctions become junction (``NetworkConfig.join_short_roads``)
+TRAFFIC_JOIN_SHORT_ROADS = 6.0
+#: and where streams through a lane drive more than this apart, that stretch becomes junction
+#: (``TrafficLaneConfig.stream_tolerance``)
+TRAFFIC_STREAM_TOLERANCE = 3.0
 
 #: A recording fits its map when at least this share of its (thinned) points lies in the matched lanes.
 MIN_FIT_FRACTION = 0.5
@@ -56,17 +65,22 @@ class ConvertRequest:
     recordings: dict[int, Path] = field(default_factory=dict)
     scene: str | None = None
     origin: Origin = Origin()
-    network: NetworkConfig = NetworkConfig()
+    #: ``None``: the lane geometry's default (with ``traffic``: roads shorter than
+    #: :data:`TRAFFIC_JOIN_SHORT_ROADS` joined into junctions; with ``lanelet``: ``NetworkConfig()``)
+    network: NetworkConfig | None = None
     matching: MatchConfig = MatchConfig()
     #: a defect of a regulatory element refuses the map (else it costs the member or element, with a warning)
     strict: bool = False
     #: where tracks leave the network's connectivity from one edge's end to another's start at one
     #: junction, add that connection (flagged in the manifest as inferred from traffic) and match again
     infer_connections: bool = True
-    #: lane centre lines: ``lanelet`` (the lanelets' centre lines) or ``traffic`` (where the recorded
-    #: traffic drives, see :mod:`converters.traffic_lanes`; needs recordings)
-    lane_geometry: str = "lanelet"
-    traffic: TrafficLaneConfig = TrafficLaneConfig()
+    #: lane centre lines: ``lanelet`` (the lanelets' centre lines), ``traffic`` (where the recorded
+    #: traffic drives, see :mod:`converters.traffic_lanes`; needs recordings) or ``auto`` (``traffic``
+    #: where there are recordings, else ``lanelet``)
+    lane_geometry: str = "auto"
+    #: ``None``: the lane geometry's default (with ``traffic``: stream junctions at
+    #: :data:`TRAFFIC_STREAM_TOLERANCE`; with ``lanelet``: none)
+    traffic: TrafficLaneConfig | None = None
 
     def __post_init__(self) -> None:
         for n in self.recordings:
@@ -77,9 +91,33 @@ class ConvertRequest:
         if self.lane_geometry == "traffic" and not self.recordings:
             raise InputError("lane geometry 'traffic' fits lanes to recorded traffic and needs recordings; "
                              "give --recordings (or --tracks), or use --lane-geometry lanelet")
-        if self.traffic.stream_tolerance > 0 and self.lane_geometry != "traffic":
-            raise InputError(f"stream junctions ({self.traffic.stream_tolerance:g} m) are found in the recorded traffic "
-                             "and go with the traffic lane geometry; add --lane-geometry traffic or drop --stream-junctions")
+        if self.traffic_config.stream_tolerance > 0 and self.geometry != "traffic":
+            raise InputError(f"stream junctions ({self.traffic_config.stream_tolerance:g} m) are found in the recorded "
+                             "traffic and go with the traffic lane geometry; add --lane-geometry traffic (and "
+                             "recordings) or drop --stream-junctions")
+
+    @property
+    def geometry(self) -> str:
+        """The lane geometry used: ``lane_geometry`` with ``auto`` resolved."""
+        if self.lane_geometry == "auto":
+            return "traffic" if self.recordings else "lanelet"
+        return self.lane_geometry
+
+    @property
+    def network_config(self) -> NetworkConfig:
+        """``network``, or the lane geometry's default."""
+        if self.network is not None:
+            return self.network
+        return NetworkConfig(join_short_roads=TRAFFIC_JOIN_SHORT_ROADS) if self.geometry == "traffic" else NetworkConfig()
+
+    @property
+    def traffic_config(self) -> TrafficLaneConfig:
+        """``traffic``, or the lane geometry's default."""
+        if self.traffic is not None:
+            return self.traffic
+        if self.geometry == "traffic":
+            return TrafficLaneConfig(stream_tolerance=TRAFFIC_STREAM_TOLERANCE)
+        return TrafficLaneConfig()
 
     @property
     def scene_name(self) -> str:
@@ -155,34 +193,34 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
         recordings[n] = read_tracks(path)
     say("building network", 0.1)
     net_path = work / f"{scene}.net.xml"
-    build, warnings = build_network(lmap, net_path, req.network)
+    build, warnings = build_network(lmap, net_path, req.network_config)
     net = read_sumo_net(net_path)
     results = _match_all(recordings, Matcher(net, req.matching), say, 0.3, 0.2) if recordings else {}
     inferred, used_by = _inferred(results) if req.infer_connections else ([], {})
     turns, turned_by = _turns(results, build, net) if req.infer_connections else ([], {})
     if inferred or turns:
         say("adding connections inferred from traffic", 0.5)
-        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns)
+        build, warnings = build_network(lmap, net_path, req.network_config, inferred=inferred, turns=turns)
         net = read_sumo_net(net_path)
         # connections added at junctions keep every edge: only the tracks that left the network's
         # connectivity are matched again; mid-road turns cut edges (new ids): all are
         again = None if turns else {(n, r.track_id) for n, rs in results.items() for r in rs if r.missing}
         results = _match_all(recordings, Matcher(net, req.matching), say, 0.5, 0.2, results, again)
     fit = LaneFit()
-    stretches = (stream_partings(build, _routed(recordings, results), req.traffic, keep_road=req.network.join_short_roads)
-                 if req.lane_geometry == "traffic" else {})
+    stretches = (stream_partings(build, _routed(recordings, results), req.traffic_config)
+                 if req.geometry == "traffic" else {})
     if stretches:
         # where streams part or meet inside a lanelet, that stretch becomes junction (a passage per stream)
         say("making junctions where streams part", 0.6)
-        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns, stretches=stretches)
+        build, warnings = build_network(lmap, net_path, req.network_config, inferred=inferred, turns=turns, stretches=stretches)
         net = read_sumo_net(net_path)
         # the topology stays but for the stretches: routes keep their edges (those that lost one are matched again)
         results = _reposition_all(recordings, Matcher(net, req.matching), results)
-    if req.lane_geometry == "traffic":
+    if req.geometry == "traffic":
         say("fitting lanes to the recorded traffic", 0.7)
-        fit = fit_lanes(build, _routed(recordings, results), req.traffic)
-        build, warnings = build_network(lmap, net_path, req.network, inferred=inferred, turns=turns,
-                                        lanes=lambda b: apply_lanes(b, fit, req.traffic), stretches=stretches)
+        fit = fit_lanes(build, _routed(recordings, results), req.traffic_config)
+        build, warnings = build_network(lmap, net_path, req.network_config, inferred=inferred, turns=turns,
+                                        lanes=lambda b: apply_lanes(b, fit, req.traffic_config), stretches=stretches)
         net = read_sumo_net(net_path)
         # the topology stays: every route keeps its edges (matched where the lanes cover the lanelets, so
         # a lane moved to one stream of traffic cannot pull another stream onto a wrong route) and takes
@@ -203,8 +241,9 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "map_counts": lmap.counts(),
             "map_skipped": dict(lmap.skipped),
             "map_warnings": list(lmap.warnings),
-            "lane_geometry": {"kind": req.lane_geometry, **fit.manifest()},
-            "join_short_roads_m": req.network.join_short_roads,
+            "lane_geometry": {"kind": req.geometry, "requested": req.lane_geometry, **fit.manifest()},
+            "join_short_roads_m": req.network_config.join_short_roads,
+            "stream_tolerance_m": req.traffic_config.stream_tolerance,
             "stream_junctions": {uid: [[round(a, 2), round(b, 2)] for a, b in v] for uid, v in sorted(stretches.items())},
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "inferred_connections": _inferred_records(build, used_by, turned_by),

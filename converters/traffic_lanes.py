@@ -246,8 +246,7 @@ def _thinned(tr: Track, spacing: float) -> tuple[np.ndarray, np.ndarray]:
 
 # ---- where streams part ---------------------------------------------------------------------------------
 def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequence[str]]],
-                    cfg: TrafficLaneConfig = TrafficLaneConfig(), keep_road: float | None = None
-                    ) -> dict[str, list[tuple[float, float]]]:
+                    cfg: TrafficLaneConfig = TrafficLaneConfig()) -> dict[str, list[tuple[float, float]]]:
     """Where the streams of traffic through one edge lane do not share a line: the stretches (unit id ->
     (from, to) metres along the unit) that should be junction, so that each stream gets its own passage.
 
@@ -255,13 +254,14 @@ def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequenc
     per ``bin_length`` bin, each group's median lateral offset. Streams are together in a bin when those
     medians lie within ``stream_tolerance`` of each other and every stream still has points there. Past
     the last bin where the streams going on to different edges are together (before the first where
-    those coming from different edges are), the lane is junction. At least ``keep_road`` (default
-    ``min_road``; pass more where shorter roads are joined into junctions) of each edge stays road; where
-    both ends would leave less, only the longer stretch is taken. Only groups of at least ``min_tracks``
+    those coming from different edges are), the lane is junction. At least ``min_road`` of each edge
+    stays road; where both ends would leave less, only the longer stretch is taken. (The network keeps
+    the road beside a stretch out of junctions joined by ``NetworkConfig.join_short_roads``, so that a
+    stretch cannot merge two junctions through a short edge.) Only groups of at least ``min_tracks``
     tracks and ``min_points`` points count."""
     if cfg.stream_tolerance <= 0:
         return {}
-    keep_road = cfg.min_road if keep_road is None else max(cfg.min_road, keep_road)
+    keep_road = cfg.min_road
     lanes = _lanes(build, cfg.spacing)
     cos_tol = math.cos(math.radians(cfg.heading_tol_deg))
     groups: dict[tuple[LaneKey, int], dict[str, list[tuple[np.ndarray, np.ndarray, int]]]] = defaultdict(

@@ -32,17 +32,18 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
                    help="do not add connections the map lacks where recorded vehicles drove from one edge's end to "
                         "another's start through a junction (by default they are added, listed in the manifest as "
                         "inferred from traffic)")
-    p.add_argument("--lane-geometry", choices=("lanelet", "traffic"), default="lanelet",
-                   help="lane centre lines on the lanelets' centre lines (lanelet, default) or where the recorded "
-                        "traffic drives within each lanelet (traffic; needs recordings)")
-    p.add_argument("--join-short-roads", type=float, default=0.0, metavar="M",
-                   help="road pieces shorter than M metres between two junctions become part of them, one junction "
-                        "(default 0: off); with --lane-geometry traffic its passages then follow each stream where "
-                        "streams cross a short piece at different places (FT: 6 halves the route length error)")
-    p.add_argument("--stream-junctions", type=float, default=0.0, metavar="M",
-                   help="with --lane-geometry traffic: where the streams through one lanelet (grouped by where "
-                        "they go on to, or came from) drive lines more than M metres apart, that stretch becomes "
-                        "junction, with a passage per stream (default 0: off; FT: 3, with --join-short-roads 6)")
+    p.add_argument("--lane-geometry", choices=("auto", "lanelet", "traffic"), default="auto",
+                   help="lane centre lines where the recorded traffic drives within each lanelet (traffic; needs "
+                        "recordings) or on the lanelets' centre lines (lanelet); default auto: traffic where "
+                        "recordings are converted, else lanelet")
+    p.add_argument("--join-short-roads", type=float, default=None, metavar="M",
+                   help="road pieces shorter than M metres between two junctions become part of them, one junction; "
+                        "with the traffic geometry its passages then follow each stream where streams cross a short "
+                        "piece at different places (default: 6 with the traffic geometry, 0 = off with lanelet)")
+    p.add_argument("--stream-junctions", type=float, default=None, metavar="M",
+                   help="with the traffic geometry: where the streams through one lanelet (grouped by where they go "
+                        "on to, or came from) drive lines more than M metres apart, that stretch becomes junction, "
+                        "with a passage per stream (default: 3 with the traffic geometry; 0 = off)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p.set_defaults(func=cmd_convert)
 
@@ -61,13 +62,13 @@ def _parse_origin(text: str):
 def _network_config(args: argparse.Namespace):
     from converters.network import NetworkConfig
 
-    return NetworkConfig(join_short_roads=args.join_short_roads)
+    return None if args.join_short_roads is None else NetworkConfig(join_short_roads=args.join_short_roads)
 
 
 def _traffic_config(args: argparse.Namespace):
     from converters.traffic_lanes import TrafficLaneConfig
 
-    return TrafficLaneConfig(stream_tolerance=args.stream_junctions)
+    return None if args.stream_junctions is None else TrafficLaneConfig(stream_tolerance=args.stream_junctions)
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
@@ -137,6 +138,14 @@ def print_summary(manifest: dict, out: Path) -> None:
     con.print(f"network: {net['counts']['edges']} edges, {net['counts']['junctions']} junctions, "
               f"{net['counts']['connections']} connections; right of way {row_ok}/{len(net['right_of_way'])} elements; "
               f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+    geo = net.get("lane_geometry", {})
+    if geo:
+        chosen = " (default: recordings given)" if geo.get("requested") == "auto" and geo["kind"] == "traffic" else (
+            " (default: no recordings)" if geo.get("requested") == "auto" else "")
+        extra = (f"; short roads joined below {net.get('join_short_roads_m', 0):g} m, stream junctions at "
+                 f"{net.get('stream_tolerance_m', 0):g} m ({len(net.get('stream_junctions', {}))} found)"
+                 if geo["kind"] == "traffic" else "")
+        con.print(f"lane geometry: {geo['kind']}{chosen}{extra}")
     for w in net.get("map_warnings", [])[:5]:
         con.print(f"[yellow]map warning:[/] {w}")
     for c in net.get("inferred_connections", []):

@@ -629,6 +629,27 @@ def test_join_short_roads_keeps_roads_as_long_as_the_limit(tmp_path: Path, gap: 
     assert (short in b.lanelets_with_lanes()) == (gap >= 4.0)
 
 
+def test_the_road_beside_a_stream_junction_is_not_joined_into_a_junction(tmp_path: Path) -> None:
+    """A 12 m road between a merge and a diverge whose last 8 m become junction (a stream stretch): the
+    4 m left are shorter than --join-short-roads 6, yet stay road, so the merge and the diverge stay two
+    junctions (joined, FT's south and east junctions merged through lanelet 30035 and a right-of-way
+    element failed). Without the stretch the 12 m road is longer than the limit and stays whole."""
+    tm = mf.merge_then_diverge(12.0)
+    main, side, short, straight_on, bend = sorted(tm.successors)
+    whole = _built_tiny(tm, tmp_path / "whole", NetworkConfig(join_short_roads=6.0))
+    assert whole.edges_of(short) == [str(short)] and abs(whole.net.getEdge(str(short)).getLength() - 12.0) < 0.1
+    lm = read_lanelet_map(tm.write(tmp_path / "cut"))
+    path = tmp_path / "cut" / "cut.net.xml"
+    plan, _ = build_network(lm, path, NetworkConfig(join_short_roads=6.0), stretches={str(short): [(4.0, 12.0)]})
+    net = sumolib.net.readNet(str(path), withInternal=True)
+    edge = net.getEdge(str(short))
+    assert 3.0 < edge.getLength() < 5.0
+    assert edge.getFromNode() is net.getEdge(str(main)).getToNode() is net.getEdge(str(side)).getToNode()
+    assert edge.getToNode() is net.getEdge(str(bend)).getFromNode() is not edge.getFromNode()
+    (row,) = plan.right_of_way
+    assert row["junction"] == edge.getFromNode().getID() and row["yield_edges"] == [str(side)]
+
+
 def test_cli_join_short_roads_in_the_manifest_and_a_bad_value_exits_2(tmp_path: Path) -> None:
     tm = mf.merge_then_diverge(1.0)
     osm = tm.write(tmp_path / "maps")

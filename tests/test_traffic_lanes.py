@@ -140,9 +140,29 @@ def test_bad_traffic_lane_settings_are_config_errors(kwargs: dict) -> None:
 
 def test_the_manifest_says_which_geometry(tmp_path: Path) -> None:
     manifest, _, _ = _convert(tmp_path, "lanelet")
-    assert manifest["network"]["lane_geometry"] == {"kind": "lanelet", "lanes": {}, "passages": {}}
+    assert manifest["network"]["lane_geometry"] == {"kind": "lanelet", "requested": "lanelet", "lanes": {}, "passages": {}}
+    assert manifest["network"]["join_short_roads_m"] == 0.0 and manifest["network"]["stream_tolerance_m"] == 0.0
     on_disk = json.loads((tmp_path / "lanelet" / "manifest.json").read_text())
     assert on_disk["network"]["lane_geometry"]["kind"] == "lanelet"
+
+
+def test_the_default_geometry_is_traffic_with_recordings_and_lanelet_without(tmp_path: Path) -> None:
+    from converters.scenario import TRAFFIC_JOIN_SHORT_ROADS, TRAFFIC_STREAM_TOLERANCE
+
+    manifest, _, _ = _convert(tmp_path, "auto")
+    net = manifest["network"]
+    assert net["lane_geometry"]["kind"] == "traffic" and net["lane_geometry"]["requested"] == "auto"
+    assert net["lane_geometry"]["lanes"]  # fitted to the tracks
+    assert net["join_short_roads_m"] == TRAFFIC_JOIN_SHORT_ROADS and net["stream_tolerance_m"] == TRAFFIC_STREAM_TOLERANCE
+    m, _, _ = wide_arc()
+    osm = m.write(tmp_path / "map_only")
+    req = ConvertRequest(osm, tmp_path / "out", {})
+    assert req.geometry == "lanelet" and req.network_config == NetworkConfig()
+    assert req.traffic_config == TrafficLaneConfig()
+    # a config given explicitly wins over the geometry's default; the traffic geometry named keeps its defaults
+    req = ConvertRequest(osm, tmp_path / "out", {0: tmp_path / "x.csv"}, lane_geometry="traffic",
+                         network=NetworkConfig(join_short_roads=0.0))
+    assert req.network_config.join_short_roads == 0.0 and req.traffic_config.stream_tolerance == TRAFFIC_STREAM_TOLERANCE
 
 
 def test_end_anchors_move_a_lanelet_too_short_to_fit_to_where_the_traffic_crosses_it(tmp_path: Path) -> None:
@@ -281,15 +301,17 @@ def test_where_streams_part_inside_a_lanelet_each_gets_its_own_passage(tmp_path:
         assert all(q["ok"] for rec in man["recordings"].values() for q in rec["match_quality"].values())
 
 
-def test_stream_junctions_leave_as_much_road_as_short_roads_need(tmp_path: Path) -> None:
-    """Roads shorter than --join-short-roads become junction; a stream stretch leaves at least that much
-    road, so that it cannot merge two junctions through a lanelet."""
+def test_a_long_join_limit_does_not_shorten_a_stream_stretch(tmp_path: Path) -> None:
+    """The stretch is where the streams part, whatever --join-short-roads is (before session 17 it left at
+    least that much road: 70 m here); the network keeps the road beside it out of joined junctions
+    (tests/test_network.py)."""
     m, before, *_ = wide_diverge()
+    plain, _, _ = _convert_streams(tmp_path, 3.0)
     manifest, net_file, _ = _convert_streams(tmp_path, 3.0, keep_road=70.0)
     (stretch,) = manifest["network"]["stream_junctions"][str(before)]
-    assert stretch[0] == pytest.approx(70.0, abs=0.5) and stretch[1] == pytest.approx(80.0, abs=0.5)
+    assert stretch == plain["network"]["stream_junctions"][str(before)][0] and 50.0 <= stretch[0] <= 56.0
     net = sumolib.net.readNet(str(net_file))
-    assert 68.0 < np.array(net.getEdge(str(before)).getLanes()[0].getShape())[-1, 0] < 71.0
+    assert np.array(net.getEdge(str(before)).getLanes()[0].getShape())[-1, 0] < 57.0
 
 
 def test_stream_junctions_need_the_traffic_geometry(tmp_path: Path) -> None:

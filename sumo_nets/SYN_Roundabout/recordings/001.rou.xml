@@ -143,421 +143,421 @@
   <vType id="t141" length="4.90" width="1.91" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
   <vType id="t142" length="4.80" width="1.84" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
   <vType id="t143" length="4.14" width="1.64" maxSpeed="15.00" carFollowModel="IDM" accel="3.0" decel="2.5" tau="0.5" minGap="3.0" delta="4" emergencyDecel="9.0" sigma="0" speedFactor="1" vClass="passenger"/>
-  <vehicle id="1" type="t1" depart="1.0" departLane="0" departPos="4.23" departSpeed="11.31" arrivalPos="83.88" insertionChecks="none" speedFactor="1.063">
+  <vehicle id="1" type="t1" depart="1.0" departLane="0" departPos="4.23" departSpeed="11.31" arrivalPos="83.86" insertionChecks="none" speedFactor="1.063">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="2" type="t2" depart="1.4" departLane="0" departPos="5.06" departSpeed="11.26" arrivalPos="83.70" insertionChecks="none" speedFactor="1.057">
+  <vehicle id="2" type="t2" depart="1.4" departLane="0" departPos="5.06" departSpeed="11.26" arrivalPos="83.67" insertionChecks="none" speedFactor="1.057">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="3" type="t3" depart="3.7" departLane="0" departPos="4.83" departSpeed="9.29" arrivalPos="83.90" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="3" type="t3" depart="3.7" departLane="0" departPos="4.83" departSpeed="9.29" arrivalPos="83.86" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="4" type="t4" depart="3.7" departLane="0" departPos="3.78" departSpeed="10.91" arrivalPos="83.69" insertionChecks="none" speedFactor="1.025">
+  <vehicle id="4" type="t4" depart="3.7" departLane="0" departPos="3.78" departSpeed="10.91" arrivalPos="83.66" insertionChecks="none" speedFactor="1.025">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="5" type="t5" depart="7.5" departLane="0" departPos="4.06" departSpeed="11.00" arrivalPos="83.38" insertionChecks="none" speedFactor="1.033">
+  <vehicle id="5" type="t5" depart="7.5" departLane="0" departPos="4.06" departSpeed="11.00" arrivalPos="83.36" insertionChecks="none" speedFactor="1.033">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="6" type="t6" depart="9.6" departLane="0" departPos="4.45" departSpeed="11.99" arrivalPos="84.25" insertionChecks="none" speedFactor="1.126">
+  <vehicle id="6" type="t6" depart="9.6" departLane="0" departPos="4.45" departSpeed="11.99" arrivalPos="84.22" insertionChecks="none" speedFactor="1.126">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="7" type="t7" depart="11.1" departLane="0" departPos="4.76" departSpeed="10.93" arrivalPos="83.16" insertionChecks="none" speedFactor="1.027">
+  <vehicle id="7" type="t7" depart="11.1" departLane="0" departPos="4.76" departSpeed="10.93" arrivalPos="83.14" insertionChecks="none" speedFactor="1.027">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="8" type="t8" depart="14.8" departLane="0" departPos="4.63" departSpeed="11.95" arrivalPos="83.88" insertionChecks="none" speedFactor="1.122">
+  <vehicle id="8" type="t8" depart="14.8" departLane="0" departPos="4.63" departSpeed="11.95" arrivalPos="83.86" insertionChecks="none" speedFactor="1.122">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="9" type="t9" depart="15.0" departLane="0" departPos="5.02" departSpeed="12.42" arrivalPos="83.95" insertionChecks="none" speedFactor="1.167">
+  <vehicle id="9" type="t9" depart="15.0" departLane="0" departPos="5.02" departSpeed="12.42" arrivalPos="83.93" insertionChecks="none" speedFactor="1.167">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="10" type="t10" depart="16.5" departLane="0" departPos="4.10" departSpeed="11.56" arrivalPos="84.37" insertionChecks="none" speedFactor="1.086">
+  <vehicle id="10" type="t10" depart="16.5" departLane="0" departPos="4.10" departSpeed="11.56" arrivalPos="84.34" insertionChecks="none" speedFactor="1.086">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="11" type="t11" depart="16.9" departLane="0" departPos="4.46" departSpeed="10.83" arrivalPos="83.40" insertionChecks="none" speedFactor="1.164">
+  <vehicle id="11" type="t11" depart="16.9" departLane="0" departPos="4.46" departSpeed="10.83" arrivalPos="83.38" insertionChecks="none" speedFactor="1.164">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="12" type="t12" depart="20.2" departLane="0" departPos="3.96" departSpeed="9.95" arrivalPos="84.36" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="12" type="t12" depart="20.2" departLane="0" departPos="3.96" departSpeed="9.95" arrivalPos="84.33" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="13" type="t13" depart="22.2" departLane="0" departPos="4.90" departSpeed="10.25" arrivalPos="83.78" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="13" type="t13" depart="22.2" departLane="0" departPos="4.90" departSpeed="10.25" arrivalPos="83.74" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="14" type="t14" depart="22.7" departLane="0" departPos="4.87" departSpeed="10.83" arrivalPos="83.48" insertionChecks="none" speedFactor="1.017">
+  <vehicle id="14" type="t14" depart="22.7" departLane="0" departPos="4.87" departSpeed="10.83" arrivalPos="83.45" insertionChecks="none" speedFactor="1.017">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="15" type="t15" depart="23.4" departLane="0" departPos="3.88" departSpeed="10.21" arrivalPos="83.64" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="15" type="t15" depart="23.4" departLane="0" departPos="3.88" departSpeed="10.21" arrivalPos="83.62" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="16" type="t16" depart="24.0" departLane="0" departPos="4.17" departSpeed="8.66" arrivalPos="84.16" insertionChecks="none" speedFactor="1.206">
+  <vehicle id="16" type="t16" depart="24.0" departLane="0" departPos="4.17" departSpeed="8.66" arrivalPos="84.12" insertionChecks="none" speedFactor="1.206">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="17" type="t17" depart="25.7" departLane="0" departPos="4.36" departSpeed="8.78" arrivalPos="83.38" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="17" type="t17" depart="25.7" departLane="0" departPos="4.36" departSpeed="8.78" arrivalPos="83.36" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="18" type="t18" depart="27.6" departLane="0" departPos="4.26" departSpeed="11.06" arrivalPos="84.03" insertionChecks="none" speedFactor="1.038">
+  <vehicle id="18" type="t18" depart="27.6" departLane="0" departPos="4.26" departSpeed="11.06" arrivalPos="83.99" insertionChecks="none" speedFactor="1.038">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="19" type="t19" depart="27.9" departLane="0" departPos="4.13" departSpeed="10.51" arrivalPos="83.88" insertionChecks="none" speedFactor="1.053">
+  <vehicle id="19" type="t19" depart="27.9" departLane="0" departPos="4.13" departSpeed="10.51" arrivalPos="83.85" insertionChecks="none" speedFactor="1.053">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="20" type="t20" depart="30.8" departLane="0" departPos="4.09" departSpeed="10.94" arrivalPos="84.42" insertionChecks="none" speedFactor="1.032">
+  <vehicle id="20" type="t20" depart="30.8" departLane="0" departPos="4.09" departSpeed="10.94" arrivalPos="84.38" insertionChecks="none" speedFactor="1.032">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="21" type="t21" depart="31.3" departLane="0" departPos="4.78" departSpeed="10.79" arrivalPos="83.99" insertionChecks="none" speedFactor="1.013">
+  <vehicle id="21" type="t21" depart="31.3" departLane="0" departPos="4.78" departSpeed="10.79" arrivalPos="83.95" insertionChecks="none" speedFactor="1.013">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="22" type="t22" depart="32.1" departLane="0" departPos="4.74" departSpeed="8.78" arrivalPos="83.83" insertionChecks="none" speedFactor="1.096">
+  <vehicle id="22" type="t22" depart="32.1" departLane="0" departPos="4.74" departSpeed="8.78" arrivalPos="83.81" insertionChecks="none" speedFactor="1.096">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="23" type="t23" depart="32.2" departLane="0" departPos="4.26" departSpeed="11.30" arrivalPos="84.04" insertionChecks="none" speedFactor="1.062">
+  <vehicle id="23" type="t23" depart="32.2" departLane="0" departPos="4.26" departSpeed="11.30" arrivalPos="84.02" insertionChecks="none" speedFactor="1.062">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="24" type="t24" depart="34.8" departLane="0" departPos="4.01" departSpeed="11.68" arrivalPos="84.36" insertionChecks="none" speedFactor="1.097">
+  <vehicle id="24" type="t24" depart="34.8" departLane="0" departPos="4.01" departSpeed="11.68" arrivalPos="84.32" insertionChecks="none" speedFactor="1.097">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="25" type="t25" depart="37.1" departLane="0" departPos="4.11" departSpeed="11.17" arrivalPos="83.55" insertionChecks="none" speedFactor="1.049">
+  <vehicle id="25" type="t25" depart="37.1" departLane="0" departPos="4.11" departSpeed="11.17" arrivalPos="83.52" insertionChecks="none" speedFactor="1.049">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="26" type="t26" depart="42.0" departLane="0" departPos="3.90" departSpeed="11.36" arrivalPos="83.88" insertionChecks="none" speedFactor="1.067">
+  <vehicle id="26" type="t26" depart="42.0" departLane="0" departPos="3.90" departSpeed="11.36" arrivalPos="83.84" insertionChecks="none" speedFactor="1.067">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="27" type="t27" depart="42.3" departLane="0" departPos="4.55" departSpeed="10.74" arrivalPos="83.47" insertionChecks="none" speedFactor="1.009">
+  <vehicle id="27" type="t27" depart="42.3" departLane="0" departPos="4.55" departSpeed="10.74" arrivalPos="83.45" insertionChecks="none" speedFactor="1.009">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="28" type="t28" depart="47.8" departLane="0" departPos="4.14" departSpeed="10.11" arrivalPos="83.67" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="28" type="t28" depart="47.8" departLane="0" departPos="4.14" departSpeed="10.11" arrivalPos="83.64" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="29" type="t29" depart="50.6" departLane="0" departPos="4.58" departSpeed="10.73" arrivalPos="84.12" insertionChecks="none" speedFactor="1.008">
+  <vehicle id="29" type="t29" depart="50.6" departLane="0" departPos="4.58" departSpeed="10.73" arrivalPos="84.08" insertionChecks="none" speedFactor="1.008">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="30" type="t30" depart="53.1" departLane="0" departPos="4.19" departSpeed="10.88" arrivalPos="84.05" insertionChecks="none" speedFactor="1.022">
+  <vehicle id="30" type="t30" depart="53.1" departLane="0" departPos="4.19" departSpeed="10.88" arrivalPos="84.03" insertionChecks="none" speedFactor="1.022">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="31" type="t31" depart="54.7" departLane="0" departPos="4.30" departSpeed="11.26" arrivalPos="83.32" insertionChecks="none" speedFactor="1.057">
+  <vehicle id="31" type="t31" depart="54.7" departLane="0" departPos="4.30" departSpeed="11.26" arrivalPos="83.29" insertionChecks="none" speedFactor="1.057">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="32" type="t32" depart="55.8" departLane="0" departPos="4.33" departSpeed="12.02" arrivalPos="84.26" insertionChecks="none" speedFactor="1.129">
+  <vehicle id="32" type="t32" depart="55.8" departLane="0" departPos="4.33" departSpeed="12.02" arrivalPos="84.23" insertionChecks="none" speedFactor="1.129">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="33" type="t33" depart="58.9" departLane="0" departPos="3.96" departSpeed="12.02" arrivalPos="83.53" insertionChecks="none" speedFactor="1.129">
+  <vehicle id="33" type="t33" depart="58.9" departLane="0" departPos="3.96" departSpeed="12.02" arrivalPos="83.51" insertionChecks="none" speedFactor="1.129">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="34" type="t34" depart="62.7" departLane="0" departPos="4.56" departSpeed="10.22" arrivalPos="83.54" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="34" type="t34" depart="62.7" departLane="0" departPos="4.56" departSpeed="10.22" arrivalPos="83.51" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="35" type="t35" depart="64.2" departLane="0" departPos="4.05" departSpeed="9.87" arrivalPos="84.18" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="35" type="t35" depart="64.2" departLane="0" departPos="4.05" departSpeed="9.87" arrivalPos="84.15" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="36" type="t36" depart="68.3" departLane="0" departPos="5.30" departSpeed="11.59" arrivalPos="82.94" insertionChecks="none" speedFactor="1.175">
+  <vehicle id="36" type="t36" depart="68.3" departLane="0" departPos="5.30" departSpeed="11.59" arrivalPos="82.92" insertionChecks="none" speedFactor="1.175">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="37" type="t37" depart="70.3" departLane="0" departPos="4.79" departSpeed="9.07" arrivalPos="84.11" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="37" type="t37" depart="70.3" departLane="0" departPos="4.79" departSpeed="9.07" arrivalPos="84.07" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="38" type="t38" depart="73.4" departLane="0" departPos="4.17" departSpeed="10.63" arrivalPos="83.74" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="38" type="t38" depart="73.4" departLane="0" departPos="4.17" departSpeed="10.63" arrivalPos="83.71" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="39" type="t39" depart="74.6" departLane="0" departPos="4.85" departSpeed="11.60" arrivalPos="83.57" insertionChecks="none" speedFactor="1.090">
+  <vehicle id="39" type="t39" depart="74.6" departLane="0" departPos="4.85" departSpeed="11.60" arrivalPos="83.54" insertionChecks="none" speedFactor="1.090">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="40" type="t40" depart="77.7" departLane="0" departPos="4.50" departSpeed="11.61" arrivalPos="84.20" insertionChecks="none" speedFactor="1.090">
+  <vehicle id="40" type="t40" depart="77.7" departLane="0" departPos="4.50" departSpeed="11.61" arrivalPos="84.18" insertionChecks="none" speedFactor="1.090">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="41" type="t41" depart="87.8" departLane="0" departPos="4.26" departSpeed="11.72" arrivalPos="83.60" insertionChecks="none" speedFactor="1.100">
+  <vehicle id="41" type="t41" depart="87.8" departLane="0" departPos="4.26" departSpeed="11.72" arrivalPos="83.58" insertionChecks="none" speedFactor="1.100">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="42" type="t42" depart="89.1" departLane="0" departPos="3.76" departSpeed="11.30" arrivalPos="83.54" insertionChecks="none" speedFactor="1.062">
+  <vehicle id="42" type="t42" depart="89.1" departLane="0" departPos="3.76" departSpeed="11.30" arrivalPos="83.50" insertionChecks="none" speedFactor="1.062">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="43" type="t43" depart="91.1" departLane="0" departPos="4.23" departSpeed="9.75" arrivalPos="83.86" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="43" type="t43" depart="91.1" departLane="0" departPos="4.23" departSpeed="9.75" arrivalPos="83.83" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="44" type="t44" depart="94.7" departLane="0" departPos="4.09" departSpeed="10.29" arrivalPos="83.58" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="44" type="t44" depart="94.7" departLane="0" departPos="4.09" departSpeed="10.29" arrivalPos="83.55" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="45" type="t45" depart="107.2" departLane="0" departPos="4.58" departSpeed="11.43" arrivalPos="84.08" insertionChecks="none" speedFactor="1.073">
+  <vehicle id="45" type="t45" depart="107.2" departLane="0" departPos="4.58" departSpeed="11.43" arrivalPos="84.04" insertionChecks="none" speedFactor="1.073">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="46" type="t46" depart="107.5" departLane="0" departPos="4.37" departSpeed="10.99" arrivalPos="83.32" insertionChecks="none" speedFactor="1.032">
+  <vehicle id="46" type="t46" depart="107.5" departLane="0" departPos="4.37" departSpeed="10.99" arrivalPos="83.29" insertionChecks="none" speedFactor="1.032">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="47" type="t47" depart="110.2" departLane="0" departPos="4.24" departSpeed="10.27" arrivalPos="83.55" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="47" type="t47" depart="110.2" departLane="0" departPos="4.24" departSpeed="10.27" arrivalPos="83.52" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="48" type="t48" depart="113.7" departLane="0" departPos="4.52" departSpeed="11.96" arrivalPos="83.71" insertionChecks="none" speedFactor="1.123">
+  <vehicle id="48" type="t48" depart="113.7" departLane="0" departPos="4.52" departSpeed="11.96" arrivalPos="83.68" insertionChecks="none" speedFactor="1.123">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="49" type="t49" depart="116.2" departLane="0" departPos="4.41" departSpeed="10.69" arrivalPos="83.63" insertionChecks="none" speedFactor="1.004">
+  <vehicle id="49" type="t49" depart="116.2" departLane="0" departPos="4.41" departSpeed="10.69" arrivalPos="83.60" insertionChecks="none" speedFactor="1.004">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="50" type="t50" depart="118.6" departLane="0" departPos="4.71" departSpeed="9.25" arrivalPos="83.36" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="50" type="t50" depart="118.6" departLane="0" departPos="4.71" departSpeed="9.25" arrivalPos="83.33" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="51" type="t51" depart="119.3" departLane="0" departPos="4.28" departSpeed="10.64" arrivalPos="84.02" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="51" type="t51" depart="119.3" departLane="0" departPos="4.28" departSpeed="10.64" arrivalPos="83.99" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="52" type="t52" depart="121.1" departLane="0" departPos="4.21" departSpeed="8.79" arrivalPos="83.61" insertionChecks="none" speedFactor="1.050">
+  <vehicle id="52" type="t52" depart="121.1" departLane="0" departPos="4.21" departSpeed="8.79" arrivalPos="83.58" insertionChecks="none" speedFactor="1.050">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="53" type="t53" depart="123.5" departLane="0" departPos="4.32" departSpeed="10.95" arrivalPos="83.44" insertionChecks="none" speedFactor="1.161">
+  <vehicle id="53" type="t53" depart="123.5" departLane="0" departPos="4.32" departSpeed="10.95" arrivalPos="83.41" insertionChecks="none" speedFactor="1.161">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="54" type="t54" depart="125.0" departLane="0" departPos="3.97" departSpeed="11.46" arrivalPos="84.20" insertionChecks="none" speedFactor="1.076">
+  <vehicle id="54" type="t54" depart="125.0" departLane="0" departPos="3.97" departSpeed="11.46" arrivalPos="84.18" insertionChecks="none" speedFactor="1.076">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="55" type="t55" depart="125.6" departLane="0" departPos="4.50" departSpeed="10.39" arrivalPos="83.86" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="55" type="t55" depart="125.6" departLane="0" departPos="4.50" departSpeed="10.39" arrivalPos="83.84" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="56" type="t56" depart="128.8" departLane="0" departPos="3.76" departSpeed="10.78" arrivalPos="84.00" insertionChecks="none" speedFactor="1.012">
+  <vehicle id="56" type="t56" depart="128.8" departLane="0" departPos="3.76" departSpeed="10.78" arrivalPos="83.97" insertionChecks="none" speedFactor="1.012">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="57" type="t57" depart="130.6" departLane="0" departPos="4.43" departSpeed="12.15" arrivalPos="84.05" insertionChecks="none" speedFactor="1.141">
+  <vehicle id="57" type="t57" depart="130.6" departLane="0" departPos="4.43" departSpeed="12.15" arrivalPos="84.02" insertionChecks="none" speedFactor="1.141">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="58" type="t58" depart="137.2" departLane="0" departPos="4.31" departSpeed="10.48" arrivalPos="83.75" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="58" type="t58" depart="137.2" departLane="0" departPos="4.31" departSpeed="10.48" arrivalPos="83.72" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="59" type="t59" depart="138.3" departLane="0" departPos="4.04" departSpeed="10.29" arrivalPos="84.08" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="59" type="t59" depart="138.3" departLane="0" departPos="4.04" departSpeed="10.29" arrivalPos="84.05" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="60" type="t60" depart="142.6" departLane="0" departPos="4.63" departSpeed="11.45" arrivalPos="83.64" insertionChecks="none" speedFactor="1.075">
+  <vehicle id="60" type="t60" depart="142.6" departLane="0" departPos="4.63" departSpeed="11.45" arrivalPos="83.61" insertionChecks="none" speedFactor="1.075">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="61" type="t61" depart="144.6" departLane="0" departPos="3.78" departSpeed="11.87" arrivalPos="83.60" insertionChecks="none" speedFactor="1.217">
+  <vehicle id="61" type="t61" depart="144.6" departLane="0" departPos="3.78" departSpeed="11.87" arrivalPos="83.57" insertionChecks="none" speedFactor="1.217">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="62" type="t62" depart="147.5" departLane="0" departPos="4.31" departSpeed="9.82" arrivalPos="83.38" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="62" type="t62" depart="147.5" departLane="0" departPos="4.31" departSpeed="9.82" arrivalPos="83.36" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="63" type="t63" depart="148.3" departLane="0" departPos="3.85" departSpeed="10.31" arrivalPos="83.72" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="63" type="t63" depart="148.3" departLane="0" departPos="3.85" departSpeed="10.31" arrivalPos="83.70" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="64" type="t64" depart="150.8" departLane="0" departPos="3.71" departSpeed="11.30" arrivalPos="83.76" insertionChecks="none" speedFactor="1.062">
+  <vehicle id="64" type="t64" depart="150.8" departLane="0" departPos="3.71" departSpeed="11.30" arrivalPos="83.73" insertionChecks="none" speedFactor="1.062">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="65" type="t65" depart="155.3" departLane="0" departPos="4.52" departSpeed="9.97" arrivalPos="83.82" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="65" type="t65" depart="155.3" departLane="0" departPos="4.52" departSpeed="9.97" arrivalPos="83.79" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="66" type="t66" depart="155.4" departLane="0" departPos="4.24" departSpeed="10.72" arrivalPos="83.38" insertionChecks="none" speedFactor="1.007">
+  <vehicle id="66" type="t66" depart="155.4" departLane="0" departPos="4.24" departSpeed="10.72" arrivalPos="83.35" insertionChecks="none" speedFactor="1.007">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="67" type="t67" depart="155.5" departLane="0" departPos="4.52" departSpeed="10.91" arrivalPos="84.11" insertionChecks="none" speedFactor="1.025">
+  <vehicle id="67" type="t67" depart="155.5" departLane="0" departPos="4.52" departSpeed="10.91" arrivalPos="84.09" insertionChecks="none" speedFactor="1.025">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="68" type="t68" depart="158.6" departLane="0" departPos="4.47" departSpeed="10.02" arrivalPos="83.29" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="68" type="t68" depart="158.6" departLane="0" departPos="4.47" departSpeed="10.02" arrivalPos="83.27" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="69" type="t69" depart="160.0" departLane="0" departPos="4.75" departSpeed="11.84" arrivalPos="83.97" insertionChecks="none" speedFactor="1.112">
+  <vehicle id="69" type="t69" depart="160.0" departLane="0" departPos="4.75" departSpeed="11.84" arrivalPos="83.94" insertionChecks="none" speedFactor="1.112">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="70" type="t70" depart="160.9" departLane="0" departPos="4.06" departSpeed="10.51" arrivalPos="84.30" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="70" type="t70" depart="160.9" departLane="0" departPos="4.06" departSpeed="10.51" arrivalPos="84.27" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="71" type="t71" depart="161.8" departLane="0" departPos="4.63" departSpeed="11.41" arrivalPos="83.57" insertionChecks="none" speedFactor="1.082">
+  <vehicle id="71" type="t71" depart="161.8" departLane="0" departPos="4.63" departSpeed="11.41" arrivalPos="83.53" insertionChecks="none" speedFactor="1.082">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="72" type="t72" depart="162.1" departLane="0" departPos="4.79" departSpeed="11.37" arrivalPos="84.12" insertionChecks="none" speedFactor="1.068">
+  <vehicle id="72" type="t72" depart="162.1" departLane="0" departPos="4.79" departSpeed="11.37" arrivalPos="84.09" insertionChecks="none" speedFactor="1.068">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="73" type="t73" depart="163.5" departLane="0" departPos="4.35" departSpeed="10.17" arrivalPos="83.71" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="73" type="t73" depart="163.5" departLane="0" departPos="4.35" departSpeed="10.17" arrivalPos="83.68" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="74" type="t74" depart="164.7" departLane="0" departPos="4.14" departSpeed="11.59" arrivalPos="83.74" insertionChecks="none" speedFactor="1.089">
+  <vehicle id="74" type="t74" depart="164.7" departLane="0" departPos="4.14" departSpeed="11.59" arrivalPos="83.72" insertionChecks="none" speedFactor="1.089">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="75" type="t75" depart="165.3" departLane="0" departPos="4.68" departSpeed="10.36" arrivalPos="83.51" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="75" type="t75" depart="165.3" departLane="0" departPos="4.68" departSpeed="10.36" arrivalPos="83.47" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="76" type="t76" depart="165.7" departLane="0" departPos="4.08" departSpeed="10.46" arrivalPos="84.44" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="76" type="t76" depart="165.7" departLane="0" departPos="4.08" departSpeed="10.46" arrivalPos="84.40" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="77" type="t77" depart="167.3" departLane="0" departPos="4.88" departSpeed="11.58" arrivalPos="83.58" insertionChecks="none" speedFactor="1.088">
+  <vehicle id="77" type="t77" depart="167.3" departLane="0" departPos="4.88" departSpeed="11.58" arrivalPos="83.56" insertionChecks="none" speedFactor="1.088">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="78" type="t78" depart="169.5" departLane="0" departPos="4.42" departSpeed="10.16" arrivalPos="83.47" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="78" type="t78" depart="169.5" departLane="0" departPos="4.42" departSpeed="10.16" arrivalPos="83.44" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="79" type="t79" depart="171.4" departLane="0" departPos="4.00" departSpeed="12.00" arrivalPos="83.52" insertionChecks="none" speedFactor="1.127">
+  <vehicle id="79" type="t79" depart="171.4" departLane="0" departPos="4.00" departSpeed="12.00" arrivalPos="83.48" insertionChecks="none" speedFactor="1.127">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="80" type="t80" depart="173.4" departLane="0" departPos="4.42" departSpeed="11.10" arrivalPos="83.97" insertionChecks="none" speedFactor="1.091">
+  <vehicle id="80" type="t80" depart="173.4" departLane="0" departPos="4.42" departSpeed="11.10" arrivalPos="83.95" insertionChecks="none" speedFactor="1.091">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="81" type="t81" depart="174.2" departLane="0" departPos="4.32" departSpeed="9.95" arrivalPos="83.83" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="81" type="t81" depart="174.2" departLane="0" departPos="4.32" departSpeed="9.95" arrivalPos="83.81" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="82" type="t82" depart="177.6" departLane="0" departPos="4.64" departSpeed="11.61" arrivalPos="83.08" insertionChecks="none" speedFactor="1.090">
+  <vehicle id="82" type="t82" depart="177.6" departLane="0" departPos="4.64" departSpeed="11.61" arrivalPos="83.04" insertionChecks="none" speedFactor="1.090">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="83" type="t83" depart="179.8" departLane="0" departPos="4.81" departSpeed="10.64" arrivalPos="83.26" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="83" type="t83" depart="179.8" departLane="0" departPos="4.81" departSpeed="10.64" arrivalPos="83.22" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="84" type="t84" depart="183.3" departLane="0" departPos="4.49" departSpeed="10.69" arrivalPos="83.81" insertionChecks="none" speedFactor="1.004">
+  <vehicle id="84" type="t84" depart="183.3" departLane="0" departPos="4.49" departSpeed="10.69" arrivalPos="83.77" insertionChecks="none" speedFactor="1.004">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="85" type="t85" depart="184.6" departLane="0" departPos="3.97" departSpeed="7.27" arrivalPos="84.01" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="85" type="t85" depart="184.6" departLane="0" departPos="3.97" departSpeed="7.27" arrivalPos="83.98" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="86" type="t86" depart="185.1" departLane="0" departPos="4.68" departSpeed="11.39" arrivalPos="84.00" insertionChecks="none" speedFactor="1.070">
+  <vehicle id="86" type="t86" depart="185.1" departLane="0" departPos="4.68" departSpeed="11.39" arrivalPos="83.97" insertionChecks="none" speedFactor="1.070">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="87" type="t87" depart="187.4" departLane="0" departPos="4.72" departSpeed="11.00" arrivalPos="83.58" insertionChecks="none" speedFactor="1.033">
+  <vehicle id="87" type="t87" depart="187.4" departLane="0" departPos="4.72" departSpeed="11.00" arrivalPos="83.54" insertionChecks="none" speedFactor="1.033">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="88" type="t88" depart="189.6" departLane="0" departPos="4.71" departSpeed="12.26" arrivalPos="83.22" insertionChecks="none" speedFactor="1.152">
+  <vehicle id="88" type="t88" depart="189.6" departLane="0" departPos="4.71" departSpeed="12.26" arrivalPos="83.19" insertionChecks="none" speedFactor="1.152">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="89" type="t89" depart="191.6" departLane="0" departPos="4.50" departSpeed="11.40" arrivalPos="83.18" insertionChecks="none" speedFactor="1.071">
+  <vehicle id="89" type="t89" depart="191.6" departLane="0" departPos="4.50" departSpeed="11.40" arrivalPos="83.15" insertionChecks="none" speedFactor="1.071">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="90" type="t90" depart="192.5" departLane="0" departPos="4.57" departSpeed="11.68" arrivalPos="83.87" insertionChecks="none" speedFactor="1.097">
+  <vehicle id="90" type="t90" depart="192.5" departLane="0" departPos="4.57" departSpeed="11.68" arrivalPos="83.84" insertionChecks="none" speedFactor="1.097">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="91" type="t91" depart="197.9" departLane="0" departPos="4.93" departSpeed="9.53" arrivalPos="83.59" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="91" type="t91" depart="197.9" departLane="0" departPos="4.93" departSpeed="9.53" arrivalPos="83.56" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="92" type="t92" depart="203.9" departLane="0" departPos="4.36" departSpeed="12.33" arrivalPos="83.89" insertionChecks="none" speedFactor="1.158">
+  <vehicle id="92" type="t92" depart="203.9" departLane="0" departPos="4.36" departSpeed="12.33" arrivalPos="83.86" insertionChecks="none" speedFactor="1.158">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="93" type="t93" depart="205.6" departLane="0" departPos="4.13" departSpeed="10.51" arrivalPos="84.15" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="93" type="t93" depart="205.6" departLane="0" departPos="4.13" departSpeed="10.51" arrivalPos="84.11" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="94" type="t94" depart="208.5" departLane="0" departPos="4.13" departSpeed="10.72" arrivalPos="84.13" insertionChecks="none" speedFactor="1.007">
+  <vehicle id="94" type="t94" depart="208.5" departLane="0" departPos="4.13" departSpeed="10.72" arrivalPos="84.11" insertionChecks="none" speedFactor="1.007">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="95" type="t95" depart="209.4" departLane="0" departPos="4.62" departSpeed="11.86" arrivalPos="83.05" insertionChecks="none" speedFactor="1.114">
+  <vehicle id="95" type="t95" depart="209.4" departLane="0" departPos="4.62" departSpeed="11.86" arrivalPos="83.01" insertionChecks="none" speedFactor="1.114">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="96" type="t96" depart="209.5" departLane="0" departPos="5.06" departSpeed="11.72" arrivalPos="83.75" insertionChecks="none" speedFactor="1.100">
+  <vehicle id="96" type="t96" depart="209.5" departLane="0" departPos="5.06" departSpeed="11.72" arrivalPos="83.71" insertionChecks="none" speedFactor="1.100">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="97" type="t97" depart="210.7" departLane="0" departPos="4.13" departSpeed="10.08" arrivalPos="83.94" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="97" type="t97" depart="210.7" departLane="0" departPos="4.13" departSpeed="10.08" arrivalPos="83.91" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="98" type="t98" depart="212.6" departLane="0" departPos="4.13" departSpeed="8.25" arrivalPos="83.37" insertionChecks="none" speedFactor="1.135">
+  <vehicle id="98" type="t98" depart="212.6" departLane="0" departPos="4.13" departSpeed="8.25" arrivalPos="83.33" insertionChecks="none" speedFactor="1.135">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="99" type="t99" depart="215.7" departLane="0" departPos="4.17" departSpeed="9.86" arrivalPos="84.02" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="99" type="t99" depart="215.7" departLane="0" departPos="4.17" departSpeed="9.86" arrivalPos="83.99" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="100" type="t100" depart="216.2" departLane="0" departPos="4.98" departSpeed="10.93" arrivalPos="83.24" insertionChecks="none" speedFactor="1.027">
+  <vehicle id="100" type="t100" depart="216.2" departLane="0" departPos="4.98" departSpeed="10.93" arrivalPos="83.21" insertionChecks="none" speedFactor="1.027">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="101" type="t101" depart="217.1" departLane="0" departPos="4.25" departSpeed="10.77" arrivalPos="84.04" insertionChecks="none" speedFactor="1.011">
+  <vehicle id="101" type="t101" depart="217.1" departLane="0" departPos="4.25" departSpeed="10.77" arrivalPos="84.01" insertionChecks="none" speedFactor="1.011">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="102" type="t102" depart="217.2" departLane="0" departPos="3.95" departSpeed="12.33" arrivalPos="83.86" insertionChecks="none" speedFactor="1.158">
+  <vehicle id="102" type="t102" depart="217.2" departLane="0" departPos="3.95" departSpeed="12.33" arrivalPos="83.82" insertionChecks="none" speedFactor="1.158">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="103" type="t103" depart="219.0" departLane="0" departPos="4.93" departSpeed="9.41" arrivalPos="83.92" insertionChecks="none" speedFactor="1.091">
+  <vehicle id="103" type="t103" depart="219.0" departLane="0" departPos="4.93" departSpeed="9.41" arrivalPos="83.89" insertionChecks="none" speedFactor="1.091">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="104" type="t104" depart="219.4" departLane="0" departPos="4.52" departSpeed="10.50" arrivalPos="83.28" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="104" type="t104" depart="219.4" departLane="0" departPos="4.52" departSpeed="10.50" arrivalPos="83.24" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="105" type="t105" depart="221.7" departLane="0" departPos="4.61" departSpeed="11.14" arrivalPos="83.44" insertionChecks="none" speedFactor="1.046">
+  <vehicle id="105" type="t105" depart="221.7" departLane="0" departPos="4.61" departSpeed="11.14" arrivalPos="83.40" insertionChecks="none" speedFactor="1.046">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="106" type="t106" depart="221.8" departLane="0" departPos="4.80" departSpeed="10.71" arrivalPos="83.03" insertionChecks="none" speedFactor="1.144">
+  <vehicle id="106" type="t106" depart="221.8" departLane="0" departPos="4.80" departSpeed="10.71" arrivalPos="82.99" insertionChecks="none" speedFactor="1.144">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="107" type="t107" depart="226.0" departLane="0" departPos="4.27" departSpeed="10.14" arrivalPos="83.88" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="107" type="t107" depart="226.0" departLane="0" departPos="4.27" departSpeed="10.14" arrivalPos="83.85" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="108" type="t108" depart="226.1" departLane="0" departPos="4.49" departSpeed="11.34" arrivalPos="83.83" insertionChecks="none" speedFactor="1.065">
+  <vehicle id="108" type="t108" depart="226.1" departLane="0" departPos="4.49" departSpeed="11.34" arrivalPos="83.80" insertionChecks="none" speedFactor="1.065">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="109" type="t109" depart="231.1" departLane="0" departPos="4.27" departSpeed="10.43" arrivalPos="83.87" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="109" type="t109" depart="231.1" departLane="0" departPos="4.27" departSpeed="10.43" arrivalPos="83.85" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="110" type="t110" depart="231.6" departLane="0" departPos="4.33" departSpeed="11.73" arrivalPos="83.67" insertionChecks="none" speedFactor="1.101">
+  <vehicle id="110" type="t110" depart="231.6" departLane="0" departPos="4.33" departSpeed="11.73" arrivalPos="83.63" insertionChecks="none" speedFactor="1.101">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="111" type="t111" depart="233.2" departLane="0" departPos="4.49" departSpeed="9.33" arrivalPos="83.78" insertionChecks="none" speedFactor="1.087">
+  <vehicle id="111" type="t111" depart="233.2" departLane="0" departPos="4.49" departSpeed="9.33" arrivalPos="83.75" insertionChecks="none" speedFactor="1.087">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="112" type="t112" depart="233.8" departLane="0" departPos="4.63" departSpeed="11.10" arrivalPos="83.17" insertionChecks="none" speedFactor="1.043">
+  <vehicle id="112" type="t112" depart="233.8" departLane="0" departPos="4.63" departSpeed="11.10" arrivalPos="83.14" insertionChecks="none" speedFactor="1.043">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="113" type="t113" depart="239.0" departLane="0" departPos="4.59" departSpeed="11.11" arrivalPos="83.44" insertionChecks="none" speedFactor="1.044">
+  <vehicle id="113" type="t113" depart="239.0" departLane="0" departPos="4.59" departSpeed="11.11" arrivalPos="83.42" insertionChecks="none" speedFactor="1.044">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="114" type="t114" depart="244.2" departLane="0" departPos="4.82" departSpeed="12.21" arrivalPos="83.62" insertionChecks="none" speedFactor="1.147">
+  <vehicle id="114" type="t114" depart="244.2" departLane="0" departPos="4.82" departSpeed="12.21" arrivalPos="83.59" insertionChecks="none" speedFactor="1.147">
     <route edges="30008 30009 30015 30020 30021 30022 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="115" type="t115" depart="245.0" departLane="0" departPos="4.47" departSpeed="11.00" arrivalPos="84.15" insertionChecks="none" speedFactor="1.033">
+  <vehicle id="115" type="t115" depart="245.0" departLane="0" departPos="4.47" departSpeed="11.00" arrivalPos="84.12" insertionChecks="none" speedFactor="1.033">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="116" type="t116" depart="245.7" departLane="0" departPos="4.67" departSpeed="10.60" arrivalPos="83.49" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="116" type="t116" depart="245.7" departLane="0" departPos="4.67" departSpeed="10.60" arrivalPos="83.45" insertionChecks="none" speedFactor="1.000">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="117" type="t117" depart="247.3" departLane="0" departPos="4.41" departSpeed="12.45" arrivalPos="83.89" insertionChecks="none" speedFactor="1.170">
+  <vehicle id="117" type="t117" depart="247.3" departLane="0" departPos="4.41" departSpeed="12.45" arrivalPos="83.87" insertionChecks="none" speedFactor="1.170">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="118" type="t118" depart="248.4" departLane="0" departPos="5.09" departSpeed="12.26" arrivalPos="83.13" insertionChecks="none" speedFactor="1.152">
+  <vehicle id="118" type="t118" depart="248.4" departLane="0" departPos="5.09" departSpeed="12.26" arrivalPos="83.09" insertionChecks="none" speedFactor="1.152">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="119" type="t119" depart="252.0" departLane="0" departPos="4.70" departSpeed="12.59" arrivalPos="84.04" insertionChecks="none" speedFactor="1.182">
+  <vehicle id="119" type="t119" depart="252.0" departLane="0" departPos="4.70" departSpeed="12.59" arrivalPos="84.00" insertionChecks="none" speedFactor="1.182">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="120" type="t120" depart="257.0" departLane="0" departPos="3.61" departSpeed="8.94" arrivalPos="83.86" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="120" type="t120" depart="257.0" departLane="0" departPos="3.61" departSpeed="8.94" arrivalPos="83.84" insertionChecks="none" speedFactor="1.000">
     <route edges="30008 30009 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="121" type="t121" depart="259.6" departLane="0" departPos="4.18" departSpeed="12.11" arrivalPos="84.15" insertionChecks="none" speedFactor="1.137">
+  <vehicle id="121" type="t121" depart="259.6" departLane="0" departPos="4.18" departSpeed="12.11" arrivalPos="84.11" insertionChecks="none" speedFactor="1.137">
     <route edges="30024 30025 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="122" type="t122" depart="260.7" departLane="0" departPos="4.49" departSpeed="11.82" arrivalPos="83.45" insertionChecks="none" speedFactor="1.110">
+  <vehicle id="122" type="t122" depart="260.7" departLane="0" departPos="4.49" departSpeed="11.82" arrivalPos="83.42" insertionChecks="none" speedFactor="1.110">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="123" type="t123" depart="263.8" departLane="0" departPos="4.64" departSpeed="10.33" arrivalPos="83.88" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="123" type="t123" depart="263.8" departLane="0" departPos="4.64" departSpeed="10.33" arrivalPos="83.85" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="124" type="t124" depart="264.1" departLane="0" departPos="4.43" departSpeed="11.01" arrivalPos="83.62" insertionChecks="none" speedFactor="1.034">
+  <vehicle id="124" type="t124" depart="264.1" departLane="0" departPos="4.43" departSpeed="11.01" arrivalPos="83.58" insertionChecks="none" speedFactor="1.034">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="125" type="t125" depart="265.4" departLane="0" departPos="4.20" departSpeed="8.47" arrivalPos="83.69" insertionChecks="none" speedFactor="1.194">
+  <vehicle id="125" type="t125" depart="265.4" departLane="0" departPos="4.20" departSpeed="8.47" arrivalPos="83.67" insertionChecks="none" speedFactor="1.194">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="126" type="t126" depart="265.8" departLane="0" departPos="3.89" departSpeed="11.84" arrivalPos="83.75" insertionChecks="none" speedFactor="1.128">
+  <vehicle id="126" type="t126" depart="265.8" departLane="0" departPos="3.89" departSpeed="11.84" arrivalPos="83.72" insertionChecks="none" speedFactor="1.128">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="127" type="t127" depart="268.1" departLane="0" departPos="4.24" departSpeed="11.97" arrivalPos="83.48" insertionChecks="none" speedFactor="1.125">
+  <vehicle id="127" type="t127" depart="268.1" departLane="0" departPos="4.24" departSpeed="11.97" arrivalPos="83.44" insertionChecks="none" speedFactor="1.125">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="128" type="t128" depart="268.7" departLane="0" departPos="4.20" departSpeed="10.42" arrivalPos="83.79" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="128" type="t128" depart="268.7" departLane="0" departPos="4.20" departSpeed="10.42" arrivalPos="83.77" insertionChecks="none" speedFactor="1.000">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="129" type="t129" depart="270.3" departLane="0" departPos="4.33" departSpeed="7.79" arrivalPos="83.85" insertionChecks="none" speedFactor="1.058">
+  <vehicle id="129" type="t129" depart="270.3" departLane="0" departPos="4.33" departSpeed="7.79" arrivalPos="83.81" insertionChecks="none" speedFactor="1.058">
     <route edges="30000 30001 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="130" type="t130" depart="271.9" departLane="0" departPos="4.45" departSpeed="11.14" arrivalPos="83.51" insertionChecks="none" speedFactor="1.046">
+  <vehicle id="130" type="t130" depart="271.9" departLane="0" departPos="4.45" departSpeed="11.14" arrivalPos="83.48" insertionChecks="none" speedFactor="1.046">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="131" type="t131" depart="275.2" departLane="0" departPos="4.84" departSpeed="10.51" arrivalPos="36.73" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="131" type="t131" depart="275.2" departLane="0" departPos="4.84" departSpeed="10.51" arrivalPos="36.70" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="132" type="t132" depart="276.7" departLane="0" departPos="4.35" departSpeed="8.14" arrivalPos="11.81" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="132" type="t132" depart="276.7" departLane="0" departPos="4.35" departSpeed="8.14" arrivalPos="11.77" insertionChecks="none" speedFactor="1.000">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30004 30005 30006 30007 30010 30011"/>
   </vehicle>
-  <vehicle id="133" type="t133" depart="280.7" departLane="0" departPos="4.34" departSpeed="11.36" arrivalPos="40.61" insertionChecks="none" speedFactor="1.067">
+  <vehicle id="133" type="t133" depart="280.7" departLane="0" departPos="4.34" departSpeed="11.36" arrivalPos="40.57" insertionChecks="none" speedFactor="1.067">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="134" type="t134" depart="281.2" departLane="0" departPos="4.51" departSpeed="11.26" arrivalPos="31.23" insertionChecks="none" speedFactor="1.057">
+  <vehicle id="134" type="t134" depart="281.2" departLane="0" departPos="4.51" departSpeed="11.26" arrivalPos="31.20" insertionChecks="none" speedFactor="1.057">
     <route edges="30000 30001 30007 30012 30013 30014 30015 30018 30019"/>
   </vehicle>
-  <vehicle id="135" type="t135" depart="283.0" departLane="0" departPos="3.68" departSpeed="10.71" arrivalPos="7.67" insertionChecks="none" speedFactor="1.006">
+  <vehicle id="135" type="t135" depart="283.0" departLane="0" departPos="3.68" departSpeed="10.71" arrivalPos="7.63" insertionChecks="none" speedFactor="1.006">
     <route edges="30024 30025 30031"/>
   </vehicle>
-  <vehicle id="136" type="t136" depart="284.2" departLane="0" departPos="4.58" departSpeed="12.07" arrivalPos="16.23" insertionChecks="none" speedFactor="1.134">
+  <vehicle id="136" type="t136" depart="284.2" departLane="0" departPos="4.58" departSpeed="12.07" arrivalPos="16.20" insertionChecks="none" speedFactor="1.134">
     <route edges="30016 30017 30023 30028 30029 30030 30031 30002 30003"/>
   </vehicle>
-  <vehicle id="137" type="t137" depart="287.6" departLane="0" departPos="4.88" departSpeed="11.00" arrivalPos="13.69" insertionChecks="none" speedFactor="1.033">
+  <vehicle id="137" type="t137" depart="287.6" departLane="0" departPos="4.88" departSpeed="11.00" arrivalPos="13.66" insertionChecks="none" speedFactor="1.033">
     <route edges="30016 30017 30023 30026 30027"/>
   </vehicle>
-  <vehicle id="138" type="t138" depart="290.4" departLane="0" departPos="4.86" departSpeed="12.41" arrivalPos="16.36" insertionChecks="none" speedFactor="1.166">
+  <vehicle id="138" type="t138" depart="290.4" departLane="0" departPos="4.86" departSpeed="12.41" arrivalPos="16.29" insertionChecks="none" speedFactor="1.166">
     <route edges="30008 30009 30015"/>
   </vehicle>
-  <vehicle id="139" type="t139" depart="292.1" departLane="0" departPos="4.05" departSpeed="10.96" arrivalPos="85.74" insertionChecks="none" speedFactor="1.029">
+  <vehicle id="139" type="t139" depart="292.1" departLane="0" departPos="4.05" departSpeed="10.96" arrivalPos="85.70" insertionChecks="none" speedFactor="1.029">
     <route edges="30008"/>
   </vehicle>
   <vehicle id="140" type="t140" depart="294.5" departLane="0" departPos="4.27" departSpeed="13.08" arrivalPos="72.77" insertionChecks="none" speedFactor="1.229">
@@ -566,7 +566,7 @@
   <vehicle id="141" type="t141" depart="295.0" departLane="0" departPos="4.70" departSpeed="9.88" arrivalPos="51.50" insertionChecks="none" speedFactor="1.000">
     <route edges="30016"/>
   </vehicle>
-  <vehicle id="142" type="t142" depart="296.9" departLane="0" departPos="4.60" departSpeed="10.11" arrivalPos="33.17" insertionChecks="none" speedFactor="1.000">
+  <vehicle id="142" type="t142" depart="296.9" departLane="0" departPos="4.60" departSpeed="10.11" arrivalPos="33.18" insertionChecks="none" speedFactor="1.000">
     <route edges="30008"/>
   </vehicle>
   <vehicle id="143" type="t143" depart="298.3" departLane="0" departPos="3.94" departSpeed="11.54" arrivalPos="21.43" insertionChecks="none" speedFactor="1.084">
