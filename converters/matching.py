@@ -257,7 +257,7 @@ class Matcher:
                 cost = em.copy()
                 arg = np.full(len(st), -1)
             else:
-                tot = prev_cost[:, None] + self.trans[np.ix_(prev_states, st)]
+                tot = prev_cost[:, None] + self.trans[prev_states[:, None], st[None, :]]  # np.ix_, without its overhead
                 arg = np.argmin(tot, axis=0)
                 cost = tot[arg, np.arange(len(st))] + em
             back.append((st, arg))
