@@ -900,3 +900,23 @@ def test_length_error_on_the_map_leaves_out_what_was_driven_off_it(index: object
     assert "length p90" not in fails and "length" not in fails
     bare = fb.measure_recording(index, tracks, routes, 0)  # without the map: the all-points measure
     assert bare.length_error_on_map_p90 is None and "length p90" in fb.recording_failures("X", bare)
+
+
+@pytest.mark.skipif(not (_SHARED / "maps").is_dir(), reason=f"INTERACTION data not found at {_SHARED}")
+def test_the_default_conversion_of_ft_003_meets_every_route_target(tmp_path: Path) -> None:
+    """Issue 13's targets on the default conversion of FT 003: every track routed, >= 99 % of the points
+    on the map in their route lanes, route length error median <= 5 %, p90 <= 10 %, no route > 30 %
+    longer (track 2, which starts mid-turn beside the 4.8 m lanelet 30035#1, was 34 % longer before the
+    road beside stream junctions was kept out of joined junctions), every right_of_way element held."""
+    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
+
+    scene = "DR_USA_Roundabout_FT"
+    map_path, recs = recordings_from_root(_SHARED, scene, [3])
+    manifest = convert_scenario(ConvertRequest(map_path, tmp_path / "FT", recs, scene=scene))
+    assert manifest["network"]["lane_geometry"]["kind"] == "traffic"
+    report = fb.measure_scene(scene, _SHARED, tmp_path / "FT", [3])
+    (rec,) = report.recordings
+    assert rec.routed == rec.tracks == 136
+    assert fb.recording_failures(scene, rec) == [], (rec.routes_longer, rec.length_error_on_map_p90)
+    assert "2" not in rec.routes_longer and rec.length_errors_on_map["2"] < 0.30
+    assert fb.scene_failures(report) == [] and report.right_of_way_passed == report.right_of_way_expected == 7
