@@ -253,7 +253,7 @@ def stream_path(side: float, jitter: float) -> np.ndarray:
     return np.vstack([first, rest])
 
 
-def _convert_streams(tmp_path: Path, tolerance: float, keep_road: float = 0.0) -> tuple[dict, Path, dict[int, np.ndarray]]:
+def _convert_streams(tmp_path: Path, tolerance: float, join: float = 0.0) -> tuple[dict, Path, dict[int, np.ndarray]]:
     m, *_ = wide_diverge()
     osm = m.write(tmp_path / "map")
     csvs, paths = {}, {}
@@ -261,9 +261,9 @@ def _convert_streams(tmp_path: Path, tolerance: float, keep_road: float = 0.0) -
         paths[k] = stream_path(2.0 if k % 2 == 0 else -2.5, 0.15 * (k // 2 - 1.5))
         csvs[k] = tmp_path / f"vehicle_tracks_{k:03d}.csv"
         write_track(csvs[k], paths[k], speed=7.0, track_id=1)
-    out = tmp_path / f"tol_{tolerance:g}_{keep_road:g}"
+    out = tmp_path / f"tol_{tolerance:g}_{join:g}"
     manifest = convert_scenario(ConvertRequest(osm, out, csvs, lane_geometry="traffic",
-                                               network=NetworkConfig(join_short_roads=keep_road),
+                                               network=NetworkConfig(join_short_roads=join),
                                                traffic=TrafficLaneConfig(stream_tolerance=tolerance)))
     return manifest, out / "wide_diverge.net.xml", paths
 
@@ -307,7 +307,7 @@ def test_a_long_join_limit_does_not_shorten_a_stream_stretch(tmp_path: Path) -> 
     (tests/test_network.py)."""
     m, before, *_ = wide_diverge()
     plain, _, _ = _convert_streams(tmp_path, 3.0)
-    manifest, net_file, _ = _convert_streams(tmp_path, 3.0, keep_road=70.0)
+    manifest, net_file, _ = _convert_streams(tmp_path, 3.0, join=70.0)
     (stretch,) = manifest["network"]["stream_junctions"][str(before)]
     assert stretch == plain["network"]["stream_junctions"][str(before)][0] and 50.0 <= stretch[0] <= 56.0
     net = sumolib.net.readNet(str(net_file))
