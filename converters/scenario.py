@@ -40,8 +40,9 @@ from shail_sumo.errors import ConversionError, InputError
 #: recordings, else ``lanelet``.
 LANE_GEOMETRIES = ("auto", "lanelet", "traffic")
 
-#: What the traffic geometry comes with unless a config says otherwise (measured on FT 000-004, session 16:
-#: route length error median 2.5-3.4 %, p90 6.7-7.5 %, against 5.0-6.4 / 12.1-14.5 % without them):
+#: What the traffic geometry comes with unless a config says otherwise (measured on FT 000-004, session 17:
+#: route length error median 1.7-2.0 %, p90 6.4-7.4 %, against 5.0-6.4 / 12.1-14.5 % without them and
+#: 6.9-7.7 / 12.0-15.0 % with the lanelet geometry; README "Lane geometry"):
 #: road pieces shorter than this between two junctions become junction (``NetworkConfig.join_short_roads``)
 TRAFFIC_JOIN_SHORT_ROADS = 6.0
 #: and where streams through a lane drive more than this apart, that stretch becomes junction
