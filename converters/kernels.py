@@ -5,7 +5,8 @@ lane of that edge (FT 000-004: about 11,600 such calls, each over ~100 points an
 segments). With numpy each call costs tens of array operations of about a microsecond each whatever
 their size; :func:`lane_points` does the same arithmetic in one compiled loop, and :func:`thin` the
 point thinning that was a Python loop. ``tests/test_traffic_lanes.py`` checks both against the
-numpy computations (``converters.geometry.project_onto_polyline`` and ``numpy.interp``).
+numpy computations (``converters.geometry.project_onto_polyline`` and ``numpy.interp``); the
+interpolation is :func:`shail_sumo.features.kernels._interp`, the simulator's.
 
 Compiled on first use (about 2 s) and cached on disk next to this module (``cache=True``).
 """
@@ -17,37 +18,7 @@ import math
 import numpy as np
 from numba import njit
 
-
-@njit(cache=True, nogil=True)
-def _interp_index(s: np.ndarray, x: float) -> int:
-    """``i`` with ``s[i] <= x < s[i + 1]`` (0 below, ``len(s) - 1`` at or past the end), as numpy's
-    ``interp`` brackets ``x`` on an increasing ``s``."""
-    n = len(s)
-    if x >= s[n - 1]:
-        return n - 1
-    if x < s[0]:
-        return 0
-    lo, hi = 0, n - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if s[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    return lo
-
-
-@njit(cache=True, nogil=True)
-def _interp(s: np.ndarray, v: np.ndarray, x: float) -> float:
-    """``numpy.interp(x, s, v)`` for an increasing ``s`` (same arithmetic)."""
-    n = len(s)
-    if x <= s[0]:
-        return v[0]
-    if x >= s[n - 1]:
-        return v[n - 1]
-    i = _interp_index(s, x)
-    slope = (v[i + 1] - v[i]) / (s[i + 1] - s[i])
-    return slope * (x - s[i]) + v[i]
+from shail_sumo.features.kernels import _interp  # numpy's interp arithmetic, bit for bit
 
 
 @njit(cache=True, nogil=True)
@@ -79,23 +50,15 @@ def lane_points(xy: np.ndarray, head: np.ndarray, dense: np.ndarray, s: np.ndarr
             if d < d_min:
                 d_min, u_min, j_min = d, u, j
         pos = s[j_min] + u_min * (s[j_min + 1] - s[j_min]) if m >= 1 else 0.0
-        # numpy's searchsorted (left), clipped to the last index
-        lo, hi = 0, len(s)
-        while lo < hi:
-            mid = (lo + hi) // 2
-            if s[mid] < pos:
-                lo = mid + 1
-            else:
-                hi = mid
-        jj = min(lo, len(s) - 1)
+        jj = min(np.searchsorted(s, pos), len(s) - 1)
         if not (d_min <= width[jj] / 2.0 and pos > spacing and pos < total - spacing):
             continue
         if head[i, 0] * normal[jj, 1] - head[i, 1] * normal[jj, 0] < cos_tol:
             continue
         if not d_min < best[i]:
             continue
-        cx = _interp(s, dense[:, 0], pos)
-        cy = _interp(s, dense[:, 1], pos)
+        cx = _interp(pos, s, dense[:, 0])
+        cy = _interp(pos, s, dense[:, 1])
         best[i] = d_min
         best_k[i] = k
         best_off[i] = (px - cx) * normal[jj, 0] + (py - cy) * normal[jj, 1]

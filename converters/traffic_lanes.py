@@ -261,7 +261,6 @@ def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequenc
     tracks and ``min_points`` points count."""
     if cfg.stream_tolerance <= 0:
         return {}
-    keep_road = cfg.min_road
     lanes = _lanes(build, cfg.spacing)
     cos_tol = math.cos(math.radians(cfg.heading_tol_deg))
     groups: dict[tuple[LaneKey, int], dict[str, list[tuple[np.ndarray, np.ndarray, int]]]] = defaultdict(
@@ -306,15 +305,15 @@ def stream_partings(build: "NetworkBuild", routed: Iterable[tuple[Track, Sequenc
         stretches = [(lo, length)] if length - lo >= cfg.bin_length else []
         if hi >= cfg.bin_length:
             stretches.append((0.0, hi))
-        if len(stretches) == 2 and lo - hi < keep_road:  # keep the longer one
+        if len(stretches) == 2 and lo - hi < cfg.min_road:  # keep the longer one
             stretches = [max(stretches, key=lambda ab: ab[1] - ab[0])]
         e = build.edges[eid]
         u = build.units[e["unit"]]
         piece = next(p for p in build.pieces[e["unit"]] if p.edge_id == eid)
         a, z = float(u.s[piece.first]), float(u.s[piece.last])
         scale = (z - a) / max(length, 1e-9)
-        for x0, x1 in stretches:  # at least keep_road stays road
-            x0, x1 = (max(x0, keep_road), x1) if x1 >= length else (x0, min(x1, length - keep_road))
+        for x0, x1 in stretches:  # at least min_road stays road
+            x0, x1 = (max(x0, cfg.min_road), x1) if x1 >= length else (x0, min(x1, length - cfg.min_road))
             if x1 - x0 >= cfg.bin_length:
                 out[u.id].append((a + x0 * scale, a + x1 * scale))
     return dict(out)
