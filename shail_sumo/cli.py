@@ -140,8 +140,9 @@ def print_summary(manifest: dict, out: Path) -> None:
               f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
     geo = net.get("lane_geometry", {})
     if geo:
-        chosen = " (default: recordings given)" if geo.get("requested") == "auto" and geo["kind"] == "traffic" else (
-            " (default: no recordings)" if geo.get("requested") == "auto" else "")
+        chosen = ""
+        if geo.get("requested") == "auto":
+            chosen = " (default: recordings given)" if geo["kind"] == "traffic" else " (default: no recordings)"
         extra = (f"; short roads joined below {net.get('join_short_roads_m', 0):g} m, stream junctions at "
                  f"{net.get('stream_tolerance_m', 0):g} m ({len(net.get('stream_junctions', {}))} found)"
                  if geo["kind"] == "traffic" else "")
