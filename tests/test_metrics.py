@@ -27,10 +27,13 @@ from shail_sumo.evaluation.metrics import (
     ego_at_fault_collision_rate,
     episode_distance,
     episodes_to_rows,
+    handover_episode_rate,
     hard_brake_rate,
+    induced_collision_rate,
     js_divergence,
     match_expert,
     mean_abs_jerk,
+    mean_handovers,
     mean_speed,
     read_episodes_csv,
     rmse_10s,
@@ -391,8 +394,8 @@ def test_summarize_keys_types_and_json() -> None:
     assert tuple(s.keys()) == SUMMARY_KEYS
     assert set(s.keys()) == {
         "success_rate", "travel_distance", "rmse_10s", "rmse_10s_survivors", "delta_v_avg", "accel_jsd",
-        "ego_at_fault_collision_rate", "scene_collision_rate", "mean_abs_jerk", "hard_brake_rate",
-        "n_episodes", "n_rmse_episodes"}
+        "ego_at_fault_collision_rate", "scene_collision_rate", "induced_collision_rate", "handover_episode_rate",
+        "mean_handovers", "mean_abs_jerk", "hard_brake_rate", "n_episodes", "n_rmse_episodes"}
     for k, v in s.items():
         assert type(v) is (int if k.startswith("n_") else float), k
     json.loads(json.dumps(s))
@@ -491,3 +494,23 @@ def test_read_episodes_csv_rejects_other_files(tmp_path: Path) -> None:
         read_episodes_csv(bad)
     with pytest.raises(InputError, match="does not exist"):
         read_episodes_csv(tmp_path / "missing.csv")
+
+
+def test_induced_collisions_and_handovers_come_from_the_steps_and_survive_the_csv(tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    base = make_episode(ego=1, n_steps=3)
+    steps = [{"t": t, "x": 0.0, "y": 0.0, "speed": 1.0, "accel": 0.0, "ego_collision": False, "ego_at_fault": False,
+              "collision": k == 2, "ego": 1, "recording": 0, "induced_collision": k == 2, "handovers_total": min(k, 2)}
+             for k, t in enumerate((0.0, 0.1, 0.2, 0.3))]
+    got = EpisodeRecord.from_steps(steps, recording_end_t=10.0)
+    assert got.induced_collision and got.scene_collision and got.handovers == 2
+    plain = EpisodeRecord.from_steps([{k: v for k, v in d.items() if k not in ("induced_collision", "handovers_total")}
+                                      for d in steps], recording_end_t=10.0)
+    assert not plain.induced_collision and plain.handovers == 0
+    eps = [replace(base, ego=1, induced_collision=True, handovers=3), replace(base, ego=2, handovers=1),
+           replace(base, ego=3), replace(base, ego=4)]
+    assert induced_collision_rate(eps) == 0.25
+    assert handover_episode_rate(eps) == 0.5 and mean_handovers(eps) == 1.0
+    write_episodes_csv(tmp_path / "e.csv", eps)
+    assert read_episodes_csv(tmp_path / "e.csv") == eps

@@ -14,11 +14,12 @@ from typing import Sequence
 import numpy as np
 
 from shail_sumo.evaluation.metrics import DEFAULT_ACCEL_BINS, accel_histogram, read_episodes_csv
-from shail_sumo.evaluation.table import model_rank, row_key, row_name
+from shail_sumo.evaluation.table import group_of, model_rank, row_key, row_name
 
 #: (summary key, axis label, scale) of the bar panels.
 BAR_METRICS = (("success_rate", "Success %", 100.0), ("travel_distance", "Travel distance (m)", 1.0),
-               ("rmse_10s", "RMSE at 10 s (m)", 1.0), ("accel_jsd", "Accel. JSD", 1.0))
+               ("rmse_10s", "RMSE at 10 s (m)", 1.0), ("accel_jsd", "Accel. JSD", 1.0),
+               ("induced_collision_rate", "Induced collisions %", 100.0))
 
 
 def _models(results: dict[str, dict[str, dict]]) -> list[str]:
@@ -37,7 +38,7 @@ def pooled_accelerations(runs: Sequence[Path]) -> dict[tuple[str, str], np.ndarr
     for run in runs:
         run = Path(run)
         cfg = json.loads((run / "config.json").read_text())
-        exp = cfg.get("tested_on") or cfg["experiment"]  # grouped as the table does
+        exp = group_of(cfg)  # grouped as the table does
         key = (exp, row_key(cfg))
         out.setdefault(key, []).extend(ep.step_accel for ep in read_episodes_csv(run / "episodes.csv"))
         exp_key = (exp, "expert")
@@ -69,10 +70,10 @@ def results_figure(results: dict[str, dict[str, dict]], runs: Sequence[Path], pa
     for col, (key, label, scale) in enumerate(BAR_METRICS):
         ax = fig.add_subplot(grid[0, col])
         for i, exp in enumerate(exps):
-            mean = [results[exp][m][key]["mean"] * scale if m in results[exp] else np.nan for m in models]
+            cells = [results[exp].get(m, {}).get(key) for m in models]
+            mean = [c["mean"] * scale if c else np.nan for c in cells]
             # whiskers only for seeded models (a deterministic model is one run, no spread to show)
-            err = [results[exp][m][key]["two_sigma"] * scale
-                   if m in results[exp] and results[exp][m][key]["n_seeds"] > 1 else np.nan for m in models]
+            err = [c["two_sigma"] * scale if c and c["n_seeds"] > 1 else np.nan for c in cells]
             ax.bar(x + (i - (len(exps) - 1) / 2) * width, mean, width, yerr=err, capsize=2, label=_exp_name(exp))
         ax.set_xticks(x, [_label(m) for m in models], rotation=35, ha="right", rotation_mode="anchor", fontsize=8)
         ax.set_title(label)

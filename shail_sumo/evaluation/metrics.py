@@ -30,8 +30,11 @@ and scalars ``ego`` (track id), ``recording`` (recording index), ``collided`` (t
 collision on some step: ``info["ego_collision"]``), ``ego_at_fault`` (it was at fault in one:
 ``info["ego_at_fault"]``), ``scene_collision`` (any two vehicles of the scene overlapped on some
 step, the reference's any-pair flag, B6: ``info["collision"]``), ``success_end`` (the ego reached
-the end of its path), ``start_t`` (s, the episode's start time) and ``recording_end_t`` (s, the
-time at which the recording runs out).
+the end of its path), ``start_t`` (s, the episode's start time), ``recording_end_t`` (s, the
+time at which the recording runs out), ``induced_collision`` (two non-ego vehicles overlapped on
+some step at a frame where the recording has the same two apart: ``info["induced_collision"]``)
+and ``handovers`` (vehicles handed over from replay in the episode: the last
+``info["handovers_total"]``).
 
 The *expert* record of an ego is the expert replay of the same vehicle (the same env driven by
 the expert accelerations), in the same format. Policy and expert episodes are paired by
@@ -44,6 +47,12 @@ Metrics (and where they differ from the reference, spec §6)
     reference counts *any* collision in the scene (B6); that rate is reported separately as
     ``scene_collision_rate`` (so the reference's success rate is ``1 - scene_collision_rate``),
     and ``ego_at_fault_collision_rate`` is the fraction of episodes with an at-fault ego collision.
+``induced_collision_rate``
+    Fraction of episodes with an *induced* collision: two non-ego vehicles overlap at a frame at
+    which the recording has the same two apart (or one of them absent), by the same
+    separating-axis test as every other collision. Contacts that the dataset itself has never
+    count, so pure replay has 0 by construction; what remains is the simulated traffic's doing.
+    ``handover_episode_rate`` and ``mean_handovers`` say how often replayed vehicles were handed over.
 ``travel_distance``
     Mean over all episodes (collided and short ones included) of the distance travelled,
     computed as the **trapezoidal** integral of ``speed`` over ``t`` (``Σ Δt·(v_k + v_{k+1})/2``).
@@ -141,6 +150,9 @@ __all__ = [
     "rmse_10s_survivors",
     "rmse_at_horizon",
     "rows_to_episodes",
+    "handover_episode_rate",
+    "induced_collision_rate",
+    "mean_handovers",
     "scene_collision_rate",
     "success_rate",
     "summarize",
@@ -163,20 +175,23 @@ TIME_TOL: float = 1e-6
 
 #: The array fields of :class:`EpisodeRecord`, in CSV order.
 ARRAY_FIELDS: tuple[str, ...] = ("t", "x", "y", "speed", "accel")
-_SCALAR_BOOL_FIELDS: tuple[str, ...] = ("collided", "ego_at_fault", "scene_collision", "success_end")
+_SCALAR_BOOL_FIELDS: tuple[str, ...] = ("collided", "ego_at_fault", "scene_collision", "success_end",
+                                         "induced_collision")
 _SCALAR_FLOAT_FIELDS: tuple[str, ...] = ("start_t", "recording_end_t")
+_SCALAR_INT_FIELDS: tuple[str, ...] = ("handovers",)
 
 #: Columns of :func:`episodes_to_rows` / the episodes CSV: one row per sample; the per-episode
 #: scalars are repeated on every row of their episode.
 CSV_COLUMNS: tuple[str, ...] = (
     "episode", "recording", "ego", "step", *ARRAY_FIELDS, *_SCALAR_BOOL_FIELDS, *_SCALAR_FLOAT_FIELDS,
+    *_SCALAR_INT_FIELDS,
 )
 
 #: The keys of :func:`summarize`'s dict, in order.
 SUMMARY_KEYS: tuple[str, ...] = (
     "success_rate", "travel_distance", "rmse_10s", "rmse_10s_survivors", "delta_v_avg", "accel_jsd",
-    "ego_at_fault_collision_rate", "scene_collision_rate", "mean_abs_jerk", "hard_brake_rate",
-    "n_episodes", "n_rmse_episodes",
+    "ego_at_fault_collision_rate", "scene_collision_rate", "induced_collision_rate", "handover_episode_rate",
+    "mean_handovers", "mean_abs_jerk", "hard_brake_rate", "n_episodes", "n_rmse_episodes",
 )
 
 _STEP_KEYS: tuple[str, ...] = ("t", "x", "y", "speed", "accel", "ego_collision", "ego_at_fault", "collision")
@@ -206,6 +221,11 @@ class EpisodeRecord:
     success_end: bool
     start_t: float
     recording_end_t: float
+    #: two *non-ego* vehicles overlapped on some step at a frame where the recording has the same
+    #: two apart (``info["induced_collision"]``): a collision the simulation made, not the dataset
+    induced_collision: bool = False
+    #: vehicles handed over from replay to reactive driving during the episode
+    handovers: int = 0
 
     def __post_init__(self) -> None:
         where = f"episode of ego {self.ego!r} (recording {self.recording!r})"
@@ -244,6 +264,11 @@ class EpisodeRecord:
             if not math.isfinite(v):
                 raise InputError(f"{where}: {name} = {v!r} is not finite")
             object.__setattr__(self, name, v)
+        for name in _SCALAR_INT_FIELDS:
+            v = getattr(self, name)
+            if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)) or v < 0:
+                raise InputError(f"{where}: {name} = {v!r} must be a non-negative integer")
+            object.__setattr__(self, name, int(v))
         if abs(self.t[0] - self.start_t) > TIME_TOL:
             raise InputError(f"{where}: t[0] = {self.t[0]!r} differs from start_t = {self.start_t!r}; "
                              "sample 0 must be the reset state")
@@ -316,7 +341,9 @@ class EpisodeRecord:
         the dicts' ``"ego"`` / ``"recording"`` entries (the env writes them), ``start_t`` to the
         first ``t``, and ``success_end`` to the last dict's ``"reached_end"`` entry, else its
         ``"success"`` entry (the env's: reached the end without collision), else False.
-        ``recording_end_t`` (s) is not in the ``info`` and must be given.
+        ``recording_end_t`` (s) is not in the ``info`` and must be given. ``induced_collision`` is
+        the "any step" of the dicts' ``"induced_collision"`` entries, ``handovers`` the last dict's
+        ``"handovers_total"`` (both absent: False, 0).
         """
         if len(steps) == 0:
             raise InputError("from_steps got no info dicts; pass the reset info and one per step")
@@ -347,6 +374,8 @@ class EpisodeRecord:
             success_end=bool(success_end),
             start_t=float(arrays["t"][0]) if start_t is None else float(start_t),
             recording_end_t=float(recording_end_t),
+            induced_collision=any(bool(d.get("induced_collision", False)) for d in steps),
+            handovers=int(last.get("handovers_total", 0)),
         )
 
 
@@ -430,6 +459,26 @@ def ego_at_fault_collision_rate(episodes: Sequence[EpisodeRecord]) -> float:
     """Fraction of episodes with a collision in which the ego was at fault."""
     _require(episodes, "ego_at_fault_collision_rate")
     return float(sum(e.ego_at_fault for e in episodes) / len(episodes))
+
+
+def induced_collision_rate(episodes: Sequence[EpisodeRecord]) -> float:
+    """Fraction of episodes in which two non-ego vehicles overlapped at a frame where the
+    recording has the same two apart, by the same geometric test (the dataset's own box contacts
+    never count): the collisions the simulated traffic made around the ego."""
+    _require(episodes, "induced_collision_rate")
+    return float(sum(e.induced_collision for e in episodes) / len(episodes))
+
+
+def handover_episode_rate(episodes: Sequence[EpisodeRecord]) -> float:
+    """Fraction of episodes in which at least one vehicle was handed over from replay."""
+    _require(episodes, "handover_episode_rate")
+    return float(sum(e.handovers > 0 for e in episodes) / len(episodes))
+
+
+def mean_handovers(episodes: Sequence[EpisodeRecord]) -> float:
+    """Vehicles handed over from replay per episode, on average."""
+    _require(episodes, "mean_handovers")
+    return float(np.mean([e.handovers for e in episodes]))
 
 
 def scene_collision_rate(episodes: Sequence[EpisodeRecord]) -> float:
@@ -607,7 +656,8 @@ def summarize(
 
     Keys (:data:`SUMMARY_KEYS`): ``success_rate``, ``travel_distance``, ``rmse_10s``,
     ``rmse_10s_survivors``, ``delta_v_avg``, ``accel_jsd``, ``ego_at_fault_collision_rate``,
-    ``scene_collision_rate``, ``mean_abs_jerk``, ``hard_brake_rate`` (floats; ``nan`` where no
+    ``scene_collision_rate``, ``induced_collision_rate``, ``handover_episode_rate``,
+    ``mean_handovers``, ``mean_abs_jerk``, ``hard_brake_rate`` (floats; ``nan`` where no
     episode is eligible), ``n_episodes`` and ``n_rmse_episodes`` (ints). For the expert's own row
     pass the expert episodes as both arguments.
     """
@@ -623,6 +673,9 @@ def summarize(
         "accel_jsd": accel_jsd(policy_episodes, expert_episodes, bins),
         "ego_at_fault_collision_rate": ego_at_fault_collision_rate(policy_episodes),
         "scene_collision_rate": scene_collision_rate(policy_episodes),
+        "induced_collision_rate": induced_collision_rate(policy_episodes),
+        "handover_episode_rate": handover_episode_rate(policy_episodes),
+        "mean_handovers": mean_handovers(policy_episodes),
         "mean_abs_jerk": mean_abs_jerk(policy_episodes),
         "hard_brake_rate": hard_brake_rate(policy_episodes),
         "n_episodes": int(len(policy_episodes)),
@@ -669,6 +722,7 @@ def episodes_to_rows(episodes: Sequence[EpisodeRecord]) -> list[dict[str, int | 
             raise InputError(f"episodes_to_rows: item {i} is a {type(e).__name__}, not an EpisodeRecord")
         scalars: dict[str, int | float | bool] = {name: bool(getattr(e, name)) for name in _SCALAR_BOOL_FIELDS}
         scalars.update({name: float(getattr(e, name)) for name in _SCALAR_FLOAT_FIELDS})
+        scalars.update({name: int(getattr(e, name)) for name in _SCALAR_INT_FIELDS})
         for k in range(e.t.size):
             row: dict[str, int | float | bool] = {"episode": i, "recording": e.recording, "ego": e.ego, "step": k}
             row.update({name: float(getattr(e, name)[k]) for name in ARRAY_FIELDS})
@@ -713,7 +767,7 @@ def rows_to_episodes(rows: Iterable[Mapping[str, Any]]) -> list[EpisodeRecord]:
         for k, row in enumerate(g):
             if int(row["step"]) != k:
                 raise InputError(f"{where}: step {row['step']!r} where {k} was expected; rows must be consecutive")
-            for c in ("recording", "ego", *_SCALAR_BOOL_FIELDS, *_SCALAR_FLOAT_FIELDS):
+            for c in ("recording", "ego", *_SCALAR_BOOL_FIELDS, *_SCALAR_FLOAT_FIELDS, *_SCALAR_INT_FIELDS):
                 if str(row[c]) != str(first[c]):
                     raise InputError(f"{where}, step {k}: {c} = {row[c]!r} differs from {first[c]!r} on step 0")
         episodes.append(EpisodeRecord(
@@ -722,6 +776,7 @@ def rows_to_episodes(rows: Iterable[Mapping[str, Any]]) -> list[EpisodeRecord]:
             recording=int(first["recording"]),
             **{name: _bool(first[name], f"{where}: {name}") for name in _SCALAR_BOOL_FIELDS},
             **{name: float(first[name]) for name in _SCALAR_FLOAT_FIELDS},
+            **{name: int(first[name]) for name in _SCALAR_INT_FIELDS},
         ))
     return episodes
 
