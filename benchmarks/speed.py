@@ -177,7 +177,9 @@ def record_sumo_calls(scenario: Path, recording: int, steps: int, reactive: bool
         libsumo.simulationStep(*a)
         vehicles[0] += real.getIDCount()
 
-    proxy = types.SimpleNamespace(vehicle=Vehicle(), simulation=libsumo.simulation, simulationStep=step)
+    # lane lengths are read once per lane and cached by the simulation: not recorded
+    proxy = types.SimpleNamespace(vehicle=Vehicle(), simulation=libsumo.simulation, lane=libsumo.lane,
+                                  simulationStep=step)
     env = ShailSumoEnv(scenario, [recording], reactive=reactive)
     env.sim._start()
     env.sim.t = proxy  # from the first reset on

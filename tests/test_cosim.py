@@ -296,7 +296,7 @@ def test_export_fcd_holds_recorded_poses_at_recorded_times(tmp_path: Path) -> No
     ego = int(rec.egos()[12])
     out = tmp_path / "trace.xml"
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(SCN),
-                           "--recording", "0", "--ego", str(ego), "--policy", "expert", "--out", str(out)],
+                           "--recording", "0", "--ego", str(ego), "--model", "expert", "--out", str(out)],
                           capture_output=True, text=True, cwd=REPO)
     assert proc.returncode == 0, proc.stderr
     k_of = {int(t): k for k, t in enumerate(rec.track_ids)}
@@ -340,21 +340,6 @@ def test_ft_expert_replay_within_half_a_metre() -> None:
             worst = max(worst, math.hypot(x - tr.x[k + 1], y - tr.y[k + 1]))
         ok += worst <= 0.5
     assert ok / len(rec.tracks) >= 0.95
-
-
-def test_paired_overlap_agrees_with_the_safety_module() -> None:
-    from shail_sumo.features.safety import overlaps_one_to_many
-    from shail_sumo.sim.cosim import _overlap_paired
-
-    rng = np.random.default_rng(5)
-    n = 3000
-    a = rng.uniform(-6, 6, (n, 2)); b = rng.uniform(-6, 6, (n, 2))
-    ah, bh = rng.uniform(-4, 4, n), rng.uniform(-4, 4, n)
-    got = _overlap_paired(a[:, 0], a[:, 1], ah, 4.6, 1.9, b[:, 0], b[:, 1], bh, 4.0, 1.7)
-    want = np.array([overlaps_one_to_many(a[i], ah[i], 4.6, 1.9, b[i:i + 1], bh[i:i + 1],
-                                          np.array([4.0]), np.array([1.7]))[0] for i in range(n)])
-    assert got.any() and (~got).any()
-    assert np.array_equal(got, want)
 
 
 def test_export_fcd_with_a_checkpoint_policy(tmp_path: Path) -> None:

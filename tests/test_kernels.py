@@ -53,25 +53,6 @@ def _first_touch_numpy(path: RecordedPath, s0: float, ahead: np.ndarray, width: 
     return m, int(first[m]), float(qh[first[m]])
 
 
-def test_path_first_touch_equals_the_numpy_search() -> None:
-    rng = np.random.default_rng(1)
-    ahead = np.arange(0.0, 40.0, 0.5)
-    found = 0
-    for _ in range(300):
-        p = _random_path(rng)
-        m = int(rng.integers(1, 5))
-        centres = np.column_stack([rng.uniform(-5, 60, m), rng.uniform(-20, 20, m), rng.uniform(-3, 3, m)])
-        ol, ow = rng.uniform(3, 6, m), rng.uniform(1.5, 2.5, m)
-        s0 = float(rng.uniform(0, p.length))
-        skip = int(rng.integers(-1, m))
-        expect = _first_touch_numpy(p, s0, ahead, 1.8, centres, ol, ow, skip)
-        got = K.path_first_touch(p.s, p.x, p.y, p.heading, s0, ahead, 1.8, centres, np.cos(centres[:, 2]),
-                                 np.sin(centres[:, 2]), ol, ow, skip, 0.3)
-        assert got == expect
-        found += expect[0] >= 0
-    assert 30 < found < 270  # both outcomes exercised
-
-
 def _boxes(rng: np.random.Generator, n: int, spread: float) -> tuple[np.ndarray, ...]:
     return (rng.uniform(-spread, spread, (n, 2)), rng.uniform(-np.pi, np.pi, n), rng.uniform(3, 6, n),
             rng.uniform(1.5, 2.5, n))
@@ -175,14 +156,14 @@ def test_path_poses_equal_numpy_poses() -> None:
 
 
 def test_pair_gap_and_fault_margin_decide_as_the_numpy_tests() -> None:
-    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL, classify_fault
-    from shail_sumo.sim.cosim import _overlap_paired
+    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL, classify_fault, overlaps_one_to_many
 
     rng = np.random.default_rng(8)
     n = 3000
     a, b = rng.uniform(-4, 4, (n, 2)), rng.uniform(-4, 4, (n, 2))
     ah, bh = rng.uniform(-4, 4, n), rng.uniform(-4, 4, n)
-    hit = _overlap_paired(a[:, 0], a[:, 1], ah, 4.6, 1.9, b[:, 0], b[:, 1], bh, 4.0, 1.7)
+    hit = np.array([overlaps_one_to_many(a[i], ah[i], 4.6, 1.9, b[i:i + 1], bh[i:i + 1], np.array([4.0]),
+                                         np.array([1.7]))[0] for i in range(n)])
     gap = np.array([K._penetration(*a[i], ah[i], 4.6, 1.9, *b[i], bh[i], 4.0, 1.7) - PENETRATION_TOL
                     for i in range(n)])
     assert hit.any() and (~hit).any()
@@ -193,84 +174,6 @@ def test_pair_gap_and_fault_margin_decide_as_the_numpy_tests() -> None:
                        for i in range(n)])
     assert fault[hit].any() and (~fault[hit]).any()
     assert np.array_equal(margin > 0, ~fault)
-
-
-def test_handover_contacts_equal_the_numpy_test() -> None:
-    """The vehicles the kernel hands over (status 1), or defers (3) to the numpy test which then
-    hands them over, are exactly those the numpy test hands over."""
-    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL
-    from shail_sumo.sim.cosim import unprovoked_contact
-
-    rng = np.random.default_rng(4)
-    ks = np.arange(1, 21)
-    handed = seen = 0
-    for _ in range(400):
-        m = int(rng.integers(1, 6))
-        n_samples = rng.integers(5, 40, m)
-        trk_start = np.concatenate([[0], np.cumsum(n_samples)[:-1]]).astype(np.int64)
-        # vehicles drive straight lines through the area around the ego
-        trk_x = np.concatenate([rng.uniform(-20, 20) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
-        trk_y = np.concatenate([rng.uniform(-20, 20) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
-        trk_h = rng.uniform(-np.pi, np.pi, int(n_samples.sum()))
-        first = rng.integers(0, 5, m).astype(np.int64)
-        frame = int(first.max())
-        length, width = rng.uniform(3.5, 5.5, m), rng.uniform(1.6, 2.2, m)
-        px, py = np.linspace(0, rng.uniform(-15, 15), 20), np.linspace(0, rng.uniform(-15, 15), 20)
-        ph = np.full(20, float(rng.uniform(-np.pi, np.pi)))
-        at = trk_start + np.minimum(frame - first, n_samples - 1)
-        rows_xy = np.column_stack([trk_x[at], trk_y[at]])
-        skip = rng.random(m) < 0.2
-        tracks = (first, trk_start, n_samples.astype(np.int64), trk_x, trk_y, trk_h, length, width, ks)
-        found = K.handover_contacts(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy, np.arange(m), skip, frame,
-                                    *tracks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
-        kk, status = found[:, 0], found[:, 1]
-
-        def numpy_test(k: int) -> bool:
-            return unprovoked_contact(0.0, 0.0, 30.0, px, py, ph, 4.5, 1.8, rows_xy[k], k, frame, *tracks)
-
-        got = [int(k) for k, st in zip(kk, status) if st == 1 or (st == 3 and numpy_test(int(k)))]
-        assert got == [k for k in range(m) if not skip[k] and numpy_test(k)]
-        handed += len(got)
-        seen += m
-    assert 20 < handed < seen // 2
-
-
-def test_handover_on_path_is_the_prediction_then_the_contacts() -> None:
-    """The simulator's one-call check equals the ego's path prediction followed by the kernel on
-    the frame's rows."""
-    from shail_sumo.features.safety import FAULT_TIE_TOL, PENETRATION_TOL
-
-    rng = np.random.default_rng(14)
-    ks = np.arange(1, 21)
-    kt = ks * 0.1
-    found_any = 0
-    for _ in range(200):
-        ego = _random_path(rng)
-        s0, v = float(rng.uniform(0, ego.length)), float(rng.uniform(0, 15))
-        ex, ey, _ = ego.pose(s0)
-        m = int(rng.integers(1, 8))
-        n_samples = rng.integers(5, 40, m)
-        trk_start = np.concatenate([[0], np.cumsum(n_samples)[:-1]]).astype(np.int64)
-        trk_x = np.concatenate([ex + rng.uniform(-8, 8) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
-        trk_y = np.concatenate([ey + rng.uniform(-8, 8) + np.arange(c) * rng.uniform(-1.5, 1.5) for c in n_samples])
-        trk_h = rng.uniform(-np.pi, np.pi, int(n_samples.sum()))
-        first = rng.integers(0, 5, m).astype(np.int64)
-        frame = int(first.max())
-        at = trk_start + np.minimum(frame - first, n_samples - 1)
-        row_xy = np.column_stack([trk_x[at], trk_y[at]])
-        row_track = np.arange(m, dtype=np.int64)
-        start, stop = sorted(int(x) for x in rng.integers(0, m + 1, 2))
-        skip = rng.random(m) < 0.2
-        tracks = (first, trk_start, n_samples.astype(np.int64), trk_x, trk_y, trk_h, rng.uniform(3.5, 5.5, m),
-                  rng.uniform(1.6, 2.2, m), ks, PENETRATION_TOL, FAULT_TIE_TOL, K.DECISION_BAND)
-        px, py, ph = K.path_poses(ego.s, ego.x, ego.y, ego.heading, s0, v, kt)
-        expect = K.handover_contacts(ex, ey, 40.0, px, py, ph, 4.5, 1.8, row_xy[start:stop].copy(),
-                                     row_track[start:stop].copy(), skip, frame, *tracks)
-        got = K.handover_on_path(ex, ey, 40.0, ego.s, ego.x, ego.y, ego.heading, s0, v, kt, 4.5, 1.8, start, stop,
-                                 row_xy, row_track, skip, frame, *tracks)
-        assert np.array_equal(got, expect)
-        found_any += len(expect) > 0
-    assert 10 < found_any < 190
 
 
 def test_any_pair_may_touch_never_misses_an_overlap() -> None:
@@ -284,47 +187,6 @@ def test_any_pair_may_touch_never_misses_an_overlap() -> None:
         assert screen or not overlap
         seen.add((overlap, screen))
     assert (True, True) in seen and (False, False) in seen
-
-
-def test_reactive_leaders_equal_the_per_vehicle_computation() -> None:
-    """The handed-over cars' look-ahead on flat path arrays equals the per-path computation
-    (recorded speed at the place, free-road speed, first touch along the path) it replaced."""
-    rng = np.random.default_rng(9)
-    ahead = np.arange(0.0, 40.0, 0.5)
-    leaders = 0
-    for _ in range(200):
-        m = int(rng.integers(1, 5))
-        paths = [_random_path(rng) for _ in range(m)]
-        s = np.array([float(rng.uniform(0, p.length)) for p in paths])
-        poses = [p.pose(si) for p, si in zip(paths, s)]
-        ego = (float(rng.uniform(-5, 40)), float(rng.uniform(-10, 10)), float(rng.uniform(-3, 3)))
-        table = np.array([(*ego, float(rng.uniform(0, 10)), 4.5, 1.8)]
-                         + [(*q, float(rng.uniform(0, 12)), 4.2, 1.8) for q in poses])
-        c, sn = np.cos(table[:, 2]), np.sin(table[:, 2])
-        n_pts = np.array([len(p.s) for p in paths], np.int64)
-        n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
-        offsets = np.stack([np.cumsum(n_pts) - n_pts, n_pts, np.cumsum(n_fr) - n_fr, n_fr]).astype(np.int64)
-        cat = np.concatenate
-        points = np.vstack([cat([p.s for p in paths]), cat([p.x for p in paths]), cat([p.y for p in paths]),
-                            cat([p.heading for p in paths])])
-        frames = np.vstack([cat([p.s_at_frame for p in paths]), cat([p.speed_at_frame for p in paths])])
-        got = K.reactive_leaders(table, s, ahead, 40.0, 0.1, offsets, points, frames, 0.3)
-        v_max = float(table[:, 3].max())
-        near = K.has_neighbour(table, min(40.0, v_max ** 2 / 5.0 + 15.0) + 10.0)
-        for n, p in enumerate(paths):
-            v = table[n + 1, 3]
-            v_free = max(p.recorded_speed_at(float(s[n])), 0.5)
-            v_road = min(v_free, v + 3.0 * 0.1) if v_free > v else max(v_free, v - 2.5 * 0.1)
-            gap, lead_v = np.inf, 0.0
-            if near[n + 1]:
-                k, i, qh = K.path_first_touch(p.s, p.x, p.y, p.heading, float(s[n]), ahead, 1.8, table, c, sn,
-                                              table[:, 4], table[:, 5], n + 1, 0.3)
-                if k >= 0:
-                    gap = float(ahead[i]) - 0.5 * 4.2
-                    lead_v = max(0.0, float(table[k, 3]) * math.cos(float(table[k, 2]) - qh))
-                    leaders += 1
-            assert tuple(got[n]) == (v_free, v_road, gap, lead_v)
-    assert leaders > 20
 
 
 def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
@@ -367,3 +229,85 @@ def test_scene_contacts_is_the_gather_then_the_screen_and_the_count() -> None:
         seen["overlaps"] += others > 0
         seen["short buffer"] += len(i) > len(buffer)
     assert min(seen.values()) > 5, seen
+
+def test_the_on_schedule_prediction_is_the_recorded_future() -> None:
+    """An ego at its recorded place and speed (within the bands) is predicted exactly on its
+    recorded schedule; one that lags is predicted behind it, never backwards nor past its path."""
+    from shail_sumo.features.reactive import DV_BAND, LAG_BAND, predict_on_path
+
+    rng = np.random.default_rng(3)
+    hf = np.arange(0, 21)
+    for _ in range(100):
+        p = _random_path(rng)
+        sched = np.maximum.accumulate(np.sort(rng.uniform(0.0, p.length, 21)))
+        s_now = float(sched[0])
+        pose, on = predict_on_path(p.s, p.x, p.y, p.heading, s_now + 0.5 * LAG_BAND, 3.0, s_now, 3.0 + 0.5 * DV_BAND,
+                                   sched, hf, 0.1, LAG_BAND, DV_BAND)
+        want = np.column_stack(p.poses(np.maximum(sched, s_now + 0.5 * LAG_BAND)))  # never behind where it is
+        assert np.allclose(pose[1:], want[1:], atol=1e-9)
+        s_lag = max(s_now - 5.0, 0.0)  # 5 m behind its schedule (less at the path's start)
+        pose, on = predict_on_path(p.s, p.x, p.y, p.heading, s_lag, 3.0, s_now, 3.0, sched, hf, 0.1, LAG_BAND, DV_BAND)
+        lag = max(s_now - s_lag - LAG_BAND, 0.0)
+        s_pred = np.maximum.accumulate(np.clip(sched - lag, s_lag, p.length))
+        assert np.allclose(pose[1:], np.column_stack(p.poses(s_pred))[1:], atol=1e-9)
+        assert on[-1] == (s_pred[-1] < p.length - 1e-6)
+
+
+def test_the_free_prediction_is_how_the_simulation_moves_a_handed_over_vehicle() -> None:
+    from shail_sumo.features.reactive import free_speed, predict_free, schedule_step
+
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        p = _random_path(rng)
+        j0 = int(rng.integers(0, len(p.s_at_frame)))
+        s, v = float(p.s_at_frame[j0]) * rng.uniform(0.5, 1.0), float(rng.uniform(0, 8))
+        hf = np.arange(1, 21)
+        pose, on = predict_free(p.s, p.x, p.y, p.heading, s, v, p.s_at_frame, p.speed_at_frame, j0, hf, 0.1)
+        path = []
+        for n in range(20):
+            jj = j0 + n + 1
+            cap = float(p.s_at_frame[jj]) if jj < len(p.s_at_frame) else math.inf
+            s_new, v = schedule_step(s, v, free_speed(s, v, p.s_at_frame, p.speed_at_frame), cap, 0.1)
+            assert s_new <= max(cap, s) and s_new >= s  # never ahead of the schedule, never backwards
+            s = s_new
+            path.append(min(s, p.length))
+        assert np.allclose(pose, np.column_stack(p.poses(np.array(path))), atol=1e-9)
+
+
+def test_path_conflicts_see_leaders_and_crossers_but_not_followers() -> None:
+    from shail_sumo.features.reactive import path_conflicts
+
+    xs = np.linspace(0.0, 100.0, 201)
+    p = RecordedPath.from_samples(1, xs, np.zeros_like(xs), np.zeros_like(xs), np.full_like(xs, 10.0))
+    ahead = np.arange(0.0, 40.0, 0.5)
+    ht = np.arange(0, 11) * 0.2
+    n_h = len(ht)
+
+    def other(x0: float, y0: float, h: float, v: float) -> np.ndarray:
+        t = ht
+        return np.stack([np.column_stack([x0 + v * t * math.cos(h), y0 + v * t * math.sin(h), np.full(n_h, h)])])
+
+    # row 0: the vehicle itself; a leader 20 m ahead, a follower 10 m behind, a crosser arriving at x=30
+    me = other(10.0, 0.0, 0.0, 5.0)
+    lead = other(30.0, 0.0, 0.0, 3.0)
+    follow = other(0.0, 0.0, 0.0, 8.0)
+    cross = other(30.0, -12.0, math.pi / 2, 8.0)  # reaches the path at t = 1.5 s
+    o_pose = np.concatenate([me, lead, follow, cross])
+    ok = np.ones((4, n_h), bool)
+    speed = np.array([[5.0] * n_h, [3.0] * n_h, [8.0] * n_h, [8.0] * n_h])
+    size = np.full(4, 4.5), np.full(4, 1.8)
+    out = path_conflicts(p.s, p.x, p.y, p.heading, 10.0, 5.0, 4.5, 1.8, ahead, o_pose, ok, speed, *size, ht, 0, 0.3,
+                         0.0, 0.5, True)
+    assert math.isinf(out[0, 0]) and math.isinf(out[2, 0])  # itself, the follower
+    assert 14.0 < out[1, 0] < 16.0 and out[1, 1] == pytest.approx(3.0)  # the leader: bumper gap, its speed
+    assert out[3, 0] < 20.0 and out[3, 1] == pytest.approx(0.0, abs=1e-6)  # the crosser binds; no speed along
+    far = other(30.0, -30.0, math.pi / 2, 8.0)  # reaches the path after 3.5 s: beyond the horizon
+    out = path_conflicts(p.s, p.x, p.y, p.heading, 10.0, 5.0, 4.5, 1.8, ahead, np.concatenate([me, far]), ok[:2],
+                         speed[:2], size[0][:2], size[1][:2], ht, 0, 0.3, 0.0, 0.5, True)
+    assert math.isinf(out[1, 0])
+    fast = path_conflicts(p.s, p.x, p.y, p.heading, 24.0, 12.0, 4.5, 1.8, ahead, np.concatenate([me, cross]), ok[:2],
+                          speed[:2], size[0][:2], size[1][:2], ht, 0, 0.3, 0.0, 0.5, True)
+    assert math.isinf(fast[1, 0])  # 6 m before the crossing at 12 m/s: it passes first
+    minor = path_conflicts(p.s, p.x, p.y, p.heading, 24.0, 12.0, 4.5, 1.8, ahead, np.concatenate([me, cross]), ok[:2],
+                           speed[:2], size[0][:2], size[1][:2], ht, 0, 0.3, 0.0, 0.5, False)
+    assert np.isfinite(minor[1, 0])  # on a minor link it yields

@@ -135,6 +135,7 @@ class ShailSumoEnv(gym.Env):
             "path_length": self.sim.ego_path.length, "success": bool(res.reached_end and not collision.ego_collided),
             "handovers": res.handovers, "handovers_total": self.sim.handover_total,
             "reactive_ids": res.reactive_ids, "reward_parts": parts,
+            "induced_collision": bool(res.induced_pairs), "induced_pairs": [list(p) for p in res.induced_pairs],
             "collision": False, "ego_collision": False, "ego_at_fault": False, "collision_ids": [],
             "at_fault_ids": [], "not_at_fault_ids": [], "other_collision_pairs": 0,
         }

@@ -1,12 +1,11 @@
 """Compiled (numba) kernels for the few-vehicle loops of every simulation step.
 
 Every step of the env loops over the ~10 vehicles of the scene: for the observation sectors, the
-collision test, and, with reactive traffic, the handed-over cars' look-ahead along their paths and
-the handover check. With numpy each array operation costs about a microsecond whatever its size,
-and plain Python costs about as much per vehicle; these kernels do the same arithmetic in one
-compiled loop (about a microsecond per call). They are pure functions of arrays, like the rest of
-``shail_sumo.features``, and are tested against the numpy computations they replaced
-(``tests/test_kernels.py``); the simulator's trajectories did not change by a bit:
+collision test and the safety layer's predictions. With numpy each array operation costs about a
+microsecond whatever its size, and plain Python costs about as much per vehicle; these kernels do
+the same arithmetic in one compiled loop (about a microsecond per call). They are pure functions of
+arrays, like the rest of ``shail_sumo.features``, and are tested against the equivalent numpy
+computations (``tests/test_kernels.py``), which they match bit for bit:
 
 * :func:`shail_sectors` fills the ``"shail"`` observation (same values as
   :func:`shail_sumo.features.observations.shail_observation`);
@@ -15,12 +14,9 @@ compiled loop (about a microsecond per call). They are pure functions of arrays,
   overlap, so the exact test run on the pairs they return gives exactly the exact result;
   :func:`decided_other_overlaps` counts the returned pairs that overlap where no rounding can
   change the answer, and hands the rest (any ego contact) back to the exact test;
-* :func:`path_first_touch` and :func:`path_poses` walk a recorded path with numpy's ``interp``
-  arithmetic (:func:`_interp`, bit for bit); :func:`handover_contacts` is the handover test of
-  :mod:`shail_sumo.sim.cosim` (its numpy reference: ``unprovoked_contact``), deciding every case
-  but those within :data:`DECISION_BAND` of a threshold, which it leaves to the reference;
-  :func:`handover_on_path` is that test with the ego's prediction along its path, in one call;
-* :func:`reactive_leaders` is the car-following look-ahead of the handed-over vehicles;
+* :func:`path_poses` walks a recorded path with numpy's ``interp`` arithmetic (:func:`_interp`,
+  bit for bit); :func:`fault_margin` is the safety module's fault test for one pair; the reactive
+  world's kernels live in :mod:`shail_sumo.features.reactive`;
 * :func:`gather_scene` and :func:`has_neighbour` are small helpers, :func:`scene_contacts` one
   step's gather, collision screen and (when asked) ``"shail"`` observation in one call.
 
@@ -230,64 +226,6 @@ def _rect_gap(qx: float, qy: float, cx: float, cy: float, c: float, s: float, hl
     return math.hypot(max(u, 0.0), max(w, 0.0))
 
 
-_BLOCK = 4  # path_first_touch: look-ahead points screened together
-
-
-@njit(cache=True, nogil=True)
-def path_first_touch(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, ahead: np.ndarray,
-                     width: float, o: np.ndarray, cos_o: np.ndarray, sin_o: np.ndarray, ol: np.ndarray,
-                     ow: np.ndarray, skip: int, margin: float) -> tuple[int, int, float]:
-    """The first look-ahead point of a vehicle of ``width`` driving its recorded path (arc lengths
-    ``ps``, points ``px``/``py``, headings ``ph``) from arc length ``s0`` that comes within
-    ``margin`` of one of m rectangles (centres/headings ``o`` (m, 3), ``cos_o``/``sin_o`` of the
-    headings, sizes ``ol``, ``ow``; rectangle ``skip`` ignored): (rectangle, point index, path
-    heading there), or (-1, -1, 0). Look-ahead points are at ``s0 + ahead`` clipped to the path.
-    At the first touching point the lowest rectangle index wins.
-
-    The points are taken in blocks of four: the distance to a rectangle is 1-Lipschitz and a
-    path point moves no farther than its arc length does (``ps`` are arc lengths), so a rectangle
-    farther from a block's first point than the block's arc span plus the limit touches none of
-    the block's points and is not tested on them (the same answer, with fewer tests)."""
-    s_end = ps[ps.shape[0] - 1]
-    lim = 0.5 * width + margin
-    n_pts = ahead.shape[0]
-    n_o = o.shape[0]
-    cand = np.empty(n_o, np.bool_)
-    for b0 in range(0, n_pts, _BLOCK):
-        b1 = min(b0 + _BLOCK, n_pts)
-        x0 = min(max(s0 + ahead[b0], 0.0), s_end)
-        span = 0.0
-        for i in range(b0 + 1, b1):
-            span = max(span, abs(min(max(s0 + ahead[i], 0.0), s_end) - x0))
-        j = _locate(x0, ps)
-        x_prev = x0
-        qx = _interp_at(j, x0, ps, px)
-        qy = _interp_at(j, x0, ps, py)
-        any_cand = False
-        for m in range(n_o):
-            cand[m] = m != skip and _rect_gap(qx, qy, o[m, 0], o[m, 1], cos_o[m], sin_o[m], 0.5 * ol[m],
-                                              0.5 * ow[m]) - span < lim + 1e-6
-            any_cand |= cand[m]
-        if not any_cand:
-            continue
-        for i in range(b0, b1):
-            x = min(max(s0 + ahead[i], 0.0), s_end)
-            if i > b0:
-                if x >= x_prev:  # ascending look-ahead: walk on from the last segment
-                    while j + 1 < ps.shape[0] and ps[j + 1] <= x:
-                        j += 1
-                else:
-                    j = _locate(x, ps)
-                x_prev = x
-                qx = _interp_at(j, x, ps, px)
-                qy = _interp_at(j, x, ps, py)
-            for m in range(n_o):
-                if cand[m] and _rect_gap(qx, qy, o[m, 0], o[m, 1], cos_o[m], sin_o[m], 0.5 * ol[m],
-                                         0.5 * ow[m]) < lim:
-                    return m, i, _interp_at(j, x, ps, ph)
-    return -1, -1, 0.0
-
-
 @njit(cache=True, nogil=True)
 def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
                t: np.ndarray) -> np.ndarray:
@@ -301,54 +239,6 @@ def path_poses(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s
         out[0, k] = _interp(s, ps, px)
         out[1, k] = _interp(s, ps, py)
         out[2, k] = _interp(s, ps, ph)
-    return out
-
-
-@njit(cache=True, nogil=True)
-def reactive_leaders(table: np.ndarray, s: np.ndarray, ahead: np.ndarray, lookahead: float, dt: float,
-                     offsets: np.ndarray, points: np.ndarray, frames: np.ndarray, margin: float) -> np.ndarray:
-    """What the handed-over vehicles' car following needs (``CoSimulation._advance_reactive``).
-
-    ``table`` (1 + m, 6): the ego, then the m handed-over vehicles (x, y, heading, v, length,
-    width); vehicle n is at arc length ``s[n]`` of its recorded path. The paths, flat: vehicle n's
-    points are columns ``offsets[0, n]:+offsets[1, n]`` of ``points`` (rows: arc length, x, y,
-    heading), its recorded frames columns ``offsets[2, n]:+offsets[3, n]`` of ``frames`` (rows:
-    arc length, speed). Per vehicle: the recorded speed at its place (at least 0.5 m/s), the speed
-    that approaches it on a free road (+3 / -2.5 m/s^2 over ``dt``), and the bumper gap to the
-    first of the others that its path runs into within ``ahead`` (:func:`path_first_touch`; only
-    for vehicles with another within reach) with that leader's speed along the path there; gap
-    inf if none. Returns these four per vehicle as one (m, 4) array (every argument and every
-    returned array costs the caller; hence the packing)."""
-    m = table.shape[0] - 1
-    cos_o = np.empty(m + 1)
-    sin_o = np.empty(m + 1)
-    for row in range(m + 1):
-        cos_o[row] = math.cos(table[row, 2])
-        sin_o[row] = math.sin(table[row, 2])
-    v_max = table[0, 3]
-    for row in range(1, m + 1):
-        v_max = max(v_max, table[row, 3])
-    reach = min(lookahead, v_max ** 2 / (2 * 2.5) + 15.0) + 10.0
-    near = has_neighbour(table, reach)
-    out = np.empty((m, 4))
-    for n in range(m):
-        row = n + 1
-        v = table[row, 3]
-        a, c = offsets[2, n], offsets[3, n]
-        k = np.searchsorted(frames[0, a:a + c], s[n])  # the first passage of this place
-        vf = max(frames[1, a + min(k, c - 1)], 0.5)
-        out[n, 0] = vf
-        out[n, 1] = min(vf, v + 3.0 * dt) if vf > v else max(vf, v - 2.5 * dt)
-        out[n, 2] = np.inf
-        out[n, 3] = 0.0
-        if near[row]:
-            b, e = offsets[0, n], offsets[0, n] + offsets[1, n]
-            lead, i, qh = path_first_touch(points[0, b:e], points[1, b:e], points[2, b:e], points[3, b:e], s[n],
-                                           ahead, table[row, 5], table, cos_o, sin_o, table[:, 4], table[:, 5], row,
-                                           margin)
-            if lead >= 0:  # a leader (or a car standing in a merge or crossing) ahead on its path
-                out[n, 2] = ahead[i] - 0.5 * table[row, 4]
-                out[n, 3] = max(0.0, table[lead, 3] * math.cos(table[lead, 2] - qh))
     return out
 
 
@@ -371,92 +261,6 @@ def fault_margin(ax: float, ay: float, ah: float, al: float, aw: float, bx: floa
     d_a = _signed_depth(ax + 0.5 * al * ca, ay + 0.5 * al * sa, bx, by, cb, sb, 0.5 * bl, 0.5 * bw)
     d_b = _signed_depth(bx + 0.5 * bl * cb, by + 0.5 * bl * sb, ax, ay, ca, sa, 0.5 * al, 0.5 * aw)
     return d_b - (d_a + tie_tol)
-
-
-@njit(cache=True, nogil=True)
-def handover_contacts(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
-                      el: float, ew: float, rows_xy: np.ndarray, rows_k: np.ndarray, skip: np.ndarray, frame: int,
-                      first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
-                      trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray, width: np.ndarray,
-                      ks: np.ndarray, pen_tol: float, tie_tol: float,
-                      band: float) -> np.ndarray:
-    """The handover test of :class:`shail_sumo.sim.cosim.CoSimulation`, compiled.
-
-    For every replayed vehicle (rows ``rows_xy``/``rows_k`` of the frame, tracks ``skip`` left out)
-    within ``reach`` of the ego at ``(ex, ey)``: along its recording over the next ``ks`` frames,
-    the first predicted overlap (circumscribed circles closer than the two radii, then the
-    separating-axis overlap of :func:`_penetration` above ``pen_tol``) with the ego's predicted poses ``px``/``py``/
-    ``ph`` (size ``el`` x ``ew``), and there the fault rule (:func:`fault_margin`). Returns the
-    tracks, in row order, with a status each: 1 the vehicle would hit the ego without the ego
-    being at fault (hand it over), 3 some quantity lies within ``band`` of its threshold (let the
-    exact numpy test decide), as the rows (track, status) of one (k, 2) array. Vehicles with no
-    predicted contact, or where the ego is at fault, are left out."""
-    out_k = []
-    out_s = []
-    r2 = reach * reach
-    ego_r = math.hypot(el, ew)
-    for i in range(rows_k.shape[0]):
-        k = rows_k[i]
-        if skip[k]:
-            continue
-        dx, dy = rows_xy[i, 0] - ex, rows_xy[i, 1] - ey
-        d2 = dx * dx + dy * dy
-        if d2 >= r2 + band:
-            continue
-        status = 0
-        if d2 > r2 - band:
-            status = 3
-        else:
-            j0 = frame - first_frame[k]
-            lim = 0.5 * (ego_r + math.hypot(length[k], width[k]))
-            last = trk_n[k] - 1
-            for h in range(ks.shape[0]):
-                j = trk_start[k] + min(j0 + ks[h], last)
-                dist = math.hypot(trk_x[j] - px[h], trk_y[j] - py[h])
-                if abs(dist - lim) <= band:
-                    status = 3
-                    break
-                if dist > lim:
-                    continue
-                gap = _penetration(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k],
-                                   width[k]) - pen_tol
-                if abs(gap) <= band:
-                    status = 3
-                    break
-                if gap < 0.0:
-                    continue
-                fm = fault_margin(px[h], py[h], ph[h], el, ew, trk_x[j], trk_y[j], trk_h[j], length[k], width[k],
-                                  tie_tol)
-                if abs(fm) <= band:
-                    status = 3
-                elif fm > 0.0:
-                    status = 1
-                break  # the first predicted contact decides
-        if status:
-            out_k.append(k)
-            out_s.append(status)
-    out = np.empty((len(out_k), 2), np.int64)
-    for a in range(len(out_k)):
-        out[a, 0] = out_k[a]
-        out[a, 1] = out_s[a]
-    return out
-
-
-@njit(cache=True, nogil=True)
-def handover_on_path(ex: float, ey: float, reach: float, ps: np.ndarray, pxs: np.ndarray, pys: np.ndarray,
-                     phs: np.ndarray, s0: float, v: float, kt: np.ndarray, el: float, ew: float, start: int,
-                     stop: int, row_xy: np.ndarray, row_track: np.ndarray, skip: np.ndarray, frame: int,
-                     first_frame: np.ndarray, trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray,
-                     trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray, width: np.ndarray, ks: np.ndarray,
-                     pen_tol: float, tie_tol: float, band: float) -> np.ndarray:
-    """:func:`handover_contacts` of the rows ``start:stop`` of the frame, for an ego predicted at
-    constant speed ``v`` along its recorded path (``ps``, ``pxs``, ``pys``, ``phs``) from arc
-    length ``s0`` at the times ``kt`` (:func:`path_poses`): the simulator's usual check in one
-    call, with no prediction to return."""
-    pred = path_poses(ps, pxs, pys, phs, s0, v, kt)
-    return handover_contacts(ex, ey, reach, pred[0], pred[1], pred[2], el, ew, row_xy[start:stop],
-                             row_track[start:stop], skip, frame, first_frame, trk_start, trk_n, trk_x, trk_y, trk_h,
-                             length, width, ks, pen_tol, tie_tol, band)
 
 
 @njit(cache=True, nogil=True)

@@ -6,11 +6,17 @@ acceleration-controlled ego.
   registered on their matched route, so SUMO knows their lanes. SUMO ids are the track ids.
 * The ego moves along its *recorded path* with longitudinal double-integrator dynamics from the
   commanded acceleration (clipped to [-10, 10] m/s^2, v >= 0, trapezoidal update, 0.1 s).
-* Reactive traffic: a replayed vehicle predicted to hit the ego without the ego being at fault (it
-  follows the ego, or enters the ego's lane where it must yield) is handed over: it keeps to its
-  recorded path, and its speed comes from SUMO's car-following model (the vType's IDM, evaluated by
-  ``vehicle.getFollowSpeed``) for the ego and other handed-over vehicles ahead on its path, capped by
-  the speed it was recorded with at that place; it stays handed over until it leaves.
+* Reactive traffic (``reactive=True``, the CLI's ``--traffic reactive``): a replayed vehicle is
+  handed over when its recorded future would overlap the predicted future of the ego or of a
+  vehicle already handed over, at a frame where the recording has the two apart
+  (:mod:`shail_sumo.features.reactive`); controlled vehicles are predicted along their recorded
+  motion offset by their lag, so that an ego on its recorded schedule (the Expert) leaves the
+  recording untouched, and the cascade goes as deep as the traffic does. A handed-over vehicle
+  keeps to its recorded path; its speed comes from SUMO's car-following model (the vType's, by
+  ``vehicle.getFollowSpeed``) behind every vehicle on its path and before every point of it that
+  another vehicle will occupy first (merges, crossings), and it never runs ahead of its recorded
+  schedule; it stays handed over until it leaves. ``reactive=False`` (``--traffic replay``) is pure
+  replay.
 
 SUMO time runs on across episodes (one session per process); ``frame`` is always the *recorded*
 frame (only the FCD export starts SUMO at the ego's first frame, so that the two coincide).
@@ -32,19 +38,24 @@ from shail_sumo.features.kernels import (
     DECISION_BAND,
     SCREEN_MARGIN,
     any_pair_may_touch,
-    handover_contacts,
-    handover_on_path,
-    path_first_touch,
     path_poses,
-    reactive_leaders,
     scene_contacts,
     touch_pairs,
 )
+from shail_sumo.features.reactive import (
+    DV_BAND,
+    LAG_BAND,
+    box_meets_any,
+    conflicts_all,
+    free_speed,
+    handover_all,
+    predict_on_path,
+    schedule_at,
+    schedule_step,
+)
 from shail_sumo.features.safety import (
-    FAULT_TIE_TOL,
     PENETRATION_TOL,
     CollisionReport,
-    classify_fault,
     collision_report_on_pairs,
     overlaps_pairs,
 )
@@ -52,7 +63,7 @@ from shail_sumo.features.observations import SHAIL_CONSTS, SHAIL_SIZE
 from shail_sumo.features.option_safety import PredictionScene
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
-from shail_sumo.sim.path import DT, RecordedPath, step_dynamics
+from shail_sumo.sim.path import A_MAX, DT, RecordedPath, step_dynamics
 from shail_sumo.sim.session import SimulationError, SumoSession
 
 _DEG = 180.0 / math.pi
@@ -86,6 +97,12 @@ class CoSimConfig:
     lateral_resolution: float = 1.0
     leader_decel: float = 2.5  # assumed leader max deceleration for getFollowSpeed
     stop_decel: float = 8.0  # m/s^2 a handed-over vehicle may brake with to avoid a collision
+    #: a handed-over vehicle goes before another vehicle that will occupy a point of its path only if
+    #: it has the right of way there (its next link is not minor) and, accelerating with
+    #: ``pass_accel`` (m/s^2; 0: at its current speed), it is past that point ``pass_slack_s`` before
+    #: the other
+    pass_accel: float = 0.0
+    pass_slack_s: float = 0.5
     fcd_file: Path | None = None  # write SUMO's FCD output here (export mode)
     fcd_geo: bool = False
     sumo_collisions: bool = False  # SUMO's own collision check (a cross-check; costs time)
@@ -99,6 +116,9 @@ class CoSimConfig:
             raise ConfigError(f"ego_driver={self.ego_driver!r}: use 'path' or 'sumo'")
         if self.horizon_s <= 0 or self.check_every < 1 or self.lookahead_m <= 0 or self.match_threshold <= 0:
             raise ConfigError("CoSimConfig horizon_s, check_every, lookahead_m and match_threshold must be > 0")
+        if self.pass_accel < 0 or self.pass_slack_s < 0:
+            raise ConfigError(f"CoSimConfig pass_accel={self.pass_accel} and pass_slack_s={self.pass_slack_s} "
+                              "must be >= 0")
         if not 0.0 < self.lateral_resolution <= 1.5:
             raise ConfigError(f"CoSimConfig lateral_resolution={self.lateral_resolution}: use a value in (0, 1.5] m "
                               "(below every vehicle's width, so that SUMO keeps placed vehicles on their lane)")
@@ -140,15 +160,19 @@ class StepResult:
     #: the snapshot's ``"shail"`` observation, when the simulation computes it with the scene
     #: (``CoSimulation.shail_observation``); else None
     observation: np.ndarray | None = None
+    #: pairs of two non-ego vehicles that overlap at this frame while the recording has the same
+    #: two apart (or one of them absent), as track ids: the collisions the simulation induced
+    induced_pairs: tuple[tuple[int, int], ...] = field(default=())
 
     @classmethod
     def of_step(cls, snapshot: Snapshot, collision: CollisionReport, reached_end: bool, handovers: int,
-                reactive_ids: tuple[int, ...], observation: np.ndarray | None) -> "StepResult":
+                reactive_ids: tuple[int, ...], observation: np.ndarray | None,
+                induced_pairs: tuple[tuple[int, int], ...] = ()) -> "StepResult":
         """The keyword constructor's result without the frozen ``__init__``'s per-field
         ``object.__setattr__`` (one per step; see :meth:`Snapshot.of_arrays`)."""
         res = object.__new__(cls)
         res.__dict__.update(snapshot=snapshot, collision=collision, reached_end=reached_end, handovers=handovers,
-                            reactive_ids=reactive_ids, observation=observation)
+                            reactive_ids=reactive_ids, observation=observation, induced_pairs=induced_pairs)
         return res
 
 
@@ -178,6 +202,9 @@ class CoSimulation:
         # per recording, per frame: its rows, tracks, and (track, moveToXY arguments) per row (filled lazily)
         self._frames_cache: dict[int, dict[int, tuple[slice, set[int], list[tuple[int, tuple]]]]] = {}
         self.handover_total = 0
+        self._lane_length: dict[str, float] = {}  # SUMO lane id -> its length (the network's, fixed)
+        #: (vehicle, lane) -> whether the vehicle's next link from that lane is minor (its route fixes it)
+        self._minor_link: dict[tuple[str, str], bool] = {}
         self.last: StepResult | None = None  # what the last reset/step produced
         #: compute the ``"shail"`` observation with the scene, in the same compiled call, into
         #: ``StepResult.observation`` (the env turns this on when that is its layout)
@@ -238,7 +265,10 @@ class CoSimulation:
             t.vehicle.remove(vid)
         self._in_sumo.clear()
         self.reactive.clear()
+        self._pending: list[int] = []  # vehicles waiting to enter until their entry is clear, in order
         self._rpaths_key = None  # track indices of another recording mean other vehicles
+        self._garrays_key = None
+        self._minor_link.clear()  # the same vehicle id is another track in another recording
         self.handover_total = 0
         self.rec = rec
         self._frame_moves = self._frames_cache.setdefault(recording, {})
@@ -264,8 +294,10 @@ class CoSimulation:
         self._ego_wid = float(rec.width[k])
         self._frame_pairs = rec.frame_pairs
         self._ego_end = self.ego_path.length - 1e-6
-        self._ks = np.arange(1, int(round(self.config.horizon_s / DT)) + 1)
-        self._kt = self._ks * DT  # the handover check's prediction times (s)
+        n_h = int(round(self.config.horizon_s / DT))
+        self._hf_check = np.arange(1, n_h + 1)  # the handover check's frames ahead
+        self._hf_entry = np.arange(0, n_h + 1)  # an entering vehicle's: from its first frame
+        self._hf_conf = np.arange(0, n_h + 1, 2)  # the handed-over vehicles' conflicts' (every 0.2 s)
         self._ahead = np.arange(0.0, self.config.lookahead_m, 0.5)
         # tracks never replayed this episode: the ego, unmatched tracks (no route), handed-over ones
         self._skip = {k} | rec.unrouted
@@ -285,6 +317,7 @@ class CoSimulation:
         if self.rec is None:
             raise InputError("step() before reset(); call reset(recording, ego) first")
         f = self.frame + 1
+        self._advance_reactive()  # from the scene at the current frame, the ego included
         if not self._sumo_ego:
             s, v, a = step_dynamics(self.ego_s, self.ego_v, float(accel))
             self.ego_s, self.ego_v, self.ego_a = s, v, a
@@ -292,7 +325,6 @@ class CoSimulation:
             h = self._pose[2]
             self.ego_yaw_rate = (h - self.ego_heading) / DT
             self.ego_heading = h
-        self._advance_reactive()
         self.frame = f
         self._place(f)
         self.t.simulationStep()
@@ -398,10 +430,18 @@ class CoSimulation:
         skip = self._skip
         in_sumo = self._in_sumo
         present = tracks - skip
-        for k in present - in_sumo:
+        reactive = self.config.reactive and not first
+        for k in sorted(present - in_sumo):
+            if reactive and self._entry_blocked(k):
+                self._pending.append(k)  # it enters once its entry is clear, handed over
+                self._hide(k)
+                present.discard(k)
+                continue
             self._add(k)
-            if self.config.reactive and not first and self._enters_behind_ego(k, f):
+            if reactive and self._enters_into_conflict(k, f):
                 present.discard(k)  # now placed by its state, below
+        if self._pending:
+            self._enter_pending(f)
         try:
             for k, a in moves:
                 if k not in skip:
@@ -466,9 +506,38 @@ class CoSimulation:
         else:
             n += others
             report = CollisionReport(other_pairs=n) if n else _NO_COLLISION
+        induced = self._induced_pairs(snap) if self.reactive and report.other_pairs else ()
         self.last = StepResult.of_step(snap, report, self._ego_arrived or self.ego_s >= self._ego_end, handovers,
-                                       reactive_ids, obs if self.shail_observation else None)
+                                       reactive_ids, obs if self.shail_observation else None, induced)
         return self.last
+
+    def _induced_pairs(self, snap: Snapshot) -> tuple[tuple[int, int], ...]:
+        """The overlapping pairs of non-ego vehicles with a handed-over one (two replayed vehicles
+        are where the recording has them) whose recorded boxes at this frame are apart, by the same
+        test (:func:`overlaps_pairs`); a pair with a member not recorded now counts too."""
+        rec = self.rec
+        f = self.frame
+        i, j = overlaps_pairs(snap.xy, snap.heading, snap.length, snap.width)
+        n_rep = snap.n - len(self.reactive)
+        keep = (i >= n_rep) | (j >= n_rep)
+        if not keep.any():
+            return ()
+        rk = rec.row_track[self._rows]
+        ks = np.concatenate([rk[~self._hidden[rk]], np.fromiter(self.reactive, np.int64, len(self.reactive))])
+        out = []
+        for a, b in zip(i[keep].tolist(), j[keep].tolist()):
+            ka, kb = int(ks[a]), int(ks[b])
+            boxes = []
+            for k in (ka, kb):
+                if rec.first_frame[k] <= f <= rec.last_frame[k]:
+                    r = rec.trk_start[k] + f - rec.first_frame[k]
+                    boxes.append((rec.trk_x[r], rec.trk_y[r], rec.trk_h[r], rec.length[k], rec.width[k]))
+            if len(boxes) == 2:
+                x, y, h, ln, wd = (np.array(c) for c in zip(*boxes))
+                if len(overlaps_pairs(np.column_stack([x, y]), h, ln, wd)[0]):
+                    continue  # the recording has the two touching as well
+            out.append((int(rec.track_ids[ka]), int(rec.track_ids[kb])))
+        return tuple(out)
 
     def _replayed_pairs(self) -> int:
         """How many pairs of vehicles drawn from the recording overlap at this frame (the recording
@@ -492,53 +561,71 @@ class CoSimulation:
 
     # ------------------------------------------------------------------------------------------
     def _check_handover(self, f: int) -> int:
-        """Hand over replayed vehicles predicted to hit the ego while the ego is not at fault.
+        """Hand over every replayed vehicle whose recorded future (it is replayed: known) would
+        overlap a controlled vehicle's predicted future within ``horizon_s``, at a frame where the
+        recording has the two apart (:func:`~shail_sumo.features.reactive.handover_all`). The ego
+        is predicted along its recorded motion offset by its lag (:func:`predict_on_path`), which is
+        the recording itself for an ego on its recorded schedule: the Expert's world stays the
+        recording; an ego off its schedule (lag or speed deficit beyond :data:`LAG_BAND` /
+        :data:`DV_BAND`) also by its current acceleration held (down to a stop). A handed-over
+        vehicle is predicted by its free driving under its schedule and by its current acceleration
+        held (a vehicle that yields or queues may keep braking where its free motion would go on).
+        A SUMO-driven ego is predicted at constant speed and yaw rate from where SUMO has it. A
+        vehicle handed over joins the controlled ones, so the cascade goes as deep as the traffic
+        does."""
+        found = self._handover_candidates(f, self._hf_check, self._rows.start, self._rows.stop)
+        for k in found.tolist():
+            self._hand_over_recorded(k, f)
+        self.handover_total += len(found)
+        return len(found)
 
-        Over ``horizon_s`` the ego is extrapolated at constant speed along its path and every nearby
-        replayed vehicle along its recording; the first predicted overlap decides by the
-        front-contact rule of :func:`classify_fault`. A compiled kernel
-        (:func:`~shail_sumo.features.kernels.handover_contacts`) decides, and leaves the rare
-        near-threshold cases to the numpy test (:meth:`_hits_ego_unprovoked`).
-        """
+    def _handover_candidates(self, f: int, hf: np.ndarray, start: int, stop: int) -> np.ndarray:
+        """The replayed vehicles of rows ``start:stop`` of frame ``f`` to hand over
+        (:func:`handover_all`; the controlled vehicles predicted as :meth:`_check_handover` says)."""
         rec = self.rec
-        sl = self._rows
-        ex, ey, _ = self._pose
-        reach = self.config.horizon_s * (self.ego_v + 25.0) + 10.0
-        tracks = (rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h, rec.length, rec.width,
-                  self._ks, PENETRATION_TOL, FAULT_TIE_TOL, DECISION_BAND)
-        pred = None  # the ego's predicted poses, made here only when SUMO drives it or numpy must decide
         if self._sumo_ego:
-            pred = self._ego_prediction(self._kt)
-            found = handover_contacts(ex, ey, reach, *pred, self._ego_len, self._ego_wid, rec.row_xy[sl],
-                                      rec.row_track[sl], self._skip_mask, f, *tracks)
-        else:  # along its recorded path: the prediction inside the kernel
+            e_pose = np.empty((len(hf), 3))
+            e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
+            e_on, e_off = np.ones(len(hf), bool), False
+        else:
             p = self.ego_path
-            found = handover_on_path(ex, ey, reach, p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, self._kt,
-                                     self._ego_len, self._ego_wid, sl.start, sl.stop, rec.row_xy, rec.row_track,
-                                     self._skip_mask, f, *tracks)
-        count = 0
-        for k, st in found.tolist():
-            if st == 3:
-                if pred is None:
-                    pred = self._ego_prediction(self._kt)
-                if not self._hits_ego_unprovoked(k, f, reach, *pred):
-                    continue
-            path = rec.path(int(rec.track_ids[k]))
-            jj = min(f - int(rec.first_frame[k]), len(path.s_at_frame) - 1)
-            self._hand_over(k, path, float(path.s_at_frame[jj]), float(path.speed_at_frame[jj]))
-            count += 1
-        self.handover_total += count
-        return count
+            s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(rec.first_frame[self.ego_k]), hf)
+            e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf,
+                                           DT, LAG_BAND, DV_BAND)
+            e_off = abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
+        g = self._group_arrays()
+        group, ks = g["group"], g["ks"]
+        offsets, points = rec.flat_paths
+        s_off, s_all, v_all = rec.flat_schedules
+        return handover_all(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_k, e_off, self.ego_s, self.ego_v,
+                            self.ego_a, offsets, points, s_off, s_all, v_all, ks, np.array([r.s for r in group]),
+                            np.array([r.v for r in group]), np.array([r.a for r in group]), f - rec.first_frame[ks],
+                            g["length"], g["width"], rec.row_track[start:stop], rec.row_xy[start:stop],
+                            self._skip_mask, f, hf, rec.first_frame, rec.last_frame, rec.trk_start, rec.trk_x,
+                            rec.trk_y, rec.trk_h, rec.length, rec.width, DT, PENETRATION_TOL)
 
-    def _hits_ego_unprovoked(self, k: int, f: int, reach: float, px: np.ndarray, py: np.ndarray,
-                             ph: np.ndarray) -> bool:
-        """:func:`unprovoked_contact` of replayed vehicle ``k`` at frame ``f``."""
+    def _hand_over_recorded(self, k: int, f: int, v_max: float = math.inf) -> None:
+        """Hand vehicle ``k`` over at its recorded state of frame ``f`` (speed at most ``v_max``)."""
         rec = self.rec
-        row = self._rows.start + int(np.flatnonzero(rec.row_track[self._rows] == k)[0])
-        ex, ey, _ = self._pose
-        return unprovoked_contact(ex, ey, reach, px, py, ph, self._ego_len, self._ego_wid, rec.row_xy[row], k, f,
-                                  rec.first_frame, rec.trk_start, rec.trk_n, rec.trk_x, rec.trk_y, rec.trk_h,
-                                  rec.length, rec.width, self._ks)
+        path = rec.path(int(rec.track_ids[k]))
+        jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
+        self._hand_over(k, path, float(path.s_at_frame[jj]), min(float(path.speed_at_frame[jj]), v_max))
+
+    def _schedule(self, path: RecordedPath, first: int, f: int, hf: np.ndarray) -> tuple[float, float, np.ndarray]:
+        """A path's recorded arc length and speed at frame ``f``, and its arc lengths at ``f + hf``
+        (held at its ends)."""
+        return schedule_at(path.s_at_frame, path.speed_at_frame, f - first, hf)
+
+    def _group_arrays(self) -> dict:
+        """The handed-over vehicles in their order, their track indices, lengths and widths as
+        arrays (rebuilt when the group changes)."""
+        key = tuple(self.reactive)
+        if self._garrays_key != key:
+            group = list(self.reactive.values())
+            self._garrays = {"group": group, "ks": np.array([r.k for r in group], np.int64),
+                             "length": np.array([r.length for r in group]), "width": np.array([r.width for r in group])}
+            self._garrays_key = key
+        return self._garrays
 
     def _ego_prediction(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The ego's predicted centres and headings ``t`` seconds ahead: at constant speed along its
@@ -555,21 +642,86 @@ class CoSimulation:
             return x + v * t * math.cos(h), y + v * t * math.sin(h), ph
         return x + v / w * (np.sin(ph) - math.sin(h)), y - v / w * (np.cos(ph) - math.cos(h)), ph
 
-    def _enters_behind_ego(self, k: int, f: int) -> bool:
-        """A vehicle appearing where the ego stands (the recording has no free-space check) is handed
-        over at once, entering no faster than it can still stop behind the ego."""
+    def _enters_into_conflict(self, k: int, f: int) -> bool:
+        """A vehicle entering at frame ``f`` whose recorded future (from ``f`` on) overlaps a
+        controlled vehicle's predicted one is handed over at once, entering no faster than lets it
+        stop short of what stands on its path."""
         rec = self.rec
-        tid = int(rec.track_ids[k])
-        path = rec.path(tid)
-        j0 = min(f - int(rec.first_frame[k]), len(path.s_at_frame) - 1)
-        s0, v0 = float(path.s_at_frame[j0]), float(path.speed_at_frame[j0])
-        gap = self._gap_to_ego(path, s0, k)
-        if gap is None or gap > v0 * v0 / (2 * 3.0) + 5.0:
+        sl = self._rows
+        row = sl.start + int(np.flatnonzero(rec.row_track[sl] == k)[0])
+        if not len(self._handover_candidates(f, self._hf_entry, row, row + 1)):
             return False
-        v_safe = math.sqrt(2 * 4.5 * max(gap - 1.0, 0.0))
-        self._hand_over(k, path, s0, min(v0, v_safe))
-        self.handover_total += 1
+        self._hand_over_recorded(k, f)
+        self._enter_safely(k, f)
         return True
+
+    def _enter_safely(self, k: int, f: int) -> None:
+        """A vehicle just handed over at its entry: no faster than lets it stop short of what
+        stands on or will occupy its path."""
+        r = self.reactive[k]
+        cons = self._conflicts(f)[-1]
+        ok = np.isfinite(cons[:, 0])
+        if ok.any():
+            v_safe = np.sqrt(2 * 4.5 * np.maximum(cons[ok, 0] - 1.0, 0.0)) + cons[ok, 1]
+            r.v = min(r.v, float(v_safe.min()))
+        self.handover_total += 1
+
+    def _entry_blocked(self, k: int) -> bool:
+        """Whether a controlled vehicle (a handed-over one, the ego when off its recorded schedule)
+        stands on or just ahead of vehicle ``k``'s entry (its first recorded pose; the box
+        lengthened by 2 m ahead and behind), or a vehicle still waiting to enter has its entry
+        within 10 m (they enter in order): a vehicle enters only where there is room, as SUMO
+        inserts vehicles."""
+        rec = self.rec
+        j = int(rec.trk_start[k])
+        x, y, h = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j])
+        for q in self._pending:
+            i = int(rec.trk_start[q])
+            if q != k and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
+                return True
+        group = list(self.reactive.values())
+        if not self._ego_off_schedule():  # where the recording has it: the recording has the entry clear
+            xy = np.array([r.pose[:2] for r in group]).reshape(-1, 2)
+            hd = np.array([r.pose[2] for r in group])
+            ln, wd = np.array([r.length for r in group]), np.array([r.width for r in group])
+        else:
+            xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
+            hd = np.array([self._pose[2]] + [r.pose[2] for r in group])
+            ln = np.array([self._ego_len] + [r.length for r in group])
+            wd = np.array([self._ego_wid] + [r.width for r in group])
+        if not len(xy):
+            return False
+        return box_meets_any(x, y, h, float(rec.length[k]) + 4.0, float(rec.width[k]) + 0.4, xy[:, 0], xy[:, 1], hd,
+                             ln, wd, PENETRATION_TOL)
+
+    def _ego_off_schedule(self) -> bool:
+        """Whether the ego is away from its recorded place and speed (beyond :data:`LAG_BAND` /
+        :data:`DV_BAND`), or driven by SUMO (inserted: it may be anywhere)."""
+        if self._sumo_ego:
+            return self._ego_seen
+        rec = self.rec
+        p = self.ego_path
+        s_rec, v_rec, _ = self._schedule(p, int(rec.first_frame[self.ego_k]), self.frame, self._hf_check[:0])
+        return abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
+
+    def _hide(self, k: int) -> None:
+        self._skip.add(k)
+        self._skip_mask[k] = True
+        self._hidden[k] = True
+
+    def _enter_pending(self, f: int) -> None:
+        """Let in, in order, the vehicles waiting at their entries whose entry is clear now:
+        handed over at the start of their path, at their recorded entry speed or slower."""
+        rec = self.rec
+        waiting, self._pending = self._pending, []
+        for k in waiting:  # self._pending holds those before it still waiting
+            if self._entry_blocked(k):
+                self._pending.append(k)
+                continue
+            path = rec.path(int(rec.track_ids[k]))
+            self._add(k)
+            self._hand_over(k, path, 0.0, float(path.speed_at_frame[0]))
+            self._enter_safely(k, f)
 
     def _hand_over(self, k: int, path: RecordedPath, s: float, v: float) -> None:
         """From now on vehicle ``k`` moves by its (s, v) state along its path, not by the recording."""
@@ -583,97 +735,92 @@ class CoSimulation:
         self._skip_mask[k] = True
         self._hidden[k] = True
 
-    def _gap_to_ego(self, path: RecordedPath, s: float, k: int) -> float | None:
-        """Bumper gap along ``path`` from arc length ``s`` to the ego, if the ego is on it ahead."""
-        ex, ey, eh = self._pose
-        m, i, _ = path_first_touch(path.s, path.x, path.y, path.heading, s, self._ahead, float(self.rec.width[k]),
-                                   np.array([[ex, ey, eh]]), np.array([math.cos(eh)]), np.array([math.sin(eh)]),
-                                   np.array([self._ego_len]), np.array([self._ego_wid]), -1, 0.3)
-        return None if m < 0 else float(self._ahead[i]) - 0.5 * float(self.rec.length[k])
-
     def _reactive_group(self) -> tuple:
-        """What stays fixed while the group of handed-over vehicles does, rebuilt when it changes:
-        their track ids (array and tuple), then their paths as flat arrays for
-        :func:`reactive_leaders` (offsets, points, frames)."""
+        """The handed-over vehicles' track ids (array and tuple), rebuilt when the group changes."""
         key = tuple(self.reactive)
         if self._rpaths_key != key:
-            group = self.reactive.values()
-            tids = tuple(r.track_id for r in group)
-            paths = [r.path for r in group]
-            n_pts = np.array([len(p.s) for p in paths], np.int64)
-            n_fr = np.array([len(p.s_at_frame) for p in paths], np.int64)
-            offsets = np.stack([np.cumsum(n_pts) - n_pts, n_pts, np.cumsum(n_fr) - n_fr, n_fr]).astype(np.int64)
-            points = np.vstack([np.concatenate([getattr(p, a) for p in paths]) for a in ("s", "x", "y", "heading")])
-            frames = np.vstack([np.concatenate([p.s_at_frame for p in paths]),
-                                np.concatenate([p.speed_at_frame for p in paths])])
-            self._rpaths = (np.array(tids, np.int64), tids, offsets, points, frames)
+            tids = tuple(r.track_id for r in self.reactive.values())
+            self._rpaths = (np.array(tids, np.int64), tids)
             self._rpaths_key = key
         return self._rpaths
 
+    def _conflicts(self, f: int) -> np.ndarray:
+        """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
+        vehicle, the ego and the handed-over ones by their predictions, the replayed ones by their
+        recorded futures, over ``horizon_s`` from frame ``f`` (:func:`conflicts_all`)."""
+        rec = self.rec
+        sl = self._rows
+        hf = self._hf_conf
+        if self._sumo_ego:
+            e_pose = np.empty((len(hf), 3))
+            e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
+            e_on = np.ones(len(hf), bool)
+        else:
+            p = self.ego_path
+            s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(rec.first_frame[self.ego_k]), hf)
+            e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf,
+                                           DT, LAG_BAND, DV_BAND)
+        g = self._group_arrays()
+        group, ks = g["group"], g["ks"]
+        s_now = np.array([r.s for r in group])
+        v_now = np.array([r.v for r in group])
+        may_pass = np.array([not self._approaches_minor_link(r.vid) for r in group])
+        offsets, points = rec.flat_paths
+        s_off, s_all, v_all = rec.flat_schedules
+        cfg = self.config
+        return conflicts_all(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_v, offsets, points, s_off, s_all,
+                             v_all, ks, s_now, v_now, f - rec.first_frame[ks], g["length"], g["width"], may_pass,
+                             sl.start, sl.stop, rec.row_track, self._hidden, f, hf, rec.first_frame, rec.last_frame,
+                             rec.trk_start, rec.trk_x, rec.trk_y, rec.trk_h, rec.trk_v, rec.length, rec.width,
+                             self._ahead, DT, 0.3, cfg.pass_accel, cfg.pass_slack_s)
+
+    def _approaches_minor_link(self, vid: str) -> bool:
+        """Whether SUMO has the vehicle on a lane whose link into the next junction, within the
+        look-ahead, is minor (it must yield there: the converted network's right of way); inside a
+        junction (an internal lane) it is committed."""
+        veh = self.t.vehicle
+        lane = veh.getLaneID(vid)
+        if not lane or lane.startswith(":"):
+            return False
+        key = (vid, lane)  # a vehicle's next link from a lane is fixed by its route
+        minor = self._minor_link.get(key)
+        if minor is None:
+            links = veh.getNextLinks(vid)
+            minor = self._minor_link[key] = bool(links) and not links[0][1]
+        if not minor:
+            return False
+        length = self._lane_length.get(lane)
+        if length is None:
+            length = self._lane_length[lane] = self.t.lane.getLength(lane)
+        return length - veh.getLanePosition(vid) < self.config.lookahead_m
+
     def _advance_reactive(self) -> None:
-        """Car-following speed for every handed-over vehicle, then move it along its path: on a free
-        road it approaches the speed recorded at its place; behind a leader on its path (the ego or
-        another handed-over vehicle) SUMO's car-following model gives the speed, capped by the
-        recorded one and by what lets it stop short of the leader's bumper."""
+        """Move every handed-over vehicle one step along its path. On a free road it approaches the
+        speed recorded at its place; it never runs ahead of its recorded schedule; behind every
+        vehicle on its path (replayed, handed over, the ego), and before every point of it that
+        another vehicle will occupy before it could pass (a merge, a crossing), SUMO's
+        car-following model gives the speed (the vType's, ``vehicle.getFollowSpeed``), capped by
+        what lets it stop short (emergency braking with ``stop_decel``)."""
         if not self.reactive:
             return
-        group = list(self.reactive.values())
-        # the possible leaders, (m, 6): the ego and every handed-over vehicle (x, y, heading, v, length, width)
-        table = np.array([(*self._pose, self.ego_v, self._ego_len, self._ego_wid)] + [r.row for r in group])
-        _, _, offsets, points, frames = self._reactive_group()
+        rec = self.rec
+        f = self.frame
         cfg = self.config
-        leaders = reactive_leaders(table, np.array([r.s for r in group]), self._ahead, cfg.lookahead_m, DT, offsets,
-                                   points, frames, 0.3).tolist()
         vehicle = self.t.vehicle
-        for r, (v_free, v_next, best_gap, lead) in zip(group, leaders):
+        for r, cons in zip(list(self.reactive.values()), self._conflicts(f)):
             v = r.v
-            if best_gap != math.inf:
+            p = r.path
+            v_next = free_speed(r.s, v, p.s_at_frame, p.speed_at_frame)
+            j = f + 1 - int(rec.first_frame[r.k])
+            s_cap = float(p.s_at_frame[j]) if j < len(p.s_at_frame) else math.inf  # its recorded schedule
+            for gap, lead in cons[np.isfinite(cons[:, 0])].tolist():
                 # SUMO's car-following models take the gap net of minGap (IDM's s0); libsumo's
                 # getFollowSpeed needs a lane, which every placed vehicle has (KEEP_ROUTE)
-                v_next = vehicle.getFollowSpeed(r.vid, v, max(best_gap - r.min_gap, 0.0), lead, cfg.leader_decel)
-                # IDM's one-step speed can still close a gap that is already too short: never drive
-                # faster than lets the vehicle stop short of the leader's bumper (emergency braking)
-                v_stop = math.sqrt(2.0 * cfg.stop_decel * max(best_gap - 0.3, 0.0)) + lead
-                v_next = min(v_next, max(v_free, v), v_stop)
-            r.move(*step_dynamics(r.s, v, (v_next - v) / DT))
+                v_cf = vehicle.getFollowSpeed(r.vid, v, max(gap - r.min_gap, 0.0), lead, cfg.leader_decel)
+                v_stop = math.sqrt(2.0 * cfg.stop_decel * max(gap - 0.3, 0.0)) + lead
+                v_next = min(v_next, v_cf, v_stop)
+            v_next = max(v_next, v - A_MAX * DT, 0.0)  # braking as hard as the ego can at most
+            s_new, v_new = schedule_step(r.s, v, v_next, s_cap, DT)  # never ahead of its schedule
+            r.move(s_new, v_new, (v_new - v) / DT)
 
 
-def unprovoked_contact(ex: float, ey: float, reach: float, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
-                       el: float, ew: float, xy: np.ndarray, k: int, frame: int, first_frame: np.ndarray,
-                       trk_start: np.ndarray, trk_n: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray,
-                       trk_h: np.ndarray, length: np.ndarray, width: np.ndarray, ks: np.ndarray) -> bool:
-    """The handover test of one replayed vehicle, track ``k`` now at ``xy``, in numpy (the reference
-    of :func:`~shail_sumo.features.kernels.handover_contacts`): within ``reach`` of the ego at
-    ``(ex, ey)``, is its first predicted overlap, along its recording over the next ``ks`` frames,
-    with the ego's predicted poses ``px``/``py``/``ph`` (size ``el`` x ``ew``) one where the ego is
-    not at fault?"""
-    d = np.asarray(xy, float).reshape(1, 2) - (ex, ey)
-    if not np.einsum("ij,ij->i", d, d)[0] < reach * reach:
-        return False
-    idx = trk_start[k] + np.minimum(frame - first_frame[k] + ks, trk_n[k] - 1)
-    jx, jy = trk_x[idx], trk_y[idx]
-    jl, jw = float(length[k]), float(width[k])
-    cols = np.flatnonzero(np.hypot(jx - px, jy - py) < 0.5 * (math.hypot(el, ew) + math.hypot(jl, jw)))
-    if len(cols) == 0:
-        return False
-    hit = _overlap_paired(px[cols], py[cols], ph[cols], el, ew, jx[cols], jy[cols], trk_h[idx[cols]], jl, jw)
-    if not hit.any():
-        return False
-    i = int(cols[np.argmax(hit)])  # the first predicted contact decides
-    other = (np.array([[jx[i], jy[i]]]), np.array([trk_h[idx[i]]]), np.array([jl]), np.array([jw]))
-    return not classify_fault(np.array([px[i], py[i]]), float(ph[i]), el, ew, *other)[0]
-
-
-def _overlap_paired(ax: np.ndarray, ay: np.ndarray, ah: np.ndarray, al: float, aw: float,
-                    bx: np.ndarray, by: np.ndarray, bh: np.ndarray, bl: float, bw: float) -> np.ndarray:
-    """Separating-axis test of rectangle a[i] against rectangle b[i] for every i (same semantics as
-    :func:`shail_sumo.features.safety.overlaps_one_to_many`: touching is no overlap)."""
-    ca, sa, cb, sb = np.cos(ah), np.sin(ah), np.cos(bh), np.sin(bh)
-    dx, dy = bx - ax, by - ay
-    overlap = np.ones(len(ax), bool)
-    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):
-        dist = np.abs(dx * ux + dy * uy)
-        ra = 0.5 * al * np.abs(ca * ux + sa * uy) + 0.5 * aw * np.abs(-sa * ux + ca * uy)
-        rb = 0.5 * bl * np.abs(cb * ux + sb * uy) + 0.5 * bw * np.abs(-sb * ux + cb * uy)
-        overlap &= dist < ra + rb - PENETRATION_TOL
-    return overlap

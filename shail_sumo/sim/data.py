@@ -63,6 +63,7 @@ class RecordingData:
     trk_x: np.ndarray = field(default=None, repr=False)
     trk_y: np.ndarray = field(default=None, repr=False)
     trk_h: np.ndarray = field(default=None, repr=False)
+    trk_v: np.ndarray = field(default=None, repr=False)  # recorded speed of every sample
     # per track raw samples (for paths)
     _samples: dict[int, tuple[np.ndarray, ...]] = field(default_factory=dict, repr=False)
     _paths: dict[int, RecordedPath] = field(default_factory=dict, repr=False)
@@ -124,6 +125,17 @@ class RecordingData:
         offsets = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
         points = np.vstack([np.concatenate([getattr(p, a) for p in paths]) for a in ("s", "x", "y", "heading")])
         return offsets, np.ascontiguousarray(points, np.float64)
+
+    @functools.cached_property
+    def flat_schedules(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every track's recorded schedule (track index order) packed for compiled code: ``offsets``
+        (m + 1,), arc lengths and speeds at its frames (``RecordedPath.s_at_frame`` and
+        ``speed_at_frame``); track k's are ``[offsets[k]:offsets[k + 1]]``."""
+        paths = [self.path(int(tid)) for tid in self.track_ids]
+        n = np.array([len(p.s_at_frame) for p in paths], np.int64)
+        offsets = np.concatenate([[0], np.cumsum(n)]).astype(np.int64)
+        return (offsets, np.concatenate([p.s_at_frame for p in paths]).astype(np.float64),
+                np.concatenate([p.speed_at_frame for p in paths]).astype(np.float64))
 
     @functools.cached_property
     def row_s(self) -> np.ndarray:
@@ -199,5 +211,5 @@ def load_recording(scenario: str | os.PathLike[str], recording: int) -> Recordin
         first_frame=frames[off[:-1]], last_frame=frames[off[1:] - 1], vehicles=vehicles,
         row_track=rk, frame0=frame0, frame_start=frame_start, row_table=row_table, row_ids=ids[rk], row_front=row_front,
         trk_start=off[:-1].astype(np.int64), trk_n=counts.astype(np.int64), trk_x=tracks["x"], trk_y=tracks["y"],
-        trk_h=tracks["heading"], _samples=samples,
+        trk_h=tracks["heading"], trk_v=np.asarray(tracks["speed"], np.float64), _samples=samples,
     )
