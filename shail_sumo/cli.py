@@ -184,80 +184,125 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return run_demo(args.out, steps=args.steps, egos=args.egos, seed=args.seed)
 
 
+def _add_traffic(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--traffic", choices=("reactive", "replay"), default="reactive",
+                   help="reactive (default): replayed vehicles whose recorded future meets the ego's or a "
+                        "handed-over vehicle's are handed over to SUMO car following and yield; replay: every "
+                        "other vehicle replays its recording")
+    p.add_argument("--no-reactive", action="store_true", help=argparse.SUPPRESS)  # --traffic replay
+
+
+def _reactive(args: argparse.Namespace) -> bool:
+    """``--traffic``'s choice (``--no-reactive`` is ``--traffic replay``)."""
+    return args.traffic == "reactive" and not args.no_reactive
+
+
+def _add_model_source(p: argparse.ArgumentParser, required: bool, extra: tuple[str, ...] = ()) -> None:
+    src = p.add_mutually_exclusive_group(required=required)
+    src.add_argument("--model", choices=("expert", "idm", "sumo") + extra,
+                     help="expert: the recorded accelerations; idm: the paper's IDM; sumo: SUMO drives the ego"
+                          + ("; idle: zero acceleration" if "idle" in extra else ""))
+    src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train): bc, gail, hail or shail")
+    return src
+
+
+def _model_of(args: argparse.Namespace, default: str | None = None) -> tuple[str, str | None]:
+    """(model, run directory) of ``--model`` / ``--run``; bad runs are an :class:`InputError`."""
+    import json
+
+    from shail_sumo.errors import InputError
+
+    if args.run is None:
+        return args.model or default, None
+    cfg_file = args.run / "config.json"
+    if not cfg_file.is_file():
+        raise InputError(f"{args.run}: not a training run (no config.json); pass a directory made by 'shail-sumo train'")
+    try:
+        return json.loads(cfg_file.read_text())["model"], str(args.run)
+    except (ValueError, KeyError, TypeError):
+        raise InputError(f"{cfg_file}: not a training run's config (unreadable, or no 'model'); pass a "
+                         "directory made by 'shail-sumo train'") from None
+
+
 def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("export-fcd", help="run episodes and write SUMO floating-car data (FCD) of every vehicle: "
-                                          "one ego into a file, or many (--egos) into a directory")
+    p = sub.add_parser("export-fcd", help="run the evaluation's episodes of any model and write SUMO floating-car "
+                                          "data (FCD) of every vehicle: one ego into a file, or many (--egos) into "
+                                          "a directory")
     p.add_argument("--scenario", type=Path, required=True, help="converted scenario directory")
-    p.add_argument("--recording", type=int, default=0)
+    p.add_argument("--recording", type=int, default=0, help="recording number (default 0)")
     who = p.add_mutually_exclusive_group(required=True)
     who.add_argument("--ego", type=int, help="track id of the ego (--out is then a trace file)")
-    who.add_argument("--egos", help="'all' (every routed track), a list or ranges, e.g. 1-20,35 (--out is then a "
-                                    "directory: one trace per ego and summary.csv)")
-    p.add_argument("--policy", default="expert", help="expert | idle | path to a trained policy checkpoint")
-    p.add_argument("--out", type=Path, required=True, help="trace file (.xml or .xml.gz), or with --egos a directory")
-    p.add_argument("--jobs", type=int, default=1, help="with --egos: episodes run at once, each in its own process")
+    who.add_argument("--egos", help="'all' (the evaluation's test egos of the recording), a list or ranges, e.g. "
+                                    "1-20,35 (--out is then a directory: one trace per ego and summary.csv)")
+    src = _add_model_source(p, required=False, extra=("idle",))
+    src.add_argument("--policy", help="a bare continuous-action Stable-Baselines3 checkpoint (.zip) acting on the "
+                                      "'shail' observation")
+    p.add_argument("--out", type=Path, required=True, help="trace file (.xml), or with --egos a directory")
+    p.add_argument("--jobs", type=int, default=1, help="with --egos: worker processes (default 1)")
     p.add_argument("--geo", action="store_true", help="lon/lat instead of x/y")
-    p.add_argument("--no-reactive", action="store_true", help="pure replay: no vehicle is handed over to SUMO")
+    _add_traffic(p)
     p.set_defaults(func=cmd_export_fcd)
 
 
-def _fcd_policy_factory(spec: str) -> Callable:
-    """A () -> policy factory for ``--policy``: 'expert', 'idle' or a checkpoint (checked here, loaded
-    where the episode runs)."""
-    from shail_sumo.errors import InputError
-    from shail_sumo.sim.fcd import expert_policy, idle_policy
-
-    if spec in ("expert", "idle"):
-        policy = expert_policy if spec == "expert" else idle_policy
-        return lambda: policy
-    ckpt = Path(spec)
-    if not ckpt.is_file():
-        raise InputError(f"--policy {spec}: not 'expert', 'idle' or an existing checkpoint file")
-
-    def load():
-        from shail_sumo.policies.loading import checkpoint_policy
-
-        return checkpoint_policy(ckpt)
-
-    return load
-
-
 def cmd_export_fcd(args: argparse.Namespace) -> int:
-    from shail_sumo.sim.fcd import export_fcd
+    from shail_sumo.errors import InputError
+    from shail_sumo.evaluation.evaluate import EvalConfig
+    from shail_sumo.evaluation.fcd_export import IDLE, check_model, export_one
+    from shail_sumo.sim.data import load_recording, scenario_manifest
 
-    factory = _fcd_policy_factory(args.policy)
+    model, run = _model_of(args, default="expert")
+    policy = None
+    if args.policy is not None:
+        if not Path(args.policy).is_file():
+            raise InputError(f"--policy {args.policy}: no such checkpoint file; pass a .zip saved by Stable-Baselines3 "
+                             "(or --run RUN for a training run)")
+        model, policy = "expert", args.policy
+    elif model == IDLE:
+        model, policy = "expert", IDLE
+    scenario_manifest(args.scenario)
+    if not 0 <= args.recording <= 999:
+        raise InputError(f"--recording {args.recording}: give a recording number 0-999")
+    cfg = EvalConfig(str(args.scenario), model=model, reactive=_reactive(args), run_dir=run,
+                     test_recordings=(args.recording,))
+    rec = load_recording(args.scenario, args.recording)
     if args.ego is not None:
-        summary = export_fcd(args.scenario, args.recording, args.ego, factory(), args.out, geo=args.geo,
-                             reactive=not args.no_reactive)
-        print(f"wrote {args.out}: {summary['steps']} steps, t = {summary['t_start']:.1f}..{summary['t_end']:.1f} s, "
-              f"collided={summary['collided']}, reached end={summary['reached_end']}, handovers={summary['handovers']}")
+        rec.index_of(args.ego)
+        if args.ego not in rec.vehicles:
+            raise InputError(f"--ego {args.ego}: track {args.ego} of recording {args.recording:03d} has no route "
+                             "(map matching failed); choose a matched track")
+        if args.out.suffix != ".xml":
+            raise InputError(f"--out {args.out}: give an .xml file name")
+        check_model(cfg, policy)
+        row = export_one(cfg, args.ego, args.out, geo=args.geo, policy=policy)
+        print(f"wrote {args.out}: {row['steps']} steps, t = {row['t_start']:.1f}..{row['t_end']:.1f} s, "
+              f"collided={row['collided']}, reached end={row['reached_end']}, handovers={row['handovers']}, "
+              f"induced collision={row['induced_collision']}")
         return 0
-    return _export_fcd_many(args, factory)
+    return _export_fcd_many(args, cfg, policy, rec)
 
 
-def _export_fcd_many(args: argparse.Namespace, factory: Callable) -> int:
+def _export_fcd_many(args: argparse.Namespace, cfg, policy: str | None, rec) -> int:
     from rich.console import Console
     from rich.progress import Progress
     from rich.table import Table
 
+    from shail_sumo.envs.shail_env import EnvConfig
     from shail_sumo.errors import InputError
-    from shail_sumo.isolation import run_isolated
+    from shail_sumo.evaluation.fcd_export import check_model, export_batch
     from shail_sumo.paths import parse_numbers
-    from shail_sumo.sim.data import load_recording, scenario_manifest
-    from shail_sumo.sim.fcd import export_fcd_batch
 
-    scenario_manifest(args.scenario)
     if args.out.suffix in (".xml", ".gz") or args.out.is_file():
         raise InputError(f"--out {args.out}: with --egos give a directory (one trace per ego goes into it)")
     if args.jobs < 1:
         raise InputError(f"--jobs {args.jobs}: run at least one episode at a time")
-    rec = load_recording(args.scenario, args.recording)
-    egos = [int(e) for e in rec.egos(min_frames=2)] if args.egos.strip() == "all" else \
+    egos = [int(e) for e in rec.egos(EnvConfig().min_ego_frames)] if args.egos.strip() == "all" else \
         parse_numbers(args.egos, "--egos", 10**9, "all, 1-20 or 1,5,9")
-    if args.policy not in ("expert", "idle"):  # a corrupt checkpoint is bad input: found before any episode
-        check = run_isolated(factory)
-        if not check.ok:
-            raise InputError(f"--policy {args.policy}: {check.error}")
+    for ego in egos:  # every ego checked before anything is written
+        rec.index_of(int(ego))
+        if int(ego) not in rec.vehicles:
+            raise InputError(f"--egos: track {ego} of recording {args.recording:03d} has no route (map matching "
+                             "failed); leave it out or use --egos all (routed tracks only)")
+    check_model(cfg, policy)  # a corrupt run or checkpoint is bad input: found before any episode
     con = Console()
     failed: list[dict] = []
     with Progress(console=con, transient=True) as bar:
@@ -269,14 +314,13 @@ def _export_fcd_many(args: argparse.Namespace, factory: Callable) -> int:
                 failed.append(row)
                 bar.console.print(f"[red]ego {row['ego']} failed:[/] {row['error']}")
 
-        rows = export_fcd_batch(args.scenario, args.recording, egos, factory, args.out, geo=args.geo,
-                                reactive=not args.no_reactive, jobs=args.jobs, progress=advance)
+        rows = export_batch(cfg, egos, args.out, geo=args.geo, policy=policy, jobs=args.jobs, progress=advance)
     t = Table(title=f"FCD traces in {args.out}")
-    for col in ("ego", "status", "steps", "collided", "reached end", "handovers"):
+    for col in ("ego", "status", "steps", "collided", "reached end", "handovers", "induced"):
         t.add_column(col, justify="right")
     for r in rows:
         t.add_row(str(r["ego"]), r["status"] if r["status"] == "ok" else f"[red]{r['status']}[/]", str(r["steps"]),
-                  str(r["collided"]), str(r["reached_end"]), str(r["handovers"]))
+                  str(r["collided"]), str(r["reached_end"]), str(r["handovers"]), str(r["induced_collision"]))
     con.print(t)
     ok = len(rows) - len(failed)
     con.print(f"{ok} of {len(rows)} traces written to {args.out} (summary.csv)"
@@ -290,12 +334,10 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--experiment", choices=("A", "B", "C"), default="A",
                    help="A: test FT 000; B: test FT 004; C (trained on 000-003 of several scenes): test 004 of "
                         "--scenario; with --recordings: the experiment the model was trained for")
-    src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--model", choices=("expert", "idm", "sumo"))
-    src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train)")
+    _add_model_source(p, required=True)
     p.add_argument("--scenario", type=Path, required=True, help="converted scenario: FT with recordings 0-4 for experiments A and B, or any scene with --recording")
     p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--no-reactive", action="store_true")
+    _add_traffic(p)
     p.add_argument("--max-egos", type=int, default=None, help="evaluate only the first N test egos (smoke runs)")
     p.add_argument("--expert-from", type=Path, default=None, metavar="EVAL",
                    help="reuse the expert episodes of an earlier evaluation of the same scenario, recordings and "
@@ -321,24 +363,13 @@ def _progress(title: str, total: int | None) -> Iterator[Callable[[int, int], No
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    import json
-
     from rich.console import Console
     from rich.table import Table
 
     from shail_sumo.errors import InputError
     from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
 
-    model, run = args.model, None
-    if args.run is not None:
-        cfg_file = args.run / "config.json"
-        if not cfg_file.is_file():
-            raise InputError(f"{args.run}: not a training run (no config.json); pass a directory made by 'shail-sumo train'")
-        try:
-            model, run = json.loads(cfg_file.read_text())["model"], str(args.run)
-        except (ValueError, KeyError, TypeError):
-            raise InputError(f"{cfg_file}: not a training run's config (unreadable, or no 'model'); pass a "
-                             "directory made by 'shail-sumo train'") from None
+    model, run = _model_of(args)
     if args.max_egos is not None and args.max_egos < 1:
         raise InputError(f"--max-egos {args.max_egos}: give at least 1")
     recordings = None
@@ -350,7 +381,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         from shail_sumo.paths import parse_recordings
 
         recordings = tuple(parse_recordings(args.recordings))
-    cfg = EvalConfig(str(args.scenario), args.experiment, model, not args.no_reactive, max_egos=args.max_egos,
+    cfg = EvalConfig(str(args.scenario), args.experiment, model, _reactive(args), max_egos=args.max_egos,
                      run_dir=run, test_recordings=recordings)
     with _progress(f"{model} on experiment {args.experiment}", None) as advance:
         summary = evaluate(cfg, args.out, advance, expert_from=args.expert_from)
@@ -402,6 +433,7 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                         "out/FT out/EP; each training worker runs one of them)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, help="run directory (policy, config.json, status, checkpoint/, tensorboard/)")
+    _add_traffic(p)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
     p.set_defaults(func=cmd_train)
 
 
@@ -512,7 +544,8 @@ def cmd_train(args: argparse.Namespace) -> int:
 
         hcfg = HAILConfig(safe=args.model == "shail", predictor=args.predictor,
                           early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
-                          recordings=tuple(recs), **({"total_steps": args.steps} if args.steps else {}),
+                          recordings=tuple(recs), reactive=_reactive(args),
+                          **({"total_steps": args.steps} if args.steps else {}),
                           **({"speeds": args.speeds} if args.speeds else {}))
         title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
         args.out.mkdir(parents=True, exist_ok=True)
@@ -526,7 +559,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     if args.model == "gail":
         from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
 
-        gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs),
+        gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs), reactive=_reactive(args),
                           **({"total_steps": args.steps} if args.steps else {}))
         args.out.mkdir(parents=True, exist_ok=True)
         save_run_config(args.out, args.experiment, scenario, gcfg)  # first: --resume reads it
@@ -562,7 +595,7 @@ def _add_table(sub: argparse._SubParsersAction) -> None:
 def cmd_table(args: argparse.Namespace) -> int:
     import json
 
-    from shail_sumo.evaluation.table import collect, render
+    from shail_sumo.evaluation.table import collect, render, render_modes
 
     results = collect(args.runs)
     if args.merge:
@@ -577,6 +610,9 @@ def cmd_table(args: argparse.Namespace) -> int:
             for model, stats in rows.items():
                 results.setdefault(exp, {}).setdefault(model, stats)
     print(render(results, args.format), end="")
+    if args.format == "md" and render_modes(results):
+        print("\nUnder both traffic modes (replay | reactive):\n")
+        print(render_modes(results), end="")
     if args.json:
         args.json.write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
     if args.figure:

@@ -4,6 +4,7 @@ vehicle on a lane of its route every step (the root of the FT crashes, docs/sumo
 from __future__ import annotations
 
 import csv
+import math
 import faulthandler
 import os
 import signal
@@ -143,3 +144,43 @@ def test_ft_every_vehicle_sumo_holds_has_a_lane_every_step(ft0: Path) -> None:
         assert steps > 1500 and vehicle_steps > 10000
     finally:
         sim.close()
+
+
+def _ego_centres(trace: Path, ego: int, length: float) -> dict[float, tuple[float, float]]:
+    """The ego's centre per FCD timestep (SUMO writes the front bumper and a navigational angle)."""
+    import math
+
+    import sumolib
+
+    out = {}
+    for step, veh in sumolib.xml.parse_fast_nested(str(trace), "timestep", ["time"], "vehicle", ["id", "x", "y", "angle"]):
+        if int(veh.id) == ego:
+            h = math.radians(90.0 - float(veh.angle))
+            out[round(float(step.time), 1)] = (float(veh.x) - 0.5 * length * math.cos(h),
+                                               float(veh.y) - 0.5 * length * math.sin(h))
+    return out
+
+
+@pytest.mark.parametrize("model", ["idm", "sumo"])
+def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, tmp_path: Path) -> None:
+    """The traces of ``export-fcd`` are ``evaluate``'s episodes: same egos, steps and ego positions
+    (FCD rounds positions to 0.01 m and angles to 0.01 deg; the front bumper is turned back into the
+    centre here), and the same handover and induced-collision flags."""
+    from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
+    from shail_sumo.evaluation.fcd_export import export_batch
+    from shail_sumo.evaluation.metrics import read_episodes_csv
+
+    cfg = EvalConfig(str(SCN), "A", model, max_egos=4)
+    evaluate(cfg, tmp_path / "eval")
+    episodes = read_episodes_csv(tmp_path / "eval" / "episodes.csv")
+    rows = export_batch(cfg, [e.ego for e in episodes], tmp_path / "fcd", jobs=2)
+    rec = load_recording(SCN, 0)
+    for ep, row in zip(episodes, rows):
+        assert row["ego"] == ep.ego and row["status"] == "ok"
+        assert row["steps"] == len(ep.t) - 1 and row["collided"] == ep.collided
+        assert row["handovers"] == ep.handovers and row["induced_collision"] == ep.induced_collision
+        trace = _ego_centres(tmp_path / "fcd" / row["file"], ep.ego, float(rec.length[rec.index_of(ep.ego)]))
+        worst = max(math.dist(trace[round(float(t), 1)], (x, y)) for t, x, y in zip(ep.t, ep.x, ep.y)
+                    if round(float(t), 1) in trace)
+        assert len(trace) >= len(ep.t) - 1 and worst < 0.05, (ep.ego, worst)
+    assert any(len(ep.t) > 50 for ep in episodes)

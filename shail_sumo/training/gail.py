@@ -7,7 +7,8 @@
 * Reward: r = -log(1 - D(s, a)) (= -log D_gen, the reference's form; always > 0), computed for each
   environment step with the current discriminator by a VecEnv wrapper.
 * Generator: SB3 PPO (MLP 40-40 tanh like the reference's policy, separate value net) on
-  ``SubprocVecEnv`` workers (libsumo runs one simulation per process), reactive traffic on.
+  ``SubprocVecEnv`` workers (libsumo runs one simulation per process), in the reactive world unless
+  ``reactive=False``.
 * Logs to TensorBoard (SB3's logger plus ``gail/*`` discriminator scalars).
 """
 
@@ -51,6 +52,7 @@ class GAILConfig:
     time_limit_s: float = 20.0  # training episodes are cut at 20 s, as the reference's 200-step rollouts
     seed: int = 0
     recordings: tuple[int, ...] = field(default=(0,))
+    reactive: bool = True  # the traffic: the reactive world (True) or pure replay
     checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
 
     def __post_init__(self) -> None:
@@ -181,7 +183,7 @@ def train_gail(scenario: str | Sequence[str], expert: ExpertData, cfg: GAILConfi
 
     run_dir, state = ck.start_run(run_dir, resume)
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
-                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s)
+                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s, reactive=cfg.reactive)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
     at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}

@@ -79,6 +79,7 @@ class HAILConfig:
     seed: int = 0
     recordings: tuple[int, ...] = field(default=(0,))
     checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
+    reactive: bool = True  # the traffic: the reactive world (True) or pure replay
 
     def __post_init__(self) -> None:
         check_adversarial_config(self)
@@ -237,7 +238,7 @@ def train_hail(scenario: str | Sequence[str], expert: ExpertData, cfg: HAILConfi
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
                          cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s,
-                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs)
+                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs, reactive=cfg.reactive)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc, cfg, np.random.default_rng(cfg.seed + 7919))
     options = cfg.option_set()

@@ -35,8 +35,9 @@ def scenario_value(scenarios: Sequence[str]) -> str | list[str]:
 
 
 def training_venv(scenarios: Sequence[str], recordings: Sequence[int], n_envs: int, seed: int, time_limit_s: float,
-                  wrapper_class: Callable | None = None, wrapper_kwargs: dict | None = None):
-    """``n_envs`` forked ``SubprocVecEnv`` workers of ``ShailSumoEnv`` (reactive traffic on), worker
+                  wrapper_class: Callable | None = None, wrapper_kwargs: dict | None = None, reactive: bool = True):
+    """``n_envs`` forked ``SubprocVecEnv`` workers of ``ShailSumoEnv`` (the reactive world, or pure
+    replay with ``reactive=False``), worker
     ``i`` on ``scenarios[i % len(scenarios)]``; seeded as ``make_vec_env(..., seed=seed)``."""
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import SubprocVecEnv
@@ -48,7 +49,7 @@ def training_venv(scenarios: Sequence[str], recordings: Sequence[int], n_envs: i
 
     def make(rank: int) -> Callable:
         kwargs = {"scenario": str(scenarios[rank % len(scenarios)]), "recordings": list(recordings),
-                  "reactive": True, "time_limit_s": time_limit_s}
+                  "reactive": reactive, "time_limit_s": time_limit_s}
 
         def init():
             env = ShailSumoEnv(**kwargs)
