@@ -184,3 +184,6 @@ def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, tmp_path: Path
                     if round(float(t), 1) in trace)
         assert len(trace) >= len(ep.t) - 1 and worst < 0.05, (ep.ego, worst)
     assert any(len(ep.t) > 50 for ep in episodes)
+    umask = os.umask(0o022)
+    os.umask(umask)
+    assert {(tmp_path / "fcd" / r["file"]).stat().st_mode & 0o777 for r in rows} == {0o666 & ~umask}

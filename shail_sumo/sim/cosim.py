@@ -19,7 +19,9 @@ acceleration-controlled ego.
   replay.
 
 SUMO time runs on across episodes (one session per process); ``frame`` is always the *recorded*
-frame (only the FCD export starts SUMO at the ego's first frame, so that the two coincide).
+frame. The FCD export and a SUMO-driven ego start a session of their own at the ego's first frame
+for every episode (SUMO time is then recorded time; SUMO's drivers carry no state from one episode
+to the next).
 """
 
 from __future__ import annotations
@@ -257,8 +259,13 @@ class CoSimulation:
         if not rec.first_frame[k] <= f0 < rec.last_frame[k]:
             raise InputError(f"start frame {f0} is outside track {ego_id}'s frames "
                              f"{rec.first_frame[k]}..{rec.last_frame[k]}")
-        if self.config.fcd_file is not None and self.session is None:
-            self._start(begin_frame=f0)  # FCD timestep t (the step from t) == recorded time t
+        if self.config.ego_driver == "sumo" and self.session is not None:
+            # SUMO's drivers carry state from one episode to the next (its random numbers, junction
+            # waiting times): each episode of a SUMO-driven ego gets a session of its own, so that it
+            # is the same whichever episodes ran before it (in evaluate, export-fcd, a fresh worker)
+            self.close()
+        if (self.config.fcd_file is not None or self.config.ego_driver == "sumo") and self.session is None:
+            self._start(begin_frame=f0)  # SUMO time == recorded time (FCD timestep t is recorded time t)
         self._start()
         t = self.t
         for vid in list(t.vehicle.getIDList()):
