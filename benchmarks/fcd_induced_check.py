@@ -10,7 +10,9 @@ vehicles overlap (by more than 1e-6 m along every axis) at a timestep where the 
 two apart (or one of them not recorded then)? That is the episode's induced collision; the script
 compares it with the ``induced_collision`` column ``export-fcd`` wrote (the simulator's metric) and
 prints both rates and every disagreement. FCD rounds positions to 0.01 m, so a contact within a
-centimetre of touching can read differently; such cases are listed with their depth.
+centimetre of touching can read differently: an episode whose deepest induced overlap in the traces
+is below :data:`ROUNDING` (or that the simulator flags and the traces show within it) is listed
+under ``within_rounding``, not as a disagreement; the exit code is 1 if any disagreement remains.
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 TOL = 1e-6
+#: FCD's position rounding (m): overlaps shallower than this can be the rounding's
+ROUNDING = 0.01
 
 
 def _corners(x: float, y: float, h: float, length: float, width: float) -> list[tuple[float, float]]:
@@ -102,7 +106,7 @@ def main(argv: list[str] | None = None) -> int:
     sizes, poses = read_tracks(args.tracks)
     with open(args.fcd / "summary.csv", newline="") as fh:
         rows = [r for r in csv.DictReader(fh) if r["status"] == "ok"]
-    mine, theirs, disagree = 0, 0, []
+    mine, theirs, disagree, marginal = 0, 0, [], []
     for r in rows:
         ego = int(r["ego"])
         found, d = induced_in_trace(args.fcd / r["file"], ego, sizes, poses)
@@ -110,9 +114,11 @@ def main(argv: list[str] | None = None) -> int:
         mine += found
         theirs += sim
         if found != sim:
-            disagree.append({"ego": ego, "check": found, "simulator": sim, "depth_m": round(d, 4)})
+            (marginal if d < ROUNDING else disagree).append({"ego": ego, "check": found, "simulator": sim,
+                                                               "depth_m": round(d, 4)})
     out = {"fcd": args.fcd.name, "episodes": len(rows), "check_induced_rate": mine / max(len(rows), 1),
-           "simulator_induced_rate": theirs / max(len(rows), 1), "disagreements": disagree}
+           "simulator_induced_rate": theirs / max(len(rows), 1), "disagreements": disagree,
+           "within_rounding": marginal}
     print(json.dumps(out, indent=1))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
