@@ -41,7 +41,7 @@ for mode in replay reactive; do  # the zero-shot test last: the longest evaluati
   done
 done
 run_all() {  # every line of $1 whose --out has no summary.json yet, $JOBS at once
-  grep -v -F -f <(for d in "$OUT"/*/*; do [ -f "$d/summary.json" ] && echo "--out $d"; done; echo "@@none@@") "$1" |
+  (grep -v -F -f <(for d in "$OUT"/*/*; do [ -f "$d/summary.json" ] && echo "--out $d"; done; echo "@@none@@") "$1" || true) |
     xargs -P "$JOBS" -I{} sh -c '{} > /dev/null 2>&1 && echo "done: {}" | sed "s/.*--out /done: /" || echo "FAILED: {}"'
 }
 run_all "$experts_file"

@@ -351,7 +351,8 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
     size ``length`` x ``width``) must respect ahead: per other vehicle ``o`` (row ``me`` is itself)
     with poses ``o_pose`` (n_o, H, 3) at the times ``ht`` (``ht[0] = 0``: now) where ``o_ok``, its
     speeds ``o_speed`` and sizes ``o_len``/``o_wid``: the bumper gap to the first point of the path
-    (look-ahead ``ahead`` from the centre) that ``o``'s box comes within ``margin`` of, at the
+    (look-ahead ``ahead`` from the centre, straight on past the path's end) that ``o``'s box comes
+    within ``margin`` of, at the
     earliest time it does, and ``o``'s speed along the path there (>= 0); ``inf`` gap where none
     binds. An occupation now always binds; a future one binds unless ``may_pass`` (the vehicle has
     the right of way there) and it could pass the point first (accelerating with ``accel`` from
@@ -369,13 +370,22 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
     h0 = _interp_at(j0, sc, ps, ph)
     c0, s0_ = math.cos(h0), math.sin(h0)
     lim = 0.5 * width + margin
-    # the look-ahead points (clipped to the path's end), their headings and bounding box, once
+    # the look-ahead points, their headings and bounding box, once; past the path's end (a track
+    # whose recording ends there) the look-ahead goes on straight along its last heading, so that
+    # what stands beyond the end is seen
     n_a = ahead.shape[0]
     qx = np.empty(n_a)
     qy = np.empty(n_a)
     qh = np.empty(n_a)
+    n_p = ps.shape[0]
+    xe, ye, he = px[n_p - 1], py[n_p - 1], ph[n_p - 1]
     for i in range(n_a):
-        x = min(max(s0 + ahead[i], 0.0), s_end)
+        x = max(s0 + ahead[i], 0.0)
+        if x > s_end:
+            qx[i] = xe + (x - s_end) * math.cos(he)
+            qy[i] = ye + (x - s_end) * math.sin(he)
+            qh[i] = he
+            continue
         j = _locate(x, ps)
         qx[i] = _interp_at(j, x, ps, px)
         qy[i] = _interp_at(j, x, ps, py)

@@ -590,16 +590,7 @@ class CoSimulation:
         """The replayed vehicles of rows ``start:stop`` of frame ``f`` to hand over
         (:func:`handover_all`; the controlled vehicles predicted as :meth:`_check_handover` says)."""
         rec = self.rec
-        if self._sumo_ego:
-            e_pose = np.empty((len(hf), 3))
-            e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
-            e_on, e_off = np.ones(len(hf), bool), False
-        else:
-            p = self.ego_path
-            s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(rec.first_frame[self.ego_k]), hf)
-            e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf,
-                                           DT, LAG_BAND, DV_BAND)
-            e_off = abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
+        e_pose, e_on, e_off = self._ego_future(f, hf)
         g = self._group_arrays()
         group, ks = g["group"], g["ks"]
         offsets, points = rec.flat_paths
@@ -618,10 +609,20 @@ class CoSimulation:
         jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
         self._hand_over(k, path, float(path.s_at_frame[jj]), min(float(path.speed_at_frame[jj]), v_max))
 
-    def _schedule(self, path: RecordedPath, first: int, f: int, hf: np.ndarray) -> tuple[float, float, np.ndarray]:
-        """A path's recorded arc length and speed at frame ``f``, and its arc lengths at ``f + hf``
-        (held at its ends)."""
-        return schedule_at(path.s_at_frame, path.speed_at_frame, f - first, hf)
+    def _ego_future(self, f: int, hf: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+        """The ego's predicted poses (H, 3) ``hf`` frames after ``f``, whether still on its path
+        then (H,), and whether it is off its recorded schedule: along its recorded motion offset by
+        its lag (:func:`predict_on_path`), or, when SUMO drives it, at constant speed and yaw rate
+        from where SUMO has it (:meth:`_ego_prediction`; never off schedule)."""
+        if self._sumo_ego:
+            e_pose = np.empty((len(hf), 3))
+            e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
+            return e_pose, np.ones(len(hf), bool), False
+        p = self.ego_path
+        s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(self.rec.first_frame[self.ego_k]), hf)
+        e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf, DT,
+                                       LAG_BAND, DV_BAND)
+        return e_pose, e_on, abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
 
     def _group_arrays(self) -> dict:
         """The handed-over vehicles in their order, their track indices, lengths and widths as
@@ -706,10 +707,7 @@ class CoSimulation:
         :data:`DV_BAND`), or driven by SUMO (inserted: it may be anywhere)."""
         if self._sumo_ego:
             return self._ego_seen
-        rec = self.rec
-        p = self.ego_path
-        s_rec, v_rec, _ = self._schedule(p, int(rec.first_frame[self.ego_k]), self.frame, self._hf_check[:0])
-        return abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
+        return self._ego_future(self.frame, self._hf_check[:0])[2]
 
     def _hide(self, k: int) -> None:
         self._skip.add(k)
@@ -758,15 +756,7 @@ class CoSimulation:
         rec = self.rec
         sl = self._rows
         hf = self._hf_conf
-        if self._sumo_ego:
-            e_pose = np.empty((len(hf), 3))
-            e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
-            e_on = np.ones(len(hf), bool)
-        else:
-            p = self.ego_path
-            s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(rec.first_frame[self.ego_k]), hf)
-            e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf,
-                                           DT, LAG_BAND, DV_BAND)
+        e_pose, e_on, _ = self._ego_future(f, hf)
         g = self._group_arrays()
         group, ks = g["group"], g["ks"]
         s_now = np.array([r.s for r in group])
