@@ -267,7 +267,7 @@ def test_the_free_prediction_is_how_the_simulation_moves_a_handed_over_vehicle()
         for n in range(20):
             jj = j0 + n + 1
             cap = float(p.s_at_frame[jj]) if jj < len(p.s_at_frame) else math.inf
-            s_new, v = schedule_step(s, v, free_speed(s, v, p.s_at_frame, p.speed_at_frame), cap, 0.1)
+            s_new, v = schedule_step(s, v, free_speed(s, v, p.s_at_frame, p.speed_at_frame, 0.1), cap, 0.1)
             assert s_new <= max(cap, s) and s_new >= s  # never ahead of the schedule, never backwards
             s = s_new
             path.append(min(s, p.length))

@@ -86,16 +86,16 @@ FREE_MIN_SPEED = 0.5
 
 
 @njit(cache=True, nogil=True)
-def free_speed(s: float, v: float, s_frames: np.ndarray, v_frames: np.ndarray) -> float:
-    """A handed-over vehicle's speed after one step of free driving from arc length ``s`` and speed
-    ``v``: towards the speed recorded where it is (first passage of ``s`` in the recorded arc
+def free_speed(s: float, v: float, s_frames: np.ndarray, v_frames: np.ndarray, dt: float) -> float:
+    """A handed-over vehicle's speed after one step (``dt``) of free driving from arc length ``s`` and
+    speed ``v``: towards the speed recorded where it is (first passage of ``s`` in the recorded arc
     lengths per frame ``s_frames``, speeds ``v_frames``)."""
     n = s_frames.shape[0]
     k = np.searchsorted(s_frames, s)
     vf = max(v_frames[min(k, n - 1)], FREE_MIN_SPEED)
     if vf > v:
-        return min(vf, v + FREE_ACCEL * 0.1)
-    return max(vf, v - FREE_DECEL * 0.1)
+        return min(vf, v + FREE_ACCEL * dt)
+    return max(vf, v - FREE_DECEL * dt)
 
 
 @njit(cache=True, nogil=True)
@@ -127,7 +127,7 @@ def predict_free(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
         while step < hf[h]:
             jj = j_now + step + 1
             cap = s_frames[jj] if jj < nf else np.inf
-            s, v = schedule_step(s, v, free_speed(s, v, s_frames, v_frames), cap, dt)
+            s, v = schedule_step(s, v, free_speed(s, v, s_frames, v_frames, dt), cap, dt)
             step += 1
         x = min(s, s_end)
         on[h] = x < s_end - 1e-6
@@ -200,12 +200,14 @@ def predict_hold_many(offsets: np.ndarray, points: np.ndarray, ks: np.ndarray, s
 
 @njit(cache=True, nogil=True)
 def recorded_at(ks: np.ndarray, frame: int, hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray,
-                trk_start: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray) -> tuple:
-    """The recorded poses (n, H, 3) of tracks ``ks`` at the frames ``frame + hf``, and whether they
-    are recorded then (n, H)."""
+                trk_start: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray,
+                trk_v: np.ndarray) -> tuple:
+    """The recorded poses (n, H, 3) of tracks ``ks`` at the frames ``frame + hf``, whether they are
+    recorded then (n, H), and their recorded speeds (n, H)."""
     n = ks.shape[0]
     pose = np.zeros((n, hf.shape[0], 3))
     ok = np.zeros((n, hf.shape[0]), np.bool_)
+    speed = np.zeros((n, hf.shape[0]))
     for i in range(n):
         k = ks[i]
         for h in range(hf.shape[0]):
@@ -216,8 +218,9 @@ def recorded_at(ks: np.ndarray, frame: int, hf: np.ndarray, first_frame: np.ndar
             pose[i, h, 0] = trk_x[r]
             pose[i, h, 1] = trk_y[r]
             pose[i, h, 2] = trk_h[r]
+            speed[i, h] = trk_v[r]
             ok[i, h] = True
-    return pose, ok
+    return pose, ok, speed
 
 
 @njit(cache=True, nogil=True)
@@ -291,34 +294,19 @@ def replayed_futures(start: int, stop: int, row_track: np.ndarray, hidden: np.nd
                      first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray, trk_x: np.ndarray,
                      trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray) -> tuple:
     """The replayed vehicles of a frame (rows ``start:stop``, tracks not ``hidden``) at the frames
-    ``frame + hf``: track indices (n,), poses (n, H, 3), whether recorded then (n, H) and the
-    recorded speeds (n, H)."""
+    ``frame + hf``: track indices (n,), and their :func:`recorded_at` poses (n, H, 3), whether
+    recorded then (n, H) and speeds (n, H)."""
     n = 0
     for i in range(start, stop):
         if not hidden[row_track[i]]:
             n += 1
-    n_h = hf.shape[0]
     ks = np.empty(n, np.int64)
-    pose = np.zeros((n, n_h, 3))
-    ok = np.zeros((n, n_h), np.bool_)
-    speed = np.zeros((n, n_h))
     a = 0
     for i in range(start, stop):
-        k = row_track[i]
-        if hidden[k]:
-            continue
-        ks[a] = k
-        for h in range(n_h):
-            fr = frame + hf[h]
-            if fr < first_frame[k] or fr > last_frame[k]:
-                continue
-            j = trk_start[k] + fr - first_frame[k]
-            pose[a, h, 0] = trk_x[j]
-            pose[a, h, 1] = trk_y[j]
-            pose[a, h, 2] = trk_h[j]
-            speed[a, h] = trk_v[j]
-            ok[a, h] = True
-        a += 1
+        if not hidden[row_track[i]]:
+            ks[a] = row_track[i]
+            a += 1
+    pose, ok, speed = recorded_at(ks, frame, hf, first_frame, last_frame, trk_start, trk_x, trk_y, trk_h, trk_v)
     return ks, pose, ok, speed
 
 
@@ -486,8 +474,8 @@ def handover_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: floa
                  s_all: np.ndarray, v_all: np.ndarray, ks: np.ndarray, s: np.ndarray, v: np.ndarray, a: np.ndarray,
                  j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray, rows_k: np.ndarray, rows_xy: np.ndarray,
                  skip: np.ndarray, frame: int, hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray,
-                 trk_start: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, length: np.ndarray,
-                 width: np.ndarray, dt: float, tol: float) -> np.ndarray:
+                 trk_start: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray,
+                 length: np.ndarray, width: np.ndarray, dt: float, tol: float) -> np.ndarray:
     """:func:`handover_by_futures` against every controlled vehicle in one call: the ego by its
     prediction (``e_pose``/``e_on``; with ``e_hold`` also its current acceleration held from
     ``e_s``/``e_v``/``e_a`` along its track ``e_k``'s path), every handed-over vehicle (tracks
@@ -518,7 +506,7 @@ def handover_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: floa
         e_p, e_o = predict_hold_many(offsets, points, ek, np.full(1, e_s), np.full(1, e_v), np.full(1, e_a), hf, dt)
         pose[n_c - 1], on[n_c - 1] = e_p[0], e_o[0]
         c_len[n_c - 1], c_wid[n_c - 1], c_k[n_c - 1] = e_len, e_wid, e_k
-    c_rec, c_ok = recorded_at(c_k, frame, hf, first_frame, last_frame, trk_start, trk_x, trk_y, trk_h)
+    c_rec, c_ok, _ = recorded_at(c_k, frame, hf, first_frame, last_frame, trk_start, trk_x, trk_y, trk_h, trk_v)
     reach = n_h * dt * (v_max + 25.0) + 10.0
     return handover_by_futures(pose, on, c_len, c_wid, c_rec, c_ok, rows_k, rows_xy, skip, frame, hf, first_frame,
                                last_frame, trk_start, trk_x, trk_y, trk_h, length, width, reach, tol)

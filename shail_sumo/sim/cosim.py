@@ -40,7 +40,6 @@ from shail_sumo.features.kernels import (
     DECISION_BAND,
     SCREEN_MARGIN,
     any_pair_may_touch,
-    path_poses,
     scene_contacts,
     touch_pairs,
 )
@@ -198,8 +197,8 @@ class CoSimulation:
         self.rec: RecordingData | None = None
         self._in_sumo: set[int] = set()  # track indices with a SUMO vehicle
         self.reactive: dict[int, _Reactive] = {}
-        self._rpaths_key: tuple[int, ...] | None = None  # the group _rpaths holds
-        self._rpaths: tuple = ()
+        self._garrays_key: tuple[int, ...] | None = None  # the group _garrays holds (_group_arrays)
+        self._garrays: dict = {}
         self._pairs = np.zeros((64, 2), np.int64)  # scene_contacts' candidate pairs (a scratch buffer)
         # per recording, per frame: its rows, tracks, and (track, moveToXY arguments) per row (filled lazily)
         self._frames_cache: dict[int, dict[int, tuple[slice, set[int], list[tuple[int, tuple]]]]] = {}
@@ -273,8 +272,7 @@ class CoSimulation:
         self._in_sumo.clear()
         self.reactive.clear()
         self._pending: list[int] = []  # vehicles waiting to enter until their entry is clear, in order
-        self._rpaths_key = None  # track indices of another recording mean other vehicles
-        self._garrays_key = None
+        self._garrays_key = None  # track indices of another recording mean other vehicles
         self._minor_link.clear()  # the same vehicle id is another track in another recording
         self.handover_total = 0
         self.rec = rec
@@ -489,7 +487,8 @@ class CoSimulation:
         # the handed-over ones by their state
         if self.reactive:
             extra = np.array([r.row for r in self.reactive.values()])
-            extra_ids, reactive_ids = self._reactive_group()[:2]
+            g = self._group_arrays()
+            extra_ids, reactive_ids = g["track_ids"], g["track_id_tuple"]
         else:
             extra, extra_ids, reactive_ids = _NO_EXTRA, _NO_ROWS, ()
         x, y, h = self._pose
@@ -600,7 +599,7 @@ class CoSimulation:
                             np.array([r.v for r in group]), np.array([r.a for r in group]), f - rec.first_frame[ks],
                             g["length"], g["width"], rec.row_track[start:stop], rec.row_xy[start:stop],
                             self._skip_mask, f, hf, rec.first_frame, rec.last_frame, rec.trk_start, rec.trk_x,
-                            rec.trk_y, rec.trk_h, rec.length, rec.width, DT, PENETRATION_TOL)
+                            rec.trk_y, rec.trk_h, rec.trk_v, rec.length, rec.width, DT, PENETRATION_TOL)
 
     def _hand_over_recorded(self, k: int, f: int, v_max: float = math.inf) -> None:
         """Hand vehicle ``k`` over at its recorded state of frame ``f`` (speed at most ``v_max``)."""
@@ -625,24 +624,22 @@ class CoSimulation:
         return e_pose, e_on, abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
 
     def _group_arrays(self) -> dict:
-        """The handed-over vehicles in their order, their track indices, lengths and widths as
-        arrays (rebuilt when the group changes)."""
+        """The handed-over vehicles in their order, their track indices, track ids (array and
+        tuple), lengths and widths (rebuilt when the group changes)."""
         key = tuple(self.reactive)
         if self._garrays_key != key:
             group = list(self.reactive.values())
+            tids = tuple(r.track_id for r in group)
             self._garrays = {"group": group, "ks": np.array([r.k for r in group], np.int64),
+                             "track_ids": np.array(tids, np.int64), "track_id_tuple": tids,
                              "length": np.array([r.length for r in group]), "width": np.array([r.width for r in group])}
             self._garrays_key = key
         return self._garrays
 
     def _ego_prediction(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The ego's predicted centres and headings ``t`` seconds ahead: at constant speed along its
-        recorded path, or, when SUMO drives it (it leaves that path: other lane, waiting at a yield
-        line), at constant speed and yaw rate from where SUMO has it."""
-        if not self._sumo_ego:  # RecordedPath.poses, compiled
-            p = self.ego_path
-            px, py, ph = path_poses(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, t)
-            return px, py, ph
+        """A SUMO-driven ego's predicted centres and headings ``t`` seconds ahead: it leaves its
+        recorded path (other lane, waiting at a yield line), so at constant speed and yaw rate from
+        where SUMO has it."""
         x, y, h = self._pose
         v, w = self.ego_v, min(max(self.ego_yaw_rate, -1.0), 1.0)  # a lane switch's jump is no turn
         ph = h + w * t
@@ -710,6 +707,7 @@ class CoSimulation:
         return self._ego_future(self.frame, self._hf_check[:0])[2]
 
     def _hide(self, k: int) -> None:
+        """Vehicle ``k`` is no longer drawn from the recording (handed over, or waiting to enter)."""
         self._skip.add(k)
         self._skip_mask[k] = True
         self._hidden[k] = True
@@ -736,18 +734,7 @@ class CoSimulation:
         self.reactive[k] = _Reactive(k, path, s, v, vid=vids_of(rec, k), length=float(rec.length[k]),
                                      width=float(rec.width[k]), min_gap=min_gap,
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
-        self._skip.add(k)
-        self._skip_mask[k] = True
-        self._hidden[k] = True
-
-    def _reactive_group(self) -> tuple:
-        """The handed-over vehicles' track ids (array and tuple), rebuilt when the group changes."""
-        key = tuple(self.reactive)
-        if self._rpaths_key != key:
-            tids = tuple(r.track_id for r in self.reactive.values())
-            self._rpaths = (np.array(tids, np.int64), tids)
-            self._rpaths_key = key
-        return self._rpaths
+        self._hide(k)
 
     def _conflicts(self, f: int) -> np.ndarray:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
@@ -807,7 +794,7 @@ class CoSimulation:
         for r, cons in zip(list(self.reactive.values()), self._conflicts(f)):
             v = r.v
             p = r.path
-            v_next = free_speed(r.s, v, p.s_at_frame, p.speed_at_frame)
+            v_next = free_speed(r.s, v, p.s_at_frame, p.speed_at_frame, DT)
             j = f + 1 - int(rec.first_frame[r.k])
             s_cap = float(p.s_at_frame[j]) if j < len(p.s_at_frame) else math.inf  # its recorded schedule
             for gap, lead in cons[np.isfinite(cons[:, 0])].tolist():
