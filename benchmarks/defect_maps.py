@@ -1,4 +1,4 @@
-"""The fidelity benchmark on the hand-made defect maps of issue 13 (the same maps the tests use).
+"""The fidelity benchmark on the hand-made defect maps (the same maps the tests use).
 
 Each map (and, where the defect is about routes, a recorded track on it) is written into a data root
 laid out as INTERACTION's (``maps/<name>.osm``, ``recorded_trackfiles/<name>/vehicle_tracks_000.csv``),

@@ -1,4 +1,4 @@
-"""Lane lengths against lane shapes in converted SUMO networks (issue 13, point 2): SUMO moves
+"""Lane lengths against lane shapes in converted SUMO networks: SUMO moves
 vehicles by a lane's ``length``, so a length far from its shape's makes SUMO-driven vehicles jump
 or crawl there.
 

@@ -1,7 +1,8 @@
-"""What the placement of issue 12 costs SUMO: a bare replay of one recording (every routed vehicle
-added, placed with moveToXY every step, removed; no ego, no features) with the old placement
-(keepRoute 2, 5 m radius, no sublane model) against the new one (keepRoute 1, 100 m, sublane model at
-1 m), alternating, each in a fresh process; medians of steps/s and of the paired ratios.
+"""What the simulator's vehicle placement costs SUMO: a bare replay of one recording (every routed
+vehicle added, placed with moveToXY every step, removed; no ego, no features) with a plain placement
+(``old`` in the JSON: keepRoute 2, 5 m radius, no sublane model) against the simulator's (``new``:
+keepRoute 1, 100 m, sublane model at 1 m), alternating, each in a fresh process; medians of steps/s
+and of the paired ratios.
 
     python benchmarks/placement_cost.py --scenario out/FT --recording 0 --steps 20000 --repeat 5
 """
@@ -28,7 +29,7 @@ def replay(scenario: str, recording: int, steps: int, placement: str) -> dict:
     from speed import bare_replay
 
     keep, radius, lat = PLACEMENTS[placement]
-    if lat is None:  # the old session: SumoSession without --lateral-resolution (this child process only)
+    if lat is None:  # the plain placement: SumoSession without --lateral-resolution (this child process only)
         orig = SumoSession.args
 
         def args(self):
@@ -65,8 +66,8 @@ def main() -> int:
     for k in ("old", "new"):
         print(f"{k}: {res[k]['steps_per_s']:.0f} steps/s ({1e6 / res[k]['steps_per_s']:.0f} us per step), "
               f"vehicles without a lane {100 * res[k]['off_lane_share']:.2f} % (sampled every 50 steps)")
-    print(f"new placement: {res['new_time_per_step_vs_old']:.2f}x the time per step of the old (median of "
-          f"{args.repeat} paired runs)")
+    print(f"the simulator's placement (new): {res['new_time_per_step_vs_old']:.2f}x the time per step of the "
+          f"plain one (old; median of {args.repeat} paired runs)")
     if args.json:
         args.json.write_text(json.dumps(res, indent=1) + "\n")
     return 0

@@ -124,7 +124,7 @@ def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped
     rate = steps / (time.perf_counter() - t0)
     if own:
         env.close()
-    else:  # libsumo: one session per process, and the bare runs need theirs; the next reset restarts it
+    else:  # libsumo: one SUMO session per process, and the bare runs need theirs; the next reset restarts it
         env.unwrapped.sim.close()
     return {"steps_per_s": rate, "episodes": episodes, "handovers": handovers}
 

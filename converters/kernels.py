@@ -4,7 +4,7 @@ The fit asks, for every track and every edge of its route, which of the track's 
 lane of that edge (FT 000-004: about 11,600 such calls, each over ~100 points and ~100 lane
 segments). With numpy each call costs tens of array operations of about a microsecond each whatever
 their size; :func:`lane_points` does the same arithmetic in one compiled loop, and :func:`thin` the
-point thinning that was a Python loop. ``tests/test_traffic_lanes.py`` checks both against the
+point thinning in another. ``tests/test_traffic_lanes.py`` checks both against the
 numpy computations (``converters.geometry.project_onto_polyline`` and ``numpy.interp``); the
 interpolation is :func:`shail_sumo.features.kernels._interp`, the simulator's.
 

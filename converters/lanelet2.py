@@ -171,7 +171,7 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
     belongs, a member role the element does not have, a lanelet naming a missing element) costs that
     member, and the element when it is left without priority or yield lanelets, as Lanelet2's own
     loader keeps going: each one is a line of :attr:`LaneletMap.warnings`. ``strict``: a
-    :class:`MapError` instead (the behaviour before). A member in a role Lanelet2 does not define
+    :class:`MapError` instead. A member in a role Lanelet2 does not define
     is ignored with a warning either way."""
     p = Path(path)
     if not p.is_file():

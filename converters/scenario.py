@@ -40,7 +40,8 @@ from shail_sumo.errors import ConversionError, InputError
 #: recordings, else ``lanelet``.
 LANE_GEOMETRIES = ("auto", "lanelet", "traffic")
 
-#: What the traffic geometry comes with unless a config says otherwise (measured on FT 000-004, session 17:
+#: What the traffic geometry comes with unless a config says otherwise (measured on FT 000-004 with
+#: ``benchmarks/fidelity.py --all``:
 #: route length error median 1.7-2.0 %, p90 6.4-7.4 %, against 5.0-6.4 / 12.1-14.5 % without them and
 #: 6.9-7.7 / 12.0-15.0 % with the lanelet geometry; README "Lane geometry"):
 #: road pieces shorter than this between two junctions become junction (``NetworkConfig.join_short_roads``)

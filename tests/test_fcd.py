@@ -110,9 +110,9 @@ def ft0(tmp_path_factory) -> Path:
 
 
 @needs_data
-def test_ft_egos_that_crashed_sumo_export(ft0: Path, tmp_path: Path) -> None:
-    """Egos 15, 20 and 50 of FT 000 (and 18, 42) ended in a segmentation fault of SUMO's FCD writer
-    while vehicles were placed off every lane (keepRoute 2, 5 m radius)."""
+def test_ft_egos_that_crash_a_plain_placement_export(ft0: Path, tmp_path: Path) -> None:
+    """Egos 15, 20 and 50 of FT 000 (and 18, 42) end in a segmentation fault of SUMO's FCD writer when
+    vehicles are placed off every lane (keepRoute 2, 5 m radius); with the simulator's placement they export."""
     egos = [15, 18, 20, 42, 50]
     proc = _cli("export-fcd", "--scenario", str(ft0), "--recording", "0", "--egos", ",".join(map(str, egos)),
                 "--jobs", "2", "--out", str(tmp_path / "fcd"))

@@ -904,10 +904,10 @@ def test_length_error_on_the_map_leaves_out_what_was_driven_off_it(index: object
 
 @pytest.mark.skipif(not (_SHARED / "maps").is_dir(), reason=f"INTERACTION data not found at {_SHARED}")
 def test_the_default_conversion_of_ft_003_meets_every_route_target(tmp_path: Path) -> None:
-    """Issue 13's targets on the default conversion of FT 003: every track routed, >= 99 % of the points
+    """The fidelity targets on the default conversion of FT 003: every track routed, >= 99 % of the points
     on the map in their route lanes, route length error median <= 5 %, p90 <= 10 %, no route > 30 %
-    longer (track 2, which starts mid-turn beside the 4.8 m lanelet 30035#1, was 34 % longer before the
-    road beside stream junctions was kept out of joined junctions), every right_of_way element held."""
+    longer (track 2 starts mid-turn beside the 4.8 m lanelet 30035#1: joining the road beside a stream
+    stretch into a junction makes its route 34 % longer), every right_of_way element held."""
     from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
 
     scene = "DR_USA_Roundabout_FT"

@@ -121,7 +121,7 @@ def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, sec
         outs.append(out)
     md = render(collect(outs[:1]))
     assert "| C on SYN_Roundabout 004 | SHAIL (smooth, 300) |" in md, md
-    # one scene for C, several for A: refused with the fix, nothing written
+    # one scene for C, several for A, one scene twice: refused, nothing written
     for argv, says in ((["--experiment", "C", "--scenario", str(SYNTHETIC_SCENARIO)], "two or more"),
                        (["--experiment", "A", "--scenario", str(SYNTHETIC_SCENARIO), str(second_scene)],
                         "--experiment C"),

@@ -35,7 +35,7 @@ def test_interp_is_numpys_interp_bit_for_bit() -> None:
 
 def _first_touch_numpy(path: RecordedPath, s0: float, ahead: np.ndarray, width: float, o: np.ndarray,
                        ol: np.ndarray, ow: np.ndarray, skip: int, margin: float = 0.3) -> tuple[int, int, float]:
-    """The numpy computation the kernel replaced (poses along the path, then the first touch)."""
+    """The numpy computation the kernel compiles (poses along the path, then the first touch)."""
     qx, qy, qh = path.poses(s0 + ahead)
     ow = ow.copy()
     if skip >= 0:

@@ -1,4 +1,4 @@
-"""Lane lengths that match lane shapes (issue 13, point 2), on tiny hand-made maps.
+"""Lane lengths that match lane shapes, on tiny hand-made maps.
 
 SUMO moves vehicles by a lane's ``length``. netconvert gives every lane of an edge the edge's length
 and every lane of a straight junction passage (one internal edge) their average, so two neighbour

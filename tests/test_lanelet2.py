@@ -401,7 +401,7 @@ def test_broken_references(tmp_path: Path, what: str, fragment: str) -> None:
 
 
 def test_right_of_way_naming_a_missing_lanelet(tmp_path: Path) -> None:
-    """strict: the map is refused, as before; by default the member and its element are dropped with a warning."""
+    """strict: the map is refused; by default the member and its element are dropped with a warning."""
     m = mf.merge()
     rel = m.relations[50000]
     rel.members = [(t, 30099 if role == "yield" else r, role) for t, r, role in rel.members]

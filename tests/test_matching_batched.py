@@ -1,8 +1,8 @@
 """The matcher's batched searches give what a plain per-point search gives.
 
 ``Matcher._candidates_all`` scores every (point, lane segment) pair of a track in one vectorised pass,
-through the grid index; ``Matcher._positions`` places many points on one edge at once. Both replaced
-per-point loops (FT 000-004 converted in 9.7-10.3 s of CPU before, 5.3-5.9 s after). Here they are checked
+through the grid index; ``Matcher._positions`` places many points on one edge at once. With them
+FT 000-004 convert in 5.3-5.9 s of CPU, against 9.7-10.3 s with per-point loops. Here they are checked
 against a brute-force reference written out point by point over *every* segment (no grid), on a
 hand-made roundabout with junction passages: the same candidate states, costs and distances, the
 same lanes and positions.

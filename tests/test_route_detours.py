@@ -1,4 +1,4 @@
-"""Routes that follow what was driven (issue 13, point 3), on tiny hand-made maps.
+"""Routes that follow what was driven, on tiny hand-made maps.
 
 * A two-way road with dead ends: the network has a U-turn at each dead end (``dead_end_turnarounds``).
   A car that turns round in the middle of the road must not be routed to the dead end and back (a

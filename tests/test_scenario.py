@@ -85,7 +85,7 @@ def test_synthetic_right_of_way_and_manifest(synthetic: Path) -> None:
 
 
 def test_committed_scenario_is_current(synthetic: Path) -> None:
-    """sumo_nets/ holds what the converter makes of the embedded scene today."""
+    """sumo_nets/ holds exactly what the converter makes of the embedded scene."""
     for tag in ("000", "004"):
         fresh = (synthetic / "recordings" / f"{tag}.rou.xml").read_text()
         committed = (SYNTHETIC_SCENARIO / "recordings" / f"{tag}.rou.xml").read_text()

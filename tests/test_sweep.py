@@ -297,7 +297,7 @@ def test_configs_in_the_repository_are_valid() -> None:
 
 # ------------------------------------------------------- experiment C and [[zero_shot]]: the plan only
 
-NEW = """
+C_AND_ZERO_SHOT = """
 scenario = "{scenario}"
 c_scenarios = ["{scenario}", "{second}"]
 experiments = ["A"]
@@ -331,7 +331,7 @@ def second_scene(tmp_path_factory) -> Path:
     return d
 
 
-def write_new(tmp: Path, text: str, second: Path, name: str = "new.toml") -> Path:
+def write_config(tmp: Path, text: str, second: Path, name: str = "c_zero_shot.toml") -> Path:
     p = tmp / name
     p.write_text(text.replace("{scenario}", str(SYNTHETIC_SCENARIO)).replace("{second}", str(second)))
     return p
@@ -341,9 +341,9 @@ def argvs(jobs) -> list[tuple[str, ...]]:
     return [j.argv for j in jobs]
 
 
-def test_plan_without_the_new_keys_is_unchanged(tmp_path) -> None:
-    """tiny_sweep.toml plans what it planned before experiment C and [[zero_shot]]: the same jobs in the
-    same order, the same argv, directories, dependencies, keys and sweep_run.json specs."""
+def test_plan_without_c_or_zero_shot_keys(tmp_path) -> None:
+    """tiny_sweep.toml, without c_scenarios and [[zero_shot]], plans experiment A only: these jobs in this
+    order, with these argv, directories, dependencies, keys and sweep_run.json specs, and no test scene."""
     from shail_sumo.training.sweep import load_config, plan
 
     out = tmp_path / "out"
@@ -376,7 +376,7 @@ def test_plan_without_the_new_keys_is_unchanged(tmp_path) -> None:
     assert [j.key for j in jobs] == ["A gail seed 1 train", "A gail seed 2 train", "A bc seed 1 train",
                                      "A bc seed 2 train", "A expert eval", "A bc seed 1 eval", "A bc seed 2 eval",
                                      "A gail seed 1 eval", "A gail seed 2 eval"]
-    assert all(j.test is None and "test" not in j.record() for j in jobs)  # sweep.json lists them as before
+    assert all(j.test is None and "test" not in j.record() for j in jobs)  # sweep.json lists no test for them
     assert jobs[5].spec() == {"kind": "eval", "experiment": "A", "name": "bc", "model": "bc", "seed": 1,
                               "argv": ["evaluate", "--experiment", "A", "--run", "<TRAIN>", "--scenario", s,
                                        "--out", "<RUN>", "--max-egos", "3"]}
@@ -385,7 +385,7 @@ def test_plan_without_the_new_keys_is_unchanged(tmp_path) -> None:
 def test_plan_of_experiment_c(tmp_path, second_scene) -> None:
     from shail_sumo.training.sweep import load_config, plan
 
-    cfg = load_config(write_new(tmp_path, NEW, second_scene))
+    cfg = load_config(write_config(tmp_path, C_AND_ZERO_SHOT, second_scene))
     s1, s2 = str(SYNTHETIC_SCENARIO), str(second_scene.resolve())
     assert cfg.c_scenarios == (s1, s2)
     out = tmp_path / "out"
@@ -412,7 +412,7 @@ def test_plan_of_experiment_c(tmp_path, second_scene) -> None:
     assert [j.train_dir for j in jobs[1:]] == [None, None, train.dir, train.dir]
     assert [j.test for j in jobs[1:]] == ["SYN_Roundabout 004", "SYN_Copy 004"] * 2
     assert jobs[4].key == "C bc seed 1 eval on SYN_Copy 004"
-    # A is planned as before, on the one scenario
+    # A is planned on the one scenario
     a = [j for j in plan(cfg, out) if j.experiment == "A" and j.kind == "train"]
     assert [j.argv[j.argv.index("--scenario") + 1:j.argv.index("--seed")] for j in a] == [(s1,), (s1,)]
     from shail_sumo.cli import build_parser
@@ -424,7 +424,7 @@ def test_plan_of_experiment_c(tmp_path, second_scene) -> None:
 def test_plan_of_zero_shot_tests(tmp_path, second_scene) -> None:
     from shail_sumo.training.sweep import load_config, plan
 
-    cfg = load_config(write_new(tmp_path, NEW, second_scene))
+    cfg = load_config(write_config(tmp_path, C_AND_ZERO_SHOT, second_scene))
     (z,) = cfg.zero_shot
     assert (z.experiment, z.recordings, z.numbers, z.models, z.tag) == ("A", "1,3", (1, 3), ("expert", "gail"),
                                                                          "SYN_Copy_1,3")
@@ -448,9 +448,9 @@ def test_plan_of_zero_shot_tests(tmp_path, second_scene) -> None:
         assert j.seed == seed and j.dir.startswith(j.train_dir + "/")
     assert {j.test for j in zero} == {"SYN_Copy 001,003 (zero-shot)"}
     # models = [...] picks (in the config's order); an entry for C tests C's runs
-    extra = NEW + "[[zero_shot]]\nexperiment = \"C\"\nscenario = \"{scenario}\"\nrecordings = \"0 - 2\"\n" \
+    extra = C_AND_ZERO_SHOT + "[[zero_shot]]\nexperiment = \"C\"\nscenario = \"{scenario}\"\nrecordings = \"0 - 2\"\n" \
                   "models = [\"bc\", \"expert\"]\n"
-    cfg = load_config(write_new(tmp_path, extra, second_scene, "more.toml"))
+    cfg = load_config(write_config(tmp_path, extra, second_scene, "more.toml"))
     assert cfg.zero_shot[1].models == ("expert", "bc") and cfg.zero_shot[1].tag == "SYN_Roundabout_0-2"
     more = [j.dir for j in plan(cfg, out) if Path(j.dir).name == "zero_shot_SYN_Roundabout_0-2"]
     assert more == [f"{o}/C/expert/zero_shot_SYN_Roundabout_0-2", f"{o}/C/bc/seed_1/zero_shot_SYN_Roundabout_0-2"]
@@ -461,9 +461,9 @@ def test_plan_reusing_the_expert(tmp_path, second_scene) -> None:
     recordings, evaluate arguments) gets --expert-from that evaluation and waits for it."""
     from shail_sumo.training.sweep import load_config, plan
 
-    text = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true') \
+    text = C_AND_ZERO_SHOT.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true') \
         + '[models.idm]\nmodel = "idm"\neval_args = ["--no-reactive"]\n'
-    cfg = load_config(write_new(tmp_path, text, second_scene))
+    cfg = load_config(write_config(tmp_path, text, second_scene))
     assert cfg.reuse_expert
     out = tmp_path / "out"
     o = str(out.resolve())
@@ -486,11 +486,11 @@ def test_plan_reusing_the_expert(tmp_path, second_scene) -> None:
 
     for j in jobs:
         build_parser().parse_args(list(j.argv))
-    plain = plan(load_config(write_new(tmp_path, NEW, second_scene, "plain.toml")), out)
+    plain = plan(load_config(write_config(tmp_path, C_AND_ZERO_SHOT, second_scene, "plain.toml")), out)
     assert all(j.expert_dir is None and "--expert-from" not in j.argv for j in plain)
-    bad = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = "yes"')
+    bad = C_AND_ZERO_SHOT.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = "yes"')
     with pytest.raises(Exception, match="reuse_expert.*not true or false"):
-        load_config(write_new(tmp_path, bad, second_scene, "bad.toml"))
+        load_config(write_config(tmp_path, bad, second_scene, "bad.toml"))
 
 
 def test_status_says_not_run_where_the_reused_expert_evaluation_failed(tmp_path, second_scene) -> None:
@@ -502,8 +502,8 @@ def test_status_says_not_run_where_the_reused_expert_evaluation_failed(tmp_path,
 
     from shail_sumo.training.sweep import load_config, plan, print_status, run_sweep, status_rows
 
-    text = NEW.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true')
-    cfg_path = write_new(tmp_path, text, second_scene)
+    text = C_AND_ZERO_SHOT.replace('args = ["--max-egos", "3"]', 'args = ["--max-egos", "3"]\nreuse_expert = true')
+    cfg_path = write_config(tmp_path, text, second_scene)
     out = tmp_path / "out"
     jobs = plan(load_config(cfg_path), out)
     _fake_done(jobs)
@@ -570,7 +570,7 @@ def _fake_done(jobs) -> None:
                                                         "rmse_10s": 2.0, "delta_v_avg": 0.1, "accel_jsd": 0.2}))
 
 
-def test_status_and_table_list_the_new_evaluations(tmp_path, second_scene) -> None:
+def test_status_and_table_list_c_and_zero_shot_evaluations(tmp_path, second_scene) -> None:
     """A sweep with everything done (so no Ray) writes a table of every evaluation, C's and the zero-shot
     tests' included; --status names what every evaluation tests, and which are not run."""
     import io
@@ -579,7 +579,7 @@ def test_status_and_table_list_the_new_evaluations(tmp_path, second_scene) -> No
 
     from shail_sumo.training.sweep import load_config, plan, run_sweep, status_rows
 
-    cfg_path = write_new(tmp_path, NEW, second_scene)
+    cfg_path = write_config(tmp_path, C_AND_ZERO_SHOT, second_scene)
     out = tmp_path / "out"
     jobs = plan(load_config(cfg_path), out)
     _fake_done(jobs)
@@ -622,7 +622,7 @@ def test_status_and_table_list_the_new_evaluations(tmp_path, second_scene) -> No
     assert "tested on" in shown and "SYN_Copy 001,003 (zero-shot)" in shown and "SYN_Copy 004" in shown
     assert "2 failed" not in shown and "1 failed" in shown and "2 not run" in shown  # each training run counted once
 
-    plain = tmp_path / "plain"  # without C and zero-shot tests: no 'tested on' column, as before
+    plain = tmp_path / "plain"  # without C and zero-shot tests: no 'tested on' column
     _fake_done(plan(load_config(TINY), plain))
     assert run_sweep(TINY, plain, console=Console(file=io.StringIO())) == 0
     buf = io.StringIO()
@@ -630,8 +630,8 @@ def test_status_and_table_list_the_new_evaluations(tmp_path, second_scene) -> No
     assert "tested on" not in buf.getvalue() and "9 done" in buf.getvalue()
 
 
-BAD_NEW = [
-    # (what NEW becomes, the message)
+BAD_C_AND_ZERO_SHOT = [
+    # (what C_AND_ZERO_SHOT becomes, the message)
     (lambda t: t.replace('c_scenarios = ["{scenario}", "{second}"]\n', ""),
      "models.expert: runs experiment C, which trains on several scenes, but the config has no 'c_scenarios'; add "
      "e.g. c_scenarios = [\"out/FT\", \"out/EP\"]"),
@@ -676,7 +676,7 @@ BAD_NEW = [
 ]
 
 
-@pytest.mark.parametrize("edit, needle", BAD_NEW, ids=range(len(BAD_NEW)))
+@pytest.mark.parametrize("edit, needle", BAD_C_AND_ZERO_SHOT, ids=range(len(BAD_C_AND_ZERO_SHOT)))
 def test_bad_c_and_zero_shot_configs(tmp_path, second_scene, edit, needle: str) -> None:
     from shail_sumo.errors import ConfigError
     from shail_sumo.training.sweep import load_config
@@ -700,7 +700,7 @@ def test_bad_c_and_zero_shot_configs(tmp_path, second_scene, edit, needle: str) 
         return t
 
     cfg = tmp_path / "bad.toml"
-    cfg.write_text(fill(edit(NEW)))
+    cfg.write_text(fill(edit(C_AND_ZERO_SHOT)))
     with pytest.raises(ConfigError) as exc:
         load_config(cfg)
     msg = str(exc.value)
@@ -757,7 +757,7 @@ def test_sweep_with_experiment_c_and_a_zero_shot_test(tmp_path) -> None:
     shutil.copytree(SYNTHETIC_SCENARIO, second)
     manifest = json.loads((second / "manifest.json").read_text())
     (second / "manifest.json").write_text(json.dumps({**manifest, "scene": "SYN_Copy"}))  # its own table rows
-    cfg = write_new(tmp_path, """
+    cfg = write_config(tmp_path, """
 scenario = "{scenario}"
 c_scenarios = ["{scenario}", "{second}"]
 experiments = ["C"]

@@ -1,4 +1,4 @@
-"""The ``traffic`` lane geometry (issue 13, point 4) on tiny hand-made maps: lanes move to where the
+"""The ``traffic`` lane geometry on tiny hand-made maps: lanes move to where the
 recorded traffic drives within wide lanelets, stay inside them, and lanelets without traffic keep
 their centre lines."""
 
@@ -302,8 +302,8 @@ def test_where_streams_part_inside_a_lanelet_each_gets_its_own_passage(tmp_path:
 
 
 def test_a_long_join_limit_does_not_shorten_a_stream_stretch(tmp_path: Path) -> None:
-    """The stretch is where the streams part, whatever --join-short-roads is (before session 17 it left at
-    least that much road: 70 m here); the network keeps the road beside it out of joined junctions
+    """The stretch is where the streams part, whatever --join-short-roads is (a long join limit, 70 m
+    here, does not move it to leave that much road before it); the network keeps the road beside it out of joined junctions
     (tests/test_network.py)."""
     m, before, *_ = wide_diverge()
     plain, _, _ = _convert_streams(tmp_path, 3.0)
@@ -329,7 +329,7 @@ def test_stream_junctions_need_the_traffic_geometry(tmp_path: Path) -> None:
 
 
 def _lane_points_numpy(xy, head, dense, s, normal, width, spacing, cos_tol, best):
-    """The numpy computation that ``converters.kernels.lane_points`` replaced (session 17)."""
+    """The numpy computation that ``converters.kernels.lane_points`` computes, as a reference."""
     from converters.geometry import project_onto_polyline
 
     d, pos, _ = project_onto_polyline(xy, dense)

@@ -1,6 +1,6 @@
 """Training curves from the runs' TensorBoard logs: per model and experiment, the mean and 2 sigma over
 seeds of the discriminator's reward (``gail/mean_reward``) and of the share of training episodes that
-ended without an ego collision (``train/collision_free``; runs trained before it was logged have only the
+ended without an ego collision (``train/collision_free``; runs whose logs lack it have only the
 reward), against low-level environment steps.
 
 ``shail-sumo curves RUN... --out curves.png``. Runs are grouped like the results table's rows (model,

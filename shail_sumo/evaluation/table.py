@@ -70,7 +70,7 @@ def collect(runs: Sequence[Path]) -> dict[str, dict[str, dict]]:
 
 
 def _cell(stats: dict | None, scale: float, digits: int, latex: bool) -> str:
-    if stats is None:  # an evaluation made before the metric existed
+    if stats is None:  # an evaluation whose summary lacks the metric
         return "–"
     mean, two = stats["mean"] * scale, stats["two_sigma"] * scale
     pm = r" $\pm$ " if latex else " ± "

@@ -44,7 +44,7 @@ class Snapshot:
         """The snapshot whose others are the rows of ``table`` (n, 6: x, y, heading, speed, length,
         width; the columns become views), the last ``n_reactive`` of them handed over, built without
         the dataclass ``__init__`` (a simulator makes one per step, and the frozen ``__init__``'s
-        per-field ``object.__setattr__`` was most of the cost). The column views and the mask are
+        per-field ``object.__setattr__`` would be most of the cost). The column views and the mask are
         made on first use (a step's consumer often reads none of them). Same fields, same values as
         the keyword constructor with ``reactive=trailing_mask(n, n_reactive)``."""
         snap = object.__new__(cls)

@@ -217,7 +217,7 @@ class Job:
 
     def record(self) -> dict[str, Any]:
         """What ``sweep.json`` lists (``test`` only where set: a sweep without C or zero-shot tests
-        writes what it wrote before)."""
+        writes no ``test`` key)."""
         d = asdict(self)
         for k in ("test", "expert_dir"):
             if d[k] is None:
