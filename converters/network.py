@@ -922,7 +922,7 @@ def _assign_right_of_way(m: LaneletMap, edges: dict[str, dict], connections: lis
         rank[e] = 1 + max((depth(y, stack | {e}) for y in below), default=-1)
         return rank[e]
 
-    for eid in low | high:
+    for eid in sorted(low | high):  # sorted: where the order has cycles, the cut is the same every run
         r = depth(eid)
         edges[eid]["priority"] = 1 if (r == 0 and eid in low) else 2 + r
     return out
