@@ -1,7 +1,8 @@
 """shail-sumo: SUMO co-simulation of INTERACTION scenes for safe, human-like driving policies.
 
 ``import shail_sumo`` registers the Gymnasium environment ``ShailSumo-v0``
-(``gymnasium.make("ShailSumo-v0", scenario=DIR, recordings=[0], reactive=True)``).
+(``gymnasium.make("ShailSumo-v0", scenario=DIR, recordings=[0], reactive=True)``; with
+``render_mode="rgb_array"`` or ``"human"`` it renders, see :mod:`shail_sumo.envs.shail_env`).
 """
 
 from __future__ import annotations

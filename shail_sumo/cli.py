@@ -602,8 +602,8 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
         help="train a learned model (bc, gail, hail or shail) on an experiment's training recordings",
         description="Trains a learned model on an experiment's training recordings (A: FT 000; B: FT 000-003; C: "
                     "000-003 of every --scenario): bc (behaviour cloning), gail, hail or shail. The run directory "
-                    "(--out) gets config.json, status (running, done or failed: REASON), the policy, TensorBoard "
-                    "logs and, for gail, hail and shail, a checkpoint every 5 rollouts, from which --resume RUN "
+                    "(--out) gets config.json and the policy; for gail, hail and shail also status (running, done "
+                    "or failed: REASON), TensorBoard logs and a checkpoint every 5 rollouts, from which --resume RUN "
                     "continues an interrupted run.",
         examples=(
             "shail-sumo train --model shail --options smooth --experiment A --scenario out/FT --seed 1 "
@@ -640,7 +640,7 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
                         "out/EP; each training worker runs one of them)")
     p.add_argument("--seed", type=int, default=0, metavar="N", help="random seed")
     p.add_argument("--out", type=Path, metavar="DIR",
-                   help="run directory (policy, config.json, status, checkpoint/, tensorboard/)")
+                   help="run directory (config.json, the policy; gail, hail, shail: status, checkpoint/, tensorboard/)")
     _add_traffic(p)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
     p.set_defaults(func=cmd_train)
 
@@ -801,7 +801,7 @@ def _add_table(sub: argparse._SubParsersAction) -> None:
             "shail-sumo table runs/eval_A_idm runs/eval_A_shail_1 --format latex --json results.json "
             "--figure results.png",
             "# new rows on top of the committed results",
-            "shail-sumo table runs/eval_A_shail_1 --merge docs/results.json",
+            "shail-sumo table runs/eval_A_shail_1 --merge docs/results_traffic_modes.json",
         ))
     p.add_argument("runs", type=Path, nargs="+", help="directories written by 'shail-sumo evaluate --out'")
     p.add_argument("--format", choices=("md", "latex"), default="md", help="Markdown or LaTeX")

@@ -1,5 +1,5 @@
 """SUMO's FCD export: one ego, many egos in child processes (a crash costs one ego), and every
-vehicle on a lane of its route every step (the root of the FT crashes, docs/sumo.md)."""
+vehicle on a lane of its route every step (the root of the FT crashes, docs/design.md)."""
 
 from __future__ import annotations
 

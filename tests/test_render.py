@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from shail_sumo.errors import InputError
-from shail_sumo.evaluation.render import record_episode, render, render_models
+from shail_sumo.evaluation.drawing import ViewConfig, drawer_for
+from shail_sumo.evaluation.render import Frame, record_episode, render, render_models
 from shail_sumo.paths import SYNTHETIC_SCENARIO
 
 SHAIL_RUN = Path(__file__).resolve().parents[1] / "docs" / "runs" / "shail_smooth_A_1"
@@ -41,6 +42,33 @@ def test_options_episodes_carry_the_executed_and_masked_options() -> None:
     assert all("HardBrake" not in m for f in frames for m in f.masked)  # HardBrake is never masked
 
 
+def _frames(n: int, x0: float, option: str | None = None) -> list[Frame]:
+    others = np.array([[x0 + 8.0, 1000.0, 0.0, 5.0, 4.5, 1.8], [x0 - 9.0, 1003.0, 0.0, 5.0, 4.5, 1.8]])
+    return [Frame(0.1 * i, (x0 + 0.5 * i, 1000.0, 0.0, 4.6, 1.9, 5.0), others + [0.5 * i, 0, 0, 0, 0, 0],
+                  np.array([False, i > 3]), False, option, ("v8_t0.5",) if option else ()) for i in range(n)]
+
+
+def test_strip_and_gif_panels_are_the_shared_drawing(tmp_path: Path) -> None:
+    from PIL import Image
+
+    episodes = {"Expert": _frames(12, 1000.0), "SHAIL": _frames(10, 1020.0, "v4_t0.5")}
+    png, gif = render(episodes, SYNTHETIC_SCENARIO, tmp_path / "e.gif", strip_frames=3, gif_step_s=0.5,
+                      size=(200, 160), view_m=50.0)
+    with Image.open(gif) as im:
+        assert im.size == (2 * 200, 160) and im.n_frames == 3  # t = 0, 0.5, 1.0 s; the models side by side
+        first = np.array(im.convert("RGB"))
+    drawer = drawer_for(SYNTHETIC_SCENARIO, ViewConfig((200, 160), 50.0))
+    f = episodes["SHAIL"][0]
+    panel = drawer.draw(f.ego[:5], f.others, f.reactive, ["SHAIL", "t 0.0 s   v 5.0 m/s", "option v4_t0.5",
+                                                          "masked: v8_t0.5"], trail=np.array([f.ego[:2]]))
+    # the GIF's panel is the drawing, to within its 256-colour palette's rounding
+    assert np.abs(first[:, 200:].astype(int) - panel).max() <= 8
+    with Image.open(png) as strip:
+        assert strip.width == 2 * 200 and strip.height > 3 * 160
+        rows = np.array(strip.convert("RGB"))[strip.height - 3 * 160:]
+    assert np.array_equal(rows[:160, 201:], panel[:, 1:])  # below the legend: the first time's panels
+
+
 def test_render_writes_a_strip_and_a_gif(tmp_path: Path) -> None:
     from PIL import Image
 
@@ -48,7 +76,7 @@ def test_render_writes_a_strip_and_a_gif(tmp_path: Path) -> None:
                              tmp_path / "out" / "episode.gif")
     assert png.is_file() and gif.is_file()
     with Image.open(gif) as im:
-        assert im.n_frames > 5
+        assert im.n_frames > 5 and im.size == (3 * 400, 400)  # three models' frames side by side
     with pytest.raises(InputError, match="use expert, idm or sumo"):
         render_models(SYNTHETIC_SCENARIO, 0, _first_ego(), ["gail"], [], tmp_path / "x.gif")
     with pytest.raises(InputError, match="at least one"):

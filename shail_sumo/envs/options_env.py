@@ -22,6 +22,10 @@ and, unless ``step_infos=False``, the low-level step infos (``ll_infos``), so th
 and the metrics work on low-level steps unchanged; ``duration`` is the number of low-level steps
 (the semi-MDP discounts by gamma^duration between decisions).
 
+Rendering is the wrapped env's (its ``render_mode``); while an option executes, the frames'
+overlay names it (and the options masked at its decision) through the low-level env's
+``set_render_note``.
+
 ``end_is_truncation`` (training): reaching the end of the recorded path ends the episode as a
 *truncation*, not a termination. The recording ends there, the road does not; as a termination
 it would be an absorbing state worth nothing, and with the discriminator's reward (always > 0)
@@ -68,6 +72,7 @@ class ShailOptionsEnv(gym.Wrapper):
         self._rng = np.random.default_rng(0)
         self._plans = np.zeros((options.n, 0))
         self._steps = np.zeros(options.n, np.int64)
+        self._names = [n.split(" ")[0] for n in options.names()]
 
     # ------------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -91,6 +96,7 @@ class ShailOptionsEnv(gym.Wrapper):
         mask = self._mask
         executed = o if mask[o] else self.options.hard_brake
         plan = self._plans[executed, : self._steps[executed]]  # the plan the mask was computed for
+        self._note_option(o, executed, mask)
         ll_obs, ll_act, ll_rew, ll_infos = [], [], [], []
         ret, terminated, truncated, aborted = 0.0, False, False, False
         obs, info = self._obs, self._info
@@ -124,6 +130,17 @@ class ShailOptionsEnv(gym.Wrapper):
         return obs, ret, terminated, truncated, out
 
     # ------------------------------------------------------------------------------------------
+    def _note_option(self, asked: int, executed: int, mask: np.ndarray) -> None:
+        """Tell the low-level env's frames which option executes (where it draws frames)."""
+        note = getattr(self.env.unwrapped, "set_render_note", None)
+        if note is None or self.env.unwrapped.render_mode is None:
+            return
+        line = f"option {self._names[executed]}"
+        if executed != asked:
+            line += f" ({self._names[asked]} masked)"
+        masked = [self._names[i] for i in np.flatnonzero(~np.asarray(mask, bool))]
+        note([line] + ([f"masked: {', '.join(masked)}"] if masked else []))
+
     def _scene(self):
         return self.env.unwrapped.prediction_scene()
 

@@ -15,7 +15,7 @@ Other vehicles are predicted at their **current speed along their own recorded p
 that is right for the handed-over vehicles too, which the co-simulation moves along their recorded
 paths. A vehicle predicted past its path's end has left the map. Vehicles not yet in the scene are
 not predicted (as the reference): the co-simulation hands a vehicle that enters where the ego stands
-over to car following at once (``CoSimulation._enters_behind_ego``), and every decision re-checks
+over to car following at once (``CoSimulation._enters_into_conflict``), and every decision re-checks
 the scene, so a vehicle that enters is seen at the next decision and by early termination.
 
 **Followers are exempt** (``exempt_followers``): a predicted contact in which the other vehicle's

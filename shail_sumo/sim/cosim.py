@@ -2,8 +2,9 @@
 acceleration-controlled ego.
 
 * Non-ego vehicles replay their recording: they enter and leave at their recorded frames and are
-  placed at their recorded pose every step (``moveToXY`` of the front bumper, keepRoute 2), while
-  registered on their matched route, so SUMO knows their lanes. SUMO ids are the track ids.
+  placed at their recorded pose every step (``moveToXY`` of the front bumper, keepRoute 1 within
+  their matched route, the sublane model keeping the lateral offset), so SUMO knows their lanes.
+  SUMO ids are the track ids.
 * The ego moves along its *recorded path* with longitudinal double-integrator dynamics from the
   commanded acceleration (clipped to [-10, 10] m/s^2, v >= 0, trapezoidal update, 0.1 s).
 * Reactive traffic (``reactive=True``, the CLI's ``--traffic reactive``): a replayed vehicle is
@@ -18,7 +19,7 @@ acceleration-controlled ego.
   schedule; it stays handed over until it leaves. ``reactive=False`` (``--traffic replay``) is pure
   replay.
 
-SUMO time runs on across episodes (one session per process); ``frame`` is always the *recorded*
+SUMO time runs on across episodes (one SUMO session per process); ``frame`` is always the *recorded*
 frame. The FCD export and a SUMO-driven ego start a session of their own at the ego's first frame
 for every episode (SUMO time is then recorded time; SUMO's drivers carry no state from one episode
 to the next).
@@ -65,7 +66,7 @@ from shail_sumo.features.option_safety import PredictionScene
 from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import A_MAX, DT, RecordedPath, step_dynamics
-from shail_sumo.sim.session import SimulationError, SumoSession
+from shail_sumo.sim.session import GuiConfig, SimulationError, SumoSession
 
 _DEG = 180.0 / math.pi
 #: moveToXY's keepRoute for every placed vehicle (replayed, handed over, the path-driven ego): 1 maps
@@ -73,7 +74,7 @@ _DEG = 180.0 / math.pi
 #: never none within the radius); with the sublane model on (``--lateral-resolution``) SUMO keeps the
 #: exact position and clamps only its lateral offset *on that lane* to the lane's band, so the vehicle
 #: always has a lane. keepRoute 2 (placement anywhere, off the network if need be) left 4.6 % of FT
-#: vehicle-steps without a lane, and SUMO's FCD writer crashed on some of them (docs/sumo.md).
+#: vehicle-steps without a lane, and SUMO's FCD writer crashed on some of them (docs/design.md).
 KEEP_ROUTE = 1
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
@@ -210,6 +211,8 @@ class CoSimulation:
         #: compute the ``"shail"`` observation with the scene, in the same compiled call, into
         #: ``StepResult.observation`` (the env turns this on when that is its layout)
         self.shail_observation = False
+        #: run the simulation in sumo-gui (set before the session starts, on the first reset)
+        self.gui: GuiConfig | None = None
 
     # ------------------------------------------------------------------------------------------
     def _start(self, begin_frame: int | None = None) -> None:
@@ -233,7 +236,8 @@ class CoSimulation:
             if self.config.fcd_geo:
                 extra += ["--fcd-output.geo", "true"]
         begin = 0.0 if begin_frame is None else begin_frame * DT
-        self.session = SumoSession(next(iter(self.data.values())).net_file, [add], begin=begin, extra_args=extra).start()
+        self.session = SumoSession(next(iter(self.data.values())).net_file, [add], begin=begin, extra_args=extra,
+                                   gui=self.gui).start()
         self.t = self.session.traci
 
     def close(self) -> None:
