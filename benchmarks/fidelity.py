@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Fidelity benchmark of converted INTERACTION scenarios (Lanelet2 map + track CSVs -> SUMO).
 
-The benchmark is deliberately independent of the converter: it never imports ``converters``. It reads
-the converter's *output* (``DIR/<scene>.net.xml`` with sumolib, ``DIR/recordings/NNN.rou.xml`` with
-lxml) and the dataset *input* (``ROOT/maps/<scene>.osm`` with lxml, projected like Lanelet2 with pyproj;
-the track CSVs with the csv module and numpy) and measures, per scene and recording:
+The benchmark is independent of the converter's code but for one reader: it imports only
+:mod:`converters.request_table` (and the Lanelet2 map reader it uses) for metric 4. It reads the
+converter's *output* (``DIR/<scene>.net.xml`` with sumolib, ``DIR/recordings/NNN.rou.xml`` with lxml)
+and the dataset *input* (``ROOT/maps/<scene>.osm`` with lxml, projected like Lanelet2 with pyproj; the
+track CSVs with the csv module and numpy) and measures, per scene and recording:
 
 1. route connectivity   - share of the CSV's vehicle tracks whose route has connected consecutive edges
 2. points in route lanes - share of recorded points lying within the lanes (and junction-internal lanes)
@@ -18,8 +19,12 @@ the track CSVs with the csv module and numpy) and measures, per scene and record
                            lanes that add most to the difference (summed along-lane minus recorded
                            length over the tracks, informative: where a network's lanes depart from
                            what was driven)
-4. right of way         - every Lanelet2 ``right_of_way`` regulatory element is mirrored by link states
-                           (yield lanelet -> minor links, right_of_way lanelet -> major links)
+4. right of way         - every (yield lanelet, priority lanelet) pair of every Lanelet2 ``right_of_way``
+                           element, judged as SUMO applies it: from the junctions' request tables (foes
+                           and response) for every conflicting link pair (:mod:`converters.request_table`;
+                           lanelets matched to links by the lanes' ``lanelet`` and the connections' ``via``
+                           records, not by the converter's right-of-way annotations); an element holds when
+                           none of its pairs is inverted, unordered, unguarded (no foes) or missing
 5. conversion time      - optional wall time of ``shail-sumo convert-scenario`` pinned to one core
 6. lanes of the net     - every lane's length matches its shape's; every internal lane stays within its
                            junction's lanelet polygons (grown by 1 m), except connections inferred from
@@ -1070,8 +1075,10 @@ def check_internal_lanes(
 class RightOfWayResult:
     """Outcome of one right_of_way element: ``passed``, the junction it was checked at and why it failed.
 
-    ``absorbed`` lists the member lanelets that no lane carries and that were checked through the
-    connections from their predecessors' lanes to their successors' lanes instead.
+    ``pairs`` (metric 4, :func:`check_right_of_way_pairs`): per (yield, priority) lanelet pair its
+    ``verdict``, the ``junctions`` judged and the ``reason``. ``absorbed`` (the link-state view,
+    :func:`check_right_of_way`) lists the member lanelets that no lane carries and that were checked
+    through the connections from their predecessors' lanes to their successors' lanes instead.
     """
 
     element_id: str
@@ -1079,6 +1086,43 @@ class RightOfWayResult:
     reason: str
     junction: str | None = None
     absorbed: list[str] = field(default_factory=list)
+    pairs: list[dict[str, Any]] = field(default_factory=list)
+
+
+def check_right_of_way_pairs(
+    net_path: Path, osm_path: Path, elements: Sequence[RightOfWayElement],
+    edge_lanelets: dict[str, list[int]] | None = None,
+) -> list[RightOfWayResult]:
+    """Metric 4: every (yield, priority) pair of every element judged from the junctions' request tables
+    (:func:`converters.request_table.check_pairs`, lanelets matched by the converter's records). An
+    element passes when it has pairs and none fails (inverted, unordered, not foes, missing); one the
+    map reader dropped has no pairs and fails. ``edge_lanelets``: the manifest's ``network.edges``, for
+    nets whose lanes name no lanelet. Raises :class:`BenchmarkError` on a net or map that cannot be read."""
+    from converters.lanelet2 import read_lanelet_map
+    from converters.request_table import check_pairs, read_request_net
+    from shail_sumo.errors import ShailSumoError
+
+    try:
+        pairs = check_pairs(read_request_net(net_path, edge_lanelets), read_lanelet_map(osm_path))
+    except ShailSumoError as exc:
+        raise BenchmarkError(f"right of way: {exc}") from exc
+    by_element: dict[str, list[Any]] = {}
+    for p in pairs:
+        by_element.setdefault(str(p.element), []).append(p)
+    out: list[RightOfWayResult] = []
+    for el in elements:
+        judged = by_element.get(el.element_id, [])
+        failing = [p for p in judged if p.failing]
+        if not judged:
+            reason = "no pair judged: the map reader dropped the element or its members"
+        else:
+            reason = "; ".join(f"{p.yield_lanelet}/{p.priority_lanelet} {p.verdict}: {p.reason}" for p in failing)
+        junctions = sorted({j for p in judged for j in p.junctions})
+        out.append(RightOfWayResult(
+            el.element_id, bool(judged) and not failing, reason, junctions[0] if len(junctions) == 1 else None,
+            pairs=[{"yield": p.yield_lanelet, "priority": p.priority_lanelet, "verdict": p.verdict,
+                    "junctions": list(p.junctions), "reason": p.reason} for p in judged]))
+    return out
 
 
 def _conn_label(conn: Any) -> str:
@@ -1453,6 +1497,16 @@ def find_net_file(scenario_dir: Path, scene: str) -> Path:
     raise BenchmarkError(f"no {scene}.net.xml in {scenario_dir}")
 
 
+def _manifest_edges(scenario_dir: Path) -> dict[str, list[int]] | None:
+    """The manifest's ``network.edges`` (edge -> lanelet per lane), where there is one."""
+    path = scenario_dir / "manifest.json"
+    try:
+        edges = json.loads(path.read_text(encoding="utf-8")).get("network", {}).get("edges")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return edges if isinstance(edges, dict) else None
+
+
 def measure_scene(
     scene: str,
     data_root: Path,
@@ -1475,12 +1529,16 @@ def measure_scene(
         report.error = "no scenario"
         return report
     try:
-        index = NetIndex.read(find_net_file(scenario_dir, scene))
+        net_file = find_net_file(scenario_dir, scene)
+        index = NetIndex.read(net_file)
     except BenchmarkError as exc:
         report.error = str(exc)
         return report
-    successors = lanelet_successors(parse_lanelet_ends(osm))
-    report.right_of_way = [check_right_of_way(index, el, successors) for el in elements]
+    try:
+        report.right_of_way = check_right_of_way_pairs(net_file, osm, elements, _manifest_edges(scenario_dir))
+    except BenchmarkError as exc:
+        report.error = str(exc)
+        return report
     polygons = parse_lanelet_polygons(osm)
     report.lanes, off = lanes_off_length(index.net)
     report.lanes_off_length = len(off)
@@ -1676,6 +1734,7 @@ def _fmt_pct(x: float | None) -> str:
 def print_report(reports: Sequence[SceneReport]) -> None:
     """Print the summary table, a table of the nets' lane checks and one of right-of-way elements (rich)."""
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     console = Console(width=shutil.get_terminal_size((240, 24)).columns if sys.stdout.isatty() else 240)
@@ -1753,9 +1812,10 @@ def print_report(reports: Sequence[SceneReport]) -> None:
         row_table.add_column(col)
     for rep in reports:
         for r in rep.right_of_way:
-            result = "[green]pass[/green]" if r.passed else f"[red]fail: {r.reason}[/red]"
-            if r.absorbed:
-                result += f" (lanelets {', '.join(r.absorbed)} checked via their connections)"
+            holds = sum(p["verdict"] == "holds" for p in r.pairs)
+            others = "" if holds == len(r.pairs) else f"; {len(r.pairs) - holds} without a conflict"
+            result = (f"[green]pass[/green] ({holds} of {len(r.pairs)} pairs hold{others})"
+                      if r.passed else f"[red]fail: {escape(r.reason)}[/red]")
             row_table.add_row(rep.scene, r.element_id, r.junction or "—", result)
     if row_table.row_count:
         console.print(row_table)

@@ -1,6 +1,8 @@
 """Right of way as SUMO applies it, on the shared maps: every (yield lanelet, priority lanelet) pair of
 every ``right_of_way`` element judged from the junctions' request tables (:mod:`converters.request_table`),
-next to the link-state check of ``benchmarks/fidelity.py`` (one verdict per element).
+with the pairs the conversion carried by explicit prohibitions (the manifest's ``explicit``), next to
+``benchmarks/fidelity.py``'s metric 4 (elements held) and its link-state view (one verdict per
+element from the link letters, informative).
 
 It converts GL (map only) with the default conversion and with ``--lane-geometry lanelet``, and FT, EP,
 EP0 and MA with recording 000 (default conversion), then prints a table per scene and the failing pairs::
@@ -91,15 +93,31 @@ def convert(case: Case, data_root: Path, out: Path, seed: int) -> str:
     return str(json.loads(proc.stdout.strip().splitlines()[-1])["lane_geometry"])
 
 
-def old_check(scenario_dir: Path, map_path: Path, scene: str) -> dict[str, object]:
-    """``benchmarks/fidelity.py``'s link-state check of every element: passed count and failures."""
+def fidelity_checks(scenario_dir: Path, map_path: Path, scene: str) -> tuple[dict[str, object], dict[str, object]]:
+    """``benchmarks/fidelity.py``'s metric 4 and its link-state view of every element: passed counts and
+    failures."""
     import fidelity as fb
 
-    index = fb.NetIndex.read(fb.find_net_file(scenario_dir, scene))
+    net_file = fb.find_net_file(scenario_dir, scene)
+    elements = fb.parse_right_of_way(map_path)
     successors = fb.lanelet_successors(fb.parse_lanelet_ends(map_path))
-    results = [fb.check_right_of_way(index, el, successors) for el in fb.parse_right_of_way(map_path)]
-    return {"elements": len(results), "passed": sum(r.passed for r in results),
-            "failed": {r.element_id: r.reason for r in results if not r.passed}}
+    index = fb.NetIndex.read(net_file)
+    out = []
+    for results in (fb.check_right_of_way_pairs(net_file, map_path, elements),
+                    [fb.check_right_of_way(index, el, successors) for el in elements]):
+        out.append({"elements": len(results), "passed": sum(r.passed for r in results),
+                    "failed": {r.element_id: r.reason for r in results if not r.passed}})
+    return out[0], out[1]
+
+
+def explicit_pairs(scenario_dir: Path) -> dict[str, object]:
+    """The manifest's pairs carried by explicit prohibitions (per element), the distinct prohibitions
+    written and the conversion's right-of-way warnings."""
+    network = json.loads((scenario_dir / "manifest.json").read_text())["network"]
+    explicit = {str(r["id"]): r.get("explicit", []) for r in network["right_of_way"] if r.get("explicit")}
+    prohibitions = len({tuple(p) for r in network["right_of_way"] for p in r.get("prohibitions", [])})
+    return {"pairs": sum(len(v) for v in explicit.values()), "prohibitions": prohibitions, "by_element": explicit,
+            "warnings": network.get("right_of_way_warnings", [])}
 
 
 def _pair_name(p: dict[str, object]) -> str:
@@ -120,15 +138,18 @@ def run_case(case: Case, data_root: Path, work: Path, seeds: list[int]) -> dict[
         seconds = time.perf_counter() - t0
         recorded = check_scenario(out, map_path, "recorded")
         geometry = check_scenario(out, map_path, "geometry")
-        old = old_check(out, map_path, case.scene)
+        metric, link_states = fidelity_checks(out, map_path, case.scene)
+        explicit = explicit_pairs(out)
         net_sha = hashlib.sha256(recorded.net.read_bytes()).hexdigest()
         per_seed.append({"hash_seed": seed, "net_sha256": net_sha[:16], "summary": recorded.summary.to_json(),
                          "failing": [_pair_name(p.to_json()) for p in recorded.pairs if p.failing],
-                         "old_check_passed": f"{old['passed']} of {old['elements']}"})
+                         "explicit_pairs": explicit["pairs"],
+                         "fidelity_passed": f"{metric['passed']} of {metric['elements']}"})
         if k == 0:
             rec.update({
                 "lane_geometry": geometry_kind, "hash_seed": seed, "conversion_s": round(seconds, 1),
-                "summary": recorded.summary.to_json(), "old_check": old,
+                "summary": recorded.summary.to_json(), "explicit": explicit, "fidelity_metric": metric,
+                "link_state_view": link_states,
                 "geometry_matching": {"summary": geometry.summary.to_json(),
                                       "failing": [_pair_name(p.to_json()) + f" ({p.reason})"
                                                   for p in geometry.pairs if p.failing]},
@@ -143,12 +164,16 @@ def print_case(rec: dict[str, object]) -> None:
     check: SceneCheck = rec["_check"]  # type: ignore[assignment]
     s = rec["summary"]
     geo = rec["geometry_matching"]["summary"]  # type: ignore[index]
-    old = rec["old_check"]
+    metric, links, explicit = rec["fidelity_metric"], rec["link_state_view"], rec["explicit"]
     print(f"\n{rec['label']} ({rec['scene']}, lane geometry {rec['lane_geometry']}, hash seed {rec['hash_seed']})")
     print("  " + " ".join(f"{c.replace('_', ' '):>11}" for c in COLUMNS) + "  matching")
     print("  " + " ".join(f"{s[c]:>11}" for c in COLUMNS) + "  recorded")  # type: ignore[index]
     print("  " + " ".join(f"{geo[c]:>11}" for c in COLUMNS) + "  geometry")
-    print(f"  old link-state check: {old['passed']} of {old['elements']} elements pass")  # type: ignore[index]
+    print(f"  carried by explicit prohibitions: {explicit['pairs']} pairs ({explicit['prohibitions']} "  # type: ignore[index]
+          f"prohibitions); fidelity metric: {metric['passed']} of {metric['elements']} elements hold; "  # type: ignore[index]
+          f"link-state view: {links['passed']} of {links['elements']}")  # type: ignore[index]
+    for w in explicit["warnings"]:  # type: ignore[index]
+        print(f"  warning: {w}")
     for p in check.pairs:
         if p.failing:
             print(f"  FAIL {p.element} yield {p.yield_lanelet} / priority {p.priority_lanelet}: "
@@ -200,10 +225,16 @@ def main(argv: list[str] | None = None) -> int:
             "matching": "recorded: from-lane lanelet + the connection's <param key=\"via\"> lanelets; geometry: "
                         "from-lane lanelet + lanelets no normal lane carries whose centre line lies within 1.5 m "
                         "(mean) of the passage's internal lanes",
+            "conflicts": "a (yield link, priority link) pair is the element's conflict when their passages meet "
+                         "(cross, or come within 1 m) where the priority link is on or after the priority lanelet "
+                         "(anywhere when it comes from it) and the yield link on or after the yield lanelet; where "
+                         "two elements order one link pair both ways, the one whose priority lanelet the meeting "
+                         "lies on decides",
             "verdicts": "holds: every conflicting (foes) yield link waits for the priority link and no priority "
                         "link waits for the yield link; inverted: some priority link waits for a yield link; "
-                        "unordered: foes that wait for neither; not_foes: no foes although the lanelets or link "
-                        "shapes cross or merge; no_conflict: neither; missing: a lanelet no link follows",
+                        "unordered: foes that wait for neither; not_foes: no foes although the lanelets cross or "
+                        "merge or the links meet where the element governs; no_conflict: neither; missing: a "
+                        "lanelet no link follows",
             "scenes": [{k: v for k, v in r.items() if not k.startswith("_")} for r in records],
         }
         args.json.parent.mkdir(parents=True, exist_ok=True)

@@ -16,7 +16,11 @@ How the map becomes a network
 4. *Right of way.* For every ``right_of_way`` regulatory element, the junction where a road piece of
    the yielding lanelet and one of the priority lanelet both end is found (junction runs are grown
    along the priority/yield chains until such a junction exists) and the edge priorities there make
-   the yielding connections minor.
+   the yielding connections minor. Where edge priorities cannot say what the map says (priority
+   streams that cross, relations that go round, several of the map's conflict zones in one junction),
+   the compiled net's request tables are checked pair by pair and netconvert prohibitions
+   (``<prohibition>``) are written for the link pairs resolved the wrong way
+   (:mod:`converters.right_of_way`).
 5. *Connections* follow lanelet successors through the junction runs; their internal-lane shapes are
    the lanelet centre lines. SUMO x, y equal dataset x, y (no offset normalisation).
 Every non-internal lane carries ``<param key="lanelet" value="ID"/>``.
@@ -38,6 +42,7 @@ from lxml import etree
 
 from converters.geometry import cumulative_length, point_in_polygon, resample_normalised, simplify_keep
 from converters.lanelet2 import Lanelet, LaneletMap
+from converters.right_of_way import Prohibition, carry_right_of_way
 from shail_sumo.checks import check_number
 from shail_sumo.errors import ConversionError
 from shail_sumo.sumo_home import sumo_binary
@@ -341,6 +346,11 @@ class NetworkBuild:
     nodes: dict[str, dict]
     right_of_way: list[dict]
     successors: dict[int, list[int]]
+    #: netconvert prohibitions written where the edge priorities do not carry the map's right of way
+    #: (see :mod:`converters.right_of_way`)
+    prohibitions: tuple[Prohibition, ...] = ()
+    #: one line per right_of_way pair that SUMO does not apply as the map says, or that no link follows
+    right_of_way_warnings: list[str] = field(default_factory=list)
 
 
 def _split_road(u: Unit, first: int, last: int, cfg: NetworkConfig) -> list[tuple[int, int]]:
@@ -891,7 +901,7 @@ def _assign_right_of_way(m: LaneletMap, edges: dict[str, dict], connections: lis
         for node, cs in by_node.items():
             ys = [c for c in cs if any(follows(c, y) for y in row.yield_)]
             ps = [c for c in cs if any(follows(c, p) for p in row.priority)]
-            ys = [c for c in ys if c not in ps]
+            ys = [c for c in ys if not any(c is q for q in ps)]
             if not ys or not ps:
                 continue
             lane_level = any(c["from_lanelet"] in row.yield_ for c in ys) and any(c["from_lanelet"] in row.priority for c in ps)
@@ -959,8 +969,9 @@ def _hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1])
 
 
-def write_plain_xml(build: NetworkBuild, prefix: Path) -> dict[str, Path]:
-    """Write ``prefix.nod.xml``, ``.edg.xml``, ``.con.xml``; returns the paths."""
+def write_plain_xml(build: NetworkBuild, prefix: Path, prohibitions: Sequence[Prohibition] = ()) -> dict[str, Path]:
+    """Write ``prefix.nod.xml``, ``.edg.xml``, ``.con.xml`` (with ``prohibitions`` as ``<prohibition>``
+    elements after the connections); returns the paths."""
     nod = etree.Element("nodes")
     for nid, n in build.nodes.items():
         attrs = {"id": nid, "x": f"{n['x']:.3f}", "y": f"{n['y']:.3f}", "type": "priority"}
@@ -998,6 +1009,8 @@ def write_plain_xml(build: NetworkBuild, prefix: Path) -> dict[str, Path]:
         el = etree.SubElement(con, "connection", attrs)
         if c["via"]:
             etree.SubElement(el, "param", {"key": "via", "value": " ".join(str(v) for v in c["via"])})
+    for pr in prohibitions:
+        etree.SubElement(con, "prohibition", pr.attrs())
     paths = {"nod": prefix.with_suffix(".nod.xml"), "edg": prefix.with_suffix(".edg.xml"), "con": prefix.with_suffix(".con.xml")}
     for key, tree in (("nod", nod), ("edg", edg), ("con", con)):
         etree.ElementTree(tree).write(str(paths[key]), pretty_print=True, xml_declaration=True, encoding="UTF-8")
@@ -1126,24 +1139,55 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     """Plan, write plain XML next to ``net_path`` and compile; returns the plan and netconvert's warnings.
     ``inferred`` connections (from recorded traffic) are added where both edges meet at one junction;
     they carry ``<param key="inferred" value="traffic"/>`` in the net. ``lanes`` may move the plan's
-    lane and passage shapes before it is written (the ``traffic`` lane geometry)."""
+    lane and passage shapes before it is written (the ``traffic`` lane geometry). Every right_of_way
+    pair is then judged on the compiled request tables; where the edge priorities do not carry one, the
+    plan is compiled again with explicit prohibitions (:func:`_carry_right_of_way`): the verdicts go to
+    ``build.right_of_way`` (``pairs``, ``explicit``, ``prohibitions``), what cannot be carried to
+    ``build.right_of_way_warnings``."""
     apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
+
+    def compile_net(prohibitions: Sequence[Prohibition] = ()) -> list[str]:
+        paths = write_plain_xml(build, prefix, prohibitions)
+        try:
+            return run_netconvert(paths, net_path)
+        finally:
+            if not keep_plain:
+                for p in paths.values():
+                    p.unlink(missing_ok=True)
+
     for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
         build = build_network_plan(m, cfg, apart, turns, stretches)
         add_inferred_connections(build, inferred)
         if lanes is not None:
             lanes(build)
-        paths = write_plain_xml(build, prefix)
-        try:
-            warnings = run_netconvert(paths, net_path)
-        finally:
-            if not keep_plain:
-                for p in paths.values():
-                    p.unlink(missing_ok=True)
+        warnings = compile_net()
         more = _lanes_off_length(net_path) - apart
         if not more:
             break
         apart = apart | more
     _finish_net_file(build, net_path)
+    if m.right_of_way:
+        warnings = _carry_right_of_way(m, build, net_path, compile_net, warnings)
     return build, warnings
+
+
+def _carry_right_of_way(m: LaneletMap, build: NetworkBuild, net_path: Path,
+                        compile_net: Callable[[Sequence[Prohibition]], list[str]], warnings: list[str]) -> list[str]:
+    """Judge the compiled net's right of way from its request tables and, where the edge priorities do
+    not carry a pair, compile it again with explicit prohibitions (:func:`converters.right_of_way.
+    carry_right_of_way`); records the verdicts on ``build.right_of_way`` and returns netconvert's
+    warnings of the last compilation."""
+    last = [warnings]
+
+    def again(prohibitions: Sequence[Prohibition]) -> None:
+        last[0] = compile_net(prohibitions)
+        _finish_net_file(build, net_path)
+
+    carried = carry_right_of_way(m, net_path, again)
+    records = carried.element_records()
+    for rec in build.right_of_way:
+        rec.update(records.get(rec["id"], {"pairs": [], "explicit": [], "prohibitions": []}))
+    build.prohibitions = carried.prohibitions
+    build.right_of_way_warnings = list(carried.warnings)
+    return last[0]

@@ -18,12 +18,21 @@ scenario directory (``manifest.json`` + ``<scene>.net.xml``) against the Lanelet
   matched by geometry: a lanelet no normal lane carries whose centre line lies on average within
   :data:`MATCH_DISTANCE_M` of the passage's internal-lane shape, driven the same way). A link that
   follows both Y and P counts as a priority link only.
-* At each junction with links of both, the (Y link, P link) pairs from different lanes that are foes
-  are judged. The pair :data:`HOLDS` when every such Y link waits for the P link and no P link waits
-  for the Y link; it is :data:`INVERTED` when some P link waits for a Y link, :data:`UNORDERED` when
-  some foes wait for neither, :data:`NOT_FOES` when no Y link and P link are foes although the
-  lanelets or the links' shapes cross or merge (both then go without yielding), :data:`NO_CONFLICT`
-  when they neither are foes nor meet, and :data:`MISSING` when Y or P is followed by no link.
+* At each junction with links of both, the (Y link, P link) pairs from different lanes whose conflict
+  the element governs are judged: their passages meet (cross, or come within :data:`CONFLICT_GAP_M` of
+  each other) at a place the P link reaches on or after P (any place when P is its from-lane lanelet:
+  its vehicles come from P), and likewise the Y link on or after Y. Links that meet only before the
+  element's lanelets are left to the element of that place (or to SUMO's own rules); links without
+  internal-lane shapes are judged wherever they conflict. The pair :data:`HOLDS` when every such Y
+  link that is a foe of the P link waits for it and no P link waits for the Y link; it is
+  :data:`INVERTED` when some P link waits for a Y link, :data:`UNORDERED` when some foes wait for
+  neither, :data:`NOT_FOES` when no Y link and P link are foes although the
+  lanelets cross or merge or the links meet where the element governs (both then go without
+  yielding), :data:`NO_CONFLICT` when they neither are foes nor meet there, and :data:`MISSING` when
+  Y or P is followed by no link.
+* Where two elements order one link pair both ways (each link's lanelet yields to the other's), the
+  element whose priority lanelet the meeting lies on decides it (:func:`claim`: on the lanelet beats
+  after it); where both claim it alike, both are judged and one of them fails.
 
 Entry points: :func:`check_scenario` (a scenario directory and its map), :func:`check_pairs` (a read
 network and map), :func:`read_request_net` (a ``.net.xml``).
@@ -36,12 +45,12 @@ import os
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Literal, Mapping, Sequence
+from typing import Callable, Iterable, Literal, Mapping, Sequence
 
 import numpy as np
 from lxml import etree
 
-from converters.geometry import point_in_polygon, project_onto_polyline, resample_normalised
+from converters.geometry import point_in_polygon, point_segment_distance, project_onto_polyline, resample_normalised
 from converters.lanelet2 import Lanelet, LaneletMap, read_lanelet_map
 from shail_sumo.errors import InputError
 
@@ -67,6 +76,12 @@ FAILING = frozenset({INVERTED, UNORDERED, NOT_FOES, MISSING})
 MATCH_DISTANCE_M = 1.5
 #: Samples along a lanelet centre line for matching and crossing tests.
 CENTRE_SAMPLES = 41
+#: Two passages meet where their shapes cross or a point of one lies this close (m) to the other
+#: (merges, passages that touch).
+CONFLICT_GAP_M = 1.0
+#: A meeting place within this distance (m) of a lanelet's outline counts as on the lanelet, and one
+#: this far along a link before the lanelet's start as after it.
+GOVERN_TOLERANCE_M = 1.0
 
 Match = Literal["recorded", "geometry"]
 
@@ -322,6 +337,58 @@ def lanelets_meet(a: Lanelet, b: Lanelet) -> bool:
                 or np.any(point_in_polygon(cb[inner, 0], cb[inner, 1], pa)))
 
 
+def _crossing_points(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The points where segments of polylines ``a`` and ``b`` cross or touch, (k, 2)."""
+    if len(a) < 2 or len(b) < 2:
+        return np.zeros((0, 2))
+    p, r = a[:-1], np.diff(a, axis=0)
+    q, s = b[:-1], np.diff(b, axis=0)
+    rxs = r[:, None, 0] * s[None, :, 1] - r[:, None, 1] * s[None, :, 0]
+    qp = q[None, :, :] - p[:, None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (qp[..., 0] * s[None, :, 1] - qp[..., 1] * s[None, :, 0]) / rxs
+        u = (qp[..., 0] * r[:, None, 1] - qp[..., 1] * r[:, None, 0]) / rxs
+    ok = (np.abs(rxs) > 1e-12) & (t >= 0.0) & (t <= 1.0) & (u >= 0.0) & (u <= 1.0)
+    i, _ = np.nonzero(ok)
+    return p[i] + t[ok][:, None] * r[i]
+
+
+def _near(points: np.ndarray, xy: np.ndarray, gap: float) -> np.ndarray:
+    """The ``points`` within ``gap`` of polyline ``xy``."""
+    if len(points) == 0 or len(xy) < 2:
+        return np.zeros((0, 2))
+    d, _ = point_segment_distance(points, xy[:-1], xy[1:])
+    return points[d.min(axis=1) <= gap]
+
+
+def meeting_points(a: Link, b: Link, gap: float = CONFLICT_GAP_M) -> np.ndarray | None:
+    """Where the passages of links ``a`` and ``b`` meet: their shapes' crossing points and the points of
+    either shape within ``gap`` of the other, (k, 2); ``None`` when a link has no internal-lane shape."""
+    if len(a.shape) < 2 or len(b.shape) < 2:
+        return None
+    return np.concatenate([_crossing_points(a.shape, b.shape), _near(b.shape, a.shape, gap),
+                           _near(a.shape, b.shape, gap)])
+
+
+def claim(lmap: LaneletMap, lanelet: int, link: Link, points: np.ndarray, tol: float = GOVERN_TOLERANCE_M) -> int:
+    """How closely the meeting ``points`` of ``link`` with another link are the business of ``lanelet``:
+    2 when some lie on the lanelet (inside its outline, or within ``tol`` of it), 1 when the link reaches
+    them after the lanelet (at or beyond where the lanelet's centre line starts, projected onto the
+    link's shape, less ``tol``) or comes from it (its from-lane lanelet), 0 otherwise."""
+    if len(points) == 0:
+        return 0
+    if link.from_lanelet == lanelet:
+        return 1
+    ll = lmap.lanelets[lanelet]
+    poly = polygon(ll)
+    d, _ = point_segment_distance(points, poly, np.roll(poly, -1, axis=0))
+    if np.any(point_in_polygon(points[:, 0], points[:, 1], poly)) or d.min() <= tol:
+        return 2
+    _, start, _ = project_onto_polyline(centre_line(ll)[:1], link.shape)
+    _, at, _ = project_onto_polyline(points, link.shape)
+    return 1 if at.max() >= start[0] - tol else 0
+
+
 def links_meet(a: Link, b: Link) -> bool:
     """Whether two links from different lanes cross or merge: they end on one lane, or their passages'
     shapes cross."""
@@ -339,9 +406,10 @@ class PairCheck:
     ``junctions``: where links of both were judged; ``manifest_junction``: where the converter placed
     the element. ``yield_links`` / ``priority_links``: labels of the links following each lanelet (at
     the judged junctions, or everywhere when they share none). ``foe_pairs``: ``(yield link, priority
-    link)`` labels of the conflicting pairs; ``wrong_pairs``: those resolved the wrong way;
-    ``lanelets_meet``: whether the two lanelets cross or merge; ``unguarded``: (yield link, priority
-    link) pairs whose shapes cross or merge although they are no foes (neither waits there)."""
+    link)`` labels of the conflicting pairs whose meeting the element governs; ``wrong_pairs``: those
+    resolved the wrong way; ``lanelets_meet``: whether the two lanelets cross or merge; ``unguarded``:
+    (yield link, priority link) pairs that meet where the element governs although they are no foes
+    (neither waits there)."""
 
     element: int
     yield_lanelet: int
@@ -429,22 +497,53 @@ def check_pairs(net: RequestNet, lmap: LaneletMap, match: Match = "recorded",
     for lk in links:
         for lid in follows[(lk.junction, lk.index)]:
             by_lanelet[lid].append(lk)
-    out: list[PairCheck] = []
+    meetings: dict[tuple[str, str], np.ndarray | None] = {}
+
+    def meeting(a: Link, b: Link) -> np.ndarray | None:
+        key = (a.label, b.label) if a.label < b.label else (b.label, a.label)
+        if key not in meetings:
+            meetings[key] = meeting_points(a, b)
+        return meetings[key]
+
+    # every pair's candidate (yield link, priority link) pairs with how closely the element claims them
+    sides: dict[tuple[int, int, int], _Sides | PairCheck] = {}
+    claims: dict[tuple[str, str], int] = {}
     for row in lmap.right_of_way:
         for y in row.yield_:
             for p in row.priority:
-                out.append(_judge(net, lmap, row.id, y, p, by_lanelet.get(y, []), by_lanelet.get(p, []),
-                                  (placed or {}).get(row.id)))
+                side = _sides(lmap, row.id, y, p, by_lanelet.get(y, []), by_lanelet.get(p, []),
+                              (placed or {}).get(row.id), meeting)
+                sides[(row.id, y, p)] = side
+                if isinstance(side, _Sides):
+                    for a, b, _, strength in side.candidates:
+                        claims[(a.label, b.label)] = max(claims.get((a.label, b.label), 0), strength)
+    out: list[PairCheck] = []
+    for (element, y, p), side in sides.items():
+        out.append(side if isinstance(side, PairCheck) else _judge(net, side, claims))
     return tuple(out)
 
 
-def _judge(net: RequestNet, lmap: LaneletMap, element: int, y: int, p: int, y_all: list[Link], p_all: list[Link],
-           placed: str | None) -> PairCheck:
+@dataclass(frozen=True)
+class _Sides:
+    """A pair's links at the junctions that have links of both, and its candidate link pairs:
+    (yield link, priority link, whether their meeting was located, the priority side's :func:`claim`)."""
+
+    element: int
+    yield_lanelet: int
+    priority_lanelet: int
+    placed: str | None
+    meet: bool
+    common: tuple[str, ...]
+    ys: tuple[Link, ...]
+    ps: tuple[Link, ...]
+    candidates: tuple[tuple[Link, Link, bool, int], ...]
+
+
+def _sides(lmap: LaneletMap, element: int, y: int, p: int, y_all: list[Link], p_all: list[Link], placed: str | None,
+           meeting: "Callable[[Link, Link], np.ndarray | None]") -> "_Sides | PairCheck":
+    """The pair's verdict where it needs no request table (missing, no common junction), else its sides."""
     def labels(xs: Iterable[Link]) -> tuple[str, ...]:
         return tuple(lk.label for lk in xs)
-
-    def pairs(xs: Iterable[tuple[Link, Link]]) -> tuple[tuple[str, str], ...]:
-        return tuple((a.label, b.label) for a, b in xs)
 
     if not y_all or not p_all:
         which = " and ".join(f"{role} lanelet {lid}" for role, lid, xs in (("yield", y, y_all), ("priority", p, p_all))
@@ -467,24 +566,48 @@ def _judge(net: RequestNet, lmap: LaneletMap, element: int, y: int, p: int, y_al
                          + ("; the lanelets cross or merge" if meet else ""))
     ys = [lk for lk in ys if lk.junction in common]
     ps = [lk for lk in ps if lk.junction in common]
+    candidates: list[tuple[Link, Link, bool, int]] = []
+    for a in ys:
+        for b in ps:
+            if b.junction != a.junction or b.from_lane_id == a.from_lane_id:
+                continue  # links from one lane never conflict: their vehicles follow one another
+            pts = meeting(a, b)
+            if pts is None:  # no shapes: judged wherever they conflict
+                candidates.append((a, b, False, 1))
+                continue
+            strength = claim(lmap, p, b, pts)
+            if strength and claim(lmap, y, a, pts):  # else they do not meet, or meet before the lanelets
+                candidates.append((a, b, True, strength))
+    return _Sides(element, y, p, placed, meet, tuple(common), tuple(ys), tuple(ps), tuple(candidates))
+
+
+def _judge(net: RequestNet, side: _Sides, claims: Mapping[tuple[str, str], int]) -> PairCheck:
+    """Judge a pair's candidate link pairs on the request table. A candidate whose reverse (the priority
+    link yielding to the yield link) another element claims more closely (its meeting lies on that
+    element's priority lanelet, only after this one's) is that element's business and left out."""
+    def labels(xs: Iterable[Link]) -> tuple[str, ...]:
+        return tuple(lk.label for lk in xs)
+
+    def pairs(xs: Iterable[tuple[Link, Link]]) -> tuple[tuple[str, str], ...]:
+        return tuple((a.label, b.label) for a, b in xs)
+
     foes: list[tuple[Link, Link]] = []
     inverted: list[tuple[Link, Link]] = []
     unordered: list[tuple[Link, Link]] = []
     unguarded: list[tuple[Link, Link]] = []
-    for a in ys:
+    for a, b, located, strength in side.candidates:
+        if claims.get((b.label, a.label), 0) > strength:
+            continue
         jl = net.junctions[a.junction]
-        for b in ps:
-            if b.junction != a.junction or b.from_lane_id == a.from_lane_id:
-                continue  # links from one lane never conflict: their vehicles follow one another
-            if not jl.are_foes(a.index, b.index):
-                if links_meet(a, b):
-                    unguarded.append((a, b))
-                continue
-            foes.append((a, b))
-            if jl.waits_for(b.index, a.index):
-                inverted.append((a, b))
-            elif not jl.waits_for(a.index, b.index):
-                unordered.append((a, b))
+        if not jl.are_foes(a.index, b.index):
+            if located or links_meet(a, b):
+                unguarded.append((a, b))
+            continue
+        foes.append((a, b))
+        if jl.waits_for(b.index, a.index):
+            inverted.append((a, b))
+        elif not jl.waits_for(a.index, b.index):
+            unordered.append((a, b))
     if inverted:
         verdict, wrong = INVERTED, inverted
         reason = (f"{len(inverted)} of {len(foes)} conflicting pairs have the priority link wait, e.g. "
@@ -496,15 +619,16 @@ def _judge(net: RequestNet, lmap: LaneletMap, element: int, y: int, p: int, y_al
     elif foes:
         verdict, wrong = HOLDS, []
         reason = f"in every one of {len(foes)} conflicting pairs the yield link waits"
-    elif meet or unguarded:
+    elif side.meet or unguarded:
         verdict, wrong = NOT_FOES, []
-        what = " and ".join(w for w, on in (("the lanelets", meet), (f"{len(unguarded)} link pairs", unguarded)) if on)
+        what = " and ".join(w for w, on in (("the lanelets", side.meet), (f"{len(unguarded)} link pairs", unguarded))
+                            if on)
         reason = f"no yield link and priority link are foes although {what} cross or merge"
     else:
         verdict, wrong = NO_CONFLICT, []
         reason = "the links are no foes, and neither they nor the lanelets cross or merge"
-    return PairCheck(element, y, p, verdict, tuple(common), placed, labels(ys), labels(ps), pairs(foes), pairs(wrong),
-                     meet, pairs(unguarded), reason)
+    return PairCheck(side.element, side.yield_lanelet, side.priority_lanelet, verdict, side.common, side.placed,
+                     labels(side.ys), labels(side.ps), pairs(foes), pairs(wrong), side.meet, pairs(unguarded), reason)
 
 
 def _manifest(scenario_dir: Path) -> dict:

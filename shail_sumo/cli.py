@@ -256,15 +256,20 @@ def _run_with_progress(req, quiet: bool) -> dict:
 def print_summary(manifest: dict, out: Path) -> None:
     """The summary table of a conversion."""
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     con = Console()
     net = manifest["network"]
-    row_ok = sum(1 for r in net["right_of_way"] if r["junction"])
+    failing = {"inverted", "unordered", "not_foes", "missing"}
+    rows = net["right_of_way"]
+    row_ok = sum(1 for r in rows if r["junction"] and not any(p["verdict"] in failing for p in r.get("pairs", [])))
+    explicit = sum(1 for r in rows if r.get("explicit"))
     con.print(f"[bold]{manifest['scene']}[/] -> {out}  ({manifest['elapsed_s']:.2f} s)")
     con.print(f"network: {net['counts']['edges']} edges, {net['counts']['junctions']} junctions, "
-              f"{net['counts']['connections']} connections; right of way {row_ok}/{len(net['right_of_way'])} elements; "
-              f"{len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+              f"{net['counts']['connections']} connections; right of way {row_ok}/{len(rows)} elements carried"
+              + (f" ({explicit} with explicit prohibitions)" if explicit else "")
+              + f"; {len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
     geo = net.get("lane_geometry", {})
     if geo:
         chosen = ""
@@ -281,6 +286,8 @@ def print_summary(manifest: dict, out: Path) -> None:
                   f"at junction {c['junction']} ({len(c['tracks'])} tracks drove it, the map has no lanelet for it)")
     if len(net.get("map_warnings", [])) > 5:
         con.print(f"[yellow]... {len(net['map_warnings']) - 5} more map warnings in manifest.json[/]")
+    for w in net.get("right_of_way_warnings", []):
+        con.print(f"[yellow]right of way not carried:[/] {escape(w)}", highlight=False)
     if manifest["recordings"]:
         t = Table(title="recordings")
         for col in ("rec", "vehicle tracks", "matched", "failed", "skipped agents", "points in lanes"):

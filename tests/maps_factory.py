@@ -368,13 +368,15 @@ def roundabout_ids() -> RoundaboutIds:
     return RoundaboutIds(lid(0), lid(1), lid(2), lid(3), tuple(50000 + i for i in range(n)))
 
 
-def roundabout() -> TinyMap:
-    """A single-lane three-arm roundabout, ring radius 15 m, 4 m lanes; each entry yields to the ring."""
-    m = TinyMap("roundabout")
+def roundabout(delta_deg: float = RING_DELTA_DEG, name: str = "roundabout") -> TinyMap:
+    """A single-lane three-arm roundabout, ring radius 15 m, 4 m lanes; each entry yields to the ring.
+    ``delta_deg``: the exits leave the ring this far before their arm and the entries merge this far
+    after it (counter-clockwise)."""
+    m = TinyMap(name)
     c = np.array(RING_CENTRE)
     n = len(RING_ARMS_DEG)
     th = [math.radians(a) for a in RING_ARMS_DEG]
-    d = math.radians(RING_DELTA_DEG)
+    d = math.radians(delta_deg)
     w = RING_WIDTH
     r_in, r_out = RING_RADIUS - w / 2, RING_RADIUS + w / 2
     # cross-section nodes on the ring: (inner = left, outer = right) at arm - delta and arm + delta
@@ -427,6 +429,109 @@ def roundabout() -> TinyMap:
     ids = roundabout_ids()
     assert (tuple(section), tuple(gap), tuple(entry), tuple(exit_)) == (ids.section, ids.gap, ids.entry, ids.exit)
     return m
+
+
+@dataclass(frozen=True)
+class CrossroadsIds:
+    """The lanelets of :func:`crossroads` by arm (w, s, e, n) and role."""
+
+    w_through: int  # approach from the west, right lane: priority road 1 (west -> east)
+    w_left: int  # approach from the west, left lane: turns left (north), yields
+    s_through: int  # approach from the south, right lane: priority road 2 (south -> north)
+    s_left: int  # approach from the south, left lane: turns left (west), yields
+    e_in: int  # approach from the east (straight on, west), yields
+    n_in: int  # approach from the north (straight on, south), yields
+    w_e: int  # passage west -> east (priority road 1)
+    w_n: int  # passage west -> north (left turn)
+    s_n: int  # passage south -> north (priority road 2)
+    s_w: int  # passage south -> west (left turn)
+    e_w: int  # passage east -> west
+    n_s: int  # passage north -> south
+    e_out: int
+    n_out: int
+    w_out: int
+    s_out: int
+    right_of_way: tuple[int, ...]  # (w_left, s_left, e_in, n_in yield)
+
+
+CROSS_CENTRE = (600.0, 600.0)
+CROSS_HALF = 12.0  # the junction box: +- this around the centre (m)
+CROSS_ARM = 60.0  # approaches and exits reach this far from the centre (m)
+CROSS_WIDTH = 3.5
+
+
+def crossroads() -> tuple[TinyMap, CrossroadsIds]:
+    """A four-arm junction whose two priority roads cross each other, the GL pattern: priority road 1
+    runs west -> east, priority road 2 south -> north (through lanes, passages ``w_e`` and ``s_n``). The
+    west and south approaches have a second, left-turn lane beside the through lane (one SUMO edge
+    carries lanelets of both roles); each left turn yields to the other priority road, the east and
+    north approaches (straight on) yield too: four yielding lanes with stop lines. The yields go round
+    (the west approach yields to the south one, the south approach to the west one), which one
+    priority per edge cannot say. Lanes 3.5 m, right-hand traffic, junction box 24 m. Returns the map
+    and its lanelet ids."""
+    m = TinyMap("crossroads")
+    c = np.array(CROSS_CENTRE)
+    w, h, arm = CROSS_WIDTH, CROSS_HALF, CROSS_ARM
+    n_pts = 9
+
+    def pt(x: float, y: float) -> np.ndarray:
+        return c + np.array([x, y])
+
+    def pair(a0: np.ndarray, a1: np.ndarray, left_of: np.ndarray) -> tuple[int, int]:
+        """Two same-direction approach lanes from ``a0`` to ``a1`` (right lane centre line), the left one
+        ``left_of`` (a unit vector to the driver's left) beside it, sharing their middle way."""
+        c_right = line(a0, a1, n_pts)
+        c_left = c_right + w * left_of
+        middle = m.way(m.bound(c_right + w / 2 * left_of), SOLID)
+        right = m.lanelet(middle, m.way(m.bound(c_right - w / 2 * left_of), CURB), c_right, w)
+        left = m.lanelet(m.way(m.bound(c_left + w / 2 * left_of), SOLID), middle, c_left, w)
+        return right, left
+
+    def single(a0: np.ndarray, a1: np.ndarray) -> int:
+        return _strip(m, line(a0, a1, n_pts), w, SOLID, CURB)
+
+    east, north = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    # approaches (end at the junction box), then exits (start there)
+    w_through, w_left = pair(pt(-arm, -1.5 * w), pt(-h, -1.5 * w), north)
+    s_through, s_left = pair(pt(1.5 * w, -arm), pt(1.5 * w, -h), -east)
+    e_in = single(pt(arm, w / 2), pt(h, w / 2))
+    n_in = single(pt(-w / 2, arm), pt(-w / 2, h))
+    e_out = single(pt(h, -1.5 * w), pt(arm, -1.5 * w))
+    n_out = single(pt(1.5 * w, h), pt(1.5 * w, arm))
+    w_out = single(pt(-h, w / 2), pt(-arm, w / 2))
+    s_out = single(pt(-w / 2, -h), pt(-w / 2, -arm))
+
+    def passage(src: int, dst: int, centre: np.ndarray) -> int:
+        sl0, sl1, sr0, sr1 = _ends(m, src)
+        dl0, dl1, dr0, dr1 = _ends(m, dst)
+        return _strip(m, centre, w, SOLID, CURB, left_ends=(sl1, dl0), right_ends=(sr1, dr0))
+
+    def turn(a: np.ndarray, da: np.ndarray, b: np.ndarray, db: np.ndarray) -> np.ndarray:
+        k = 0.55 * float(np.hypot(*(b - a)))
+        return bezier(a, a + k * da, b - k * db, b, 33)
+
+    w_e = passage(w_through, e_out, line(pt(-h, -1.5 * w), pt(h, -1.5 * w), 17))
+    s_n = passage(s_through, n_out, line(pt(1.5 * w, -h), pt(1.5 * w, h), 17))
+    e_w = passage(e_in, w_out, line(pt(h, w / 2), pt(-h, w / 2), 17))
+    n_s = passage(n_in, s_out, line(pt(-w / 2, h), pt(-w / 2, -h), 17))
+    w_n = passage(w_left, n_out, turn(pt(-h, -w / 2), east, pt(1.5 * w, h), north))
+    s_w = passage(s_left, w_out, turn(pt(w / 2, -h), north, pt(-h, w / 2), -east))
+
+    def stop(lid: int) -> int:
+        lw, rw = m.ways[m.lanelets[lid].left].nodes, m.ways[m.lanelets[lid].right].nodes
+        return m.way([m.node(m.nodes[lw[-1]]), m.node(m.nodes[rw[-1]])], VIRTUAL)
+
+    rows = (
+        m.right_of_way(priority=[s_n], yield_=[w_left], ref_line=stop(w_left)),
+        m.right_of_way(priority=[w_e], yield_=[s_left], ref_line=stop(s_left)),
+        m.right_of_way(priority=[s_n], yield_=[e_in], ref_line=stop(e_in)),
+        m.right_of_way(priority=[w_e], yield_=[n_in], ref_line=stop(n_in)),
+    )
+    m.successors = {w_through: (w_e,), w_left: (w_n,), s_through: (s_n,), s_left: (s_w,), e_in: (e_w,),
+                    n_in: (n_s,), w_e: (e_out,), w_n: (n_out,), s_n: (n_out,), s_w: (w_out,), e_w: (w_out,),
+                    n_s: (s_out,), e_out: (), n_out: (), w_out: (), s_out: ()}
+    return m, CrossroadsIds(w_through, w_left, s_through, s_left, e_in, n_in, w_e, w_n, s_n, s_w, e_w, n_s,
+                            e_out, n_out, w_out, s_out, rows)
 
 
 REVERSED_LEN = 50.0

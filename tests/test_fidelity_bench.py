@@ -606,6 +606,41 @@ def test_right_of_way_reports_the_failure_closest_to_holding(index: object) -> N
     assert res.junction == "J" and res.reason.startswith("priority connection not major")
 
 
+def _row_relation(rid: int, yields: list[str], priorities: list[str]) -> str:
+    members = "".join(f'<member type="relation" ref="{p}" role="right_of_way"/>' for p in priorities)
+    members += "".join(f'<member type="relation" ref="{y}" role="yield"/>' for y in yields)
+    return (f'<relation id="{rid}">{members}<tag k="type" v="regulatory_element"/>'
+            '<tag k="subtype" v="right_of_way"/></relation>')
+
+
+def test_right_of_way_pairs_are_judged_from_the_request_table(tmp_path: Path, net_path: Path) -> None:
+    """Metric 4: every (yield, priority) pair from junction J's request table. side_in (201) merging
+    into the main road (101) holds; the swapped element is inverted (the main road never waits for
+    side_in); a lanelet no lane carries is missing, and each failing pair fails its element."""
+    osm = tmp_path / "map.osm"
+    osm.write_text(_osm_rect_lanelets(_covering_rects(net_path), _row_relation(9, ["201"], ["101"])
+                                      + _row_relation(8, ["101"], ["201"]) + _row_relation(7, ["201"], ["101", "999"])))
+    # lanelet 999 has no rectangle: the map reader drops it from element 7, which keeps 201/101
+    elements = fb.parse_right_of_way(osm)
+    got = {r.element_id: r for r in fb.check_right_of_way_pairs(net_path, osm, elements)}
+    assert got["9"].passed and got["9"].junction == "J" and got["9"].reason == ""
+    assert got["9"].pairs == [{"yield": 201, "priority": 101, "verdict": "holds", "junctions": ["J"],
+                               "reason": got["9"].pairs[0]["reason"]}]
+    assert "the yield link waits" in got["9"].pairs[0]["reason"]
+    assert not got["8"].passed and [p["verdict"] for p in got["8"].pairs] == ["inverted"]
+    assert got["8"].reason.startswith("101/201 inverted: ") and "side_in_0->main_out_0" in got["8"].reason
+    assert got["7"].passed and [p["priority"] for p in got["7"].pairs] == [101]
+    # an element whose lanelet exists but no link follows it
+    osm.write_text(_osm_rect_lanelets({**_covering_rects(net_path), "777": (500.0, 500.0, 520.0, 503.0)},
+                                      _row_relation(6, ["201"], ["777"])))
+    (missing,) = fb.check_right_of_way_pairs(net_path, osm, fb.parse_right_of_way(osm))
+    assert not missing.passed and missing.pairs[0]["verdict"] == "missing"
+    assert "no link follows priority lanelet 777" in missing.reason
+    # an element the map reader drops entirely has no pair to judge
+    dropped = fb.check_right_of_way_pairs(net_path, osm, [fb.RightOfWayElement("5", ("201",), ("101",))])
+    assert not dropped[0].passed and dropped[0].pairs == [] and "no pair judged" in dropped[0].reason
+
+
 # ------------------------------------------------------------------ turnarounds, lane checks
 
 
@@ -817,6 +852,8 @@ def test_cli_end_to_end(tmp_path: Path, net_path: Path) -> None:
     assert s["lanes"] > 12 and s["lanes_off_length"] == 0 and s["internal_lanes"] == 8
     assert s["internal_outside"] == 0 and s["inferred_connections"] == 0
     assert s["right_of_way_passed"] == 1 and s["right_of_way_expected"] == 2
+    verdicts = {r["element_id"]: [(p["yield"], p["priority"], p["verdict"]) for p in r["pairs"]] for r in s["right_of_way"]}
+    assert verdicts == {"9": [(201, 101, "holds")], "8": [(101, 201, "inverted")]}
     assert s["failures"] == ["right-of-way"] and rep["passed"] is False
     assert rep["targets"]["points_on_map"] == 0.99 and rep["targets"]["length_error_p90"] == 0.10
     # a map with only lanelet 101 (x <= 95): every internal lane but K's (at x = 50) is outside

@@ -26,12 +26,15 @@ ROWS = {  # index: (response, foes)
     3: ("0010", "0010"),
 }
 # incoming lane -> lanelet; 6 is recorded on link 0's passage (<param key="via">), 7 is carried by no
-# lane and lies along link 3's passage (which has no record), 5 is followed by no link at all
+# lane and lies along link 3's passage (which has no record), 5 is followed by no link at all, 8 lies
+# along the end of link 2's passage (recorded), after it crosses link 0.
+# The foes meet: link 2 comes round from y = 60 and crosses link 0 at (8, 0); link 1 comes round from
+# y = 30 and crosses link 3 at (5, 90). Links 0 and 1, 1 and 2, 2 and 3 do not meet.
 LANE_LANELET = {"a": 1, "b": 2, "c": 3, "d": 4}
 PASSAGES = {  # link index: (from edge, internal shape, recorded via lanelets or None)
     0: ("a", "0.00,0.00 10.00,0.00", "1 6"),
-    1: ("b", "0.00,30.00 10.00,30.00", "2"),
-    2: ("c", "0.00,60.00 10.00,60.00", "3"),
+    1: ("b", "0.00,30.00 -5.00,30.00 -5.00,95.00 5.00,95.00 5.00,85.00", "2"),
+    2: ("c", "0.00,60.00 15.00,60.00 15.00,-5.00 8.00,-5.00 8.00,10.00", "3 8"),
     3: ("d", "0.00,90.00 10.00,90.00", None),
 }
 
@@ -98,6 +101,7 @@ def _lanelet_map() -> LaneletMap:
         5: _strip(5, (200, 200), (220, 200)),
         6: _strip(6, (0, 0), (10, 0)),
         7: _strip(7, (0, 90), (10, 90)),  # along link 3's passage
+        8: _strip(8, (8, 3), (8, 10)),  # along the end of link 2's passage, after it crosses link 0
     }
     rows = (
         RightOfWay(50000, (3,), (1,), ()),  # link 0 waits for link 2
@@ -109,6 +113,10 @@ def _lanelet_map() -> LaneletMap:
         RightOfWay(50006, (2,), (7,), ()),  # 7 by geometry on link 3, which waits for link 1 (on 2)
     )
     return LaneletMap(Path("hand.osm"), Origin(), {}, {}, lanelets, rows, {}, {})
+
+
+def _with_rows(lmap: LaneletMap, rows: tuple[RightOfWay, ...]) -> LaneletMap:
+    return LaneletMap(lmap.path, lmap.origin, {}, {}, lmap.lanelets, rows, {}, {})
 
 
 @pytest.fixture()
@@ -125,7 +133,7 @@ def test_request_rows_read_right_to_left(hand_net: Path) -> None:
     assert j.waits_for(0, 2) and not j.waits_for(2, 0) and not j.waits_for(0, 1)
     assert j.waits_for(3, 1) and not j.waits_for(1, 3)
     assert j.are_foes(0, 2) and j.are_foes(2, 0) and j.are_foes(1, 3) and not j.are_foes(0, 1)
-    assert [lk.passed for lk in j.links] == [(1, 6), (2,), (3,), None]
+    assert [lk.passed for lk in j.links] == [(1, 6), (2,), (3, 8), None]
     assert [lk.from_lanelet for lk in j.links] == [1, 2, 3, 4]
 
 
@@ -156,6 +164,30 @@ def test_verdicts_on_the_hand_written_net(hand_net: Path) -> None:
     assert pairs[(50006, 7, 2)].verdict == HOLDS  # lanelet 7 found along link 3 (no record) by geometry
     s = summarise(tuple(pairs.values()))
     assert (s.pairs, s.holds, s.inverted, s.not_foes, s.no_conflict, s.missing, s.failing) == (7, 3, 1, 1, 1, 1, 3)
+
+
+def test_links_that_meet_before_the_priority_lanelet_are_not_the_elements(hand_net: Path) -> None:
+    """Link 2 follows lanelet 8 (recorded) only after it has crossed link 0: that crossing is not
+    the business of an element whose priority lanelet is 8, so the pair has nothing to judge there."""
+    lmap = _with_rows(_lanelet_map(), (RightOfWay(60000, (8,), (1,), ()),))
+    (pair,) = check_pairs(read_request_net(hand_net), lmap)
+    assert "J:2 c_0->oc_0" in pair.priority_links
+    assert pair.verdict == NO_CONFLICT and pair.foe_pairs == ()
+
+
+def test_the_element_on_whose_lanelet_links_meet_decides(hand_net: Path) -> None:
+    """Links 0 and 2 cross on lanelet 6 (link 0's passage). One element makes link 0's lanelet 1 yield
+    to lanelet 3 (link 2 comes from it: the crossing lies after it); another makes lanelet 3 yield to
+    lanelet 6, on which the crossing lies: the second decides the crossing, and the first has nothing
+    left to judge."""
+    alone = _with_rows(_lanelet_map(), (RightOfWay(60000, (3,), (1,), ()),))
+    (pair,) = check_pairs(read_request_net(hand_net), alone)
+    assert pair.verdict == HOLDS and pair.foe_pairs == (("J:0 a_0->oa_0", "J:2 c_0->oc_0"),)
+    both = _with_rows(_lanelet_map(), (RightOfWay(60000, (3,), (1,), ()), RightOfWay(60001, (6,), (3,), ())))
+    first, second = check_pairs(read_request_net(hand_net), both)
+    assert first.verdict == NO_CONFLICT and first.foe_pairs == ()
+    assert second.verdict == INVERTED  # link 0 (on lanelet 6) waits for link 2
+    assert second.wrong_pairs == (("J:2 c_0->oc_0", "J:0 a_0->oa_0"),)
 
 
 def test_geometry_matching_ignores_the_records(hand_net: Path) -> None:
