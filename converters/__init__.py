@@ -5,4 +5,4 @@ Pure functions over explicit paths; the single entry point is :func:`converters.
 
 from __future__ import annotations
 
-CONVERTER_VERSION = "0.3.0"
+CONVERTER_VERSION = "0.4.0"
