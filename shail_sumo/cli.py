@@ -8,10 +8,20 @@ from __future__ import annotations
 
 import argparse
 import sys
-from contextlib import contextmanager
 from pathlib import Path
-from typing import Callable, Iterator, Sequence
+from typing import Sequence
 
+from shail_sumo.commands import (
+    add_evaluate_arguments,
+    add_model_source,
+    add_traffic,
+    add_train_arguments,
+    evaluate_command,
+    model_of,
+    reactive,
+    run_model,
+    train_command,
+)
 from shail_sumo.errors import ShailSumoError
 
 DESCRIPTION = """\
@@ -328,53 +338,6 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return run_demo(args.out, steps=args.steps, egos=args.egos, seed=args.seed)
 
 
-def _add_traffic(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--traffic", choices=("reactive", "replay"), default="reactive",
-                   help="reactive: replayed vehicles whose recorded future meets the ego's or a handed-over "
-                        "vehicle's are handed over to SUMO car following and yield; replay: every other vehicle "
-                        "replays its recording")
-    p.add_argument("--no-reactive", action="store_true", help=argparse.SUPPRESS)  # --traffic replay
-
-
-def _reactive(args: argparse.Namespace) -> bool:
-    """``--traffic``'s choice (``--no-reactive`` is ``--traffic replay``)."""
-    return args.traffic == "reactive" and not args.no_reactive
-
-
-def _add_model_source(p: argparse.ArgumentParser, required: bool, extra: tuple[str, ...] = (),
-                      default: str | None = None):
-    src = p.add_mutually_exclusive_group(required=required)
-    src.add_argument("--model", choices=("expert", "idm", "sumo") + extra,
-                     help="expert: the recorded accelerations; idm: the paper's IDM; sumo: SUMO drives the ego"
-                          + ("; idle: zero acceleration" if "idle" in extra else "")
-                          + (f" (default: {default})" if default else ""))
-    src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train): bc, gail, hail or shail")
-    return src
-
-
-def _run_model(run: Path) -> str:
-    """The model of a training run (``RUN/config.json``'s ``model``); bad runs are an :class:`InputError`."""
-    import json
-
-    from shail_sumo.errors import InputError
-
-    cfg_file = run / "config.json"
-    if not cfg_file.is_file():
-        raise InputError(f"{run}: not a training run (no config.json); pass a directory made by 'shail-sumo train'")
-    try:
-        return json.loads(cfg_file.read_text())["model"]
-    except (ValueError, KeyError, TypeError):
-        raise InputError(f"{cfg_file}: not a training run's config (unreadable, or no 'model'); pass a "
-                         "directory made by 'shail-sumo train'") from None
-
-
-def _model_of(args: argparse.Namespace, default: str | None = None) -> tuple[str, str | None]:
-    """(model, run directory) of ``--model`` / ``--run``; bad runs are an :class:`InputError`."""
-    if args.run is None:
-        return args.model or default, None
-    return _run_model(args.run), str(args.run)
-
-
 def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
     p = _subparser(
         sub, "export-fcd",
@@ -402,7 +365,7 @@ def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
     who.add_argument("--egos", metavar="LIST",
                      help="'all' (the evaluation's test egos of the recording), a list or ranges, e.g. 1-20,35 (--out "
                           "is then a directory: one trace per ego and summary.csv)")
-    src = _add_model_source(p, required=False, extra=("idle",), default="expert")
+    src = add_model_source(p, required=False, extra=("idle",), default="expert")
     src.add_argument("--policy", metavar="ZIP",
                      help="a bare continuous-action Stable-Baselines3 checkpoint (.zip) acting on the 'shail' "
                           "observation")
@@ -410,7 +373,7 @@ def _add_export_fcd(sub: argparse._SubParsersAction) -> None:
                    help="trace file (.xml), or with --egos a directory")
     p.add_argument("--jobs", type=int, default=1, metavar="N", help="with --egos: worker processes")
     p.add_argument("--geo", action="store_true", help="lon/lat instead of x/y")
-    _add_traffic(p)
+    add_traffic(p)
     p.set_defaults(func=cmd_export_fcd)
 
 
@@ -420,7 +383,7 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
     from shail_sumo.evaluation.fcd_export import IDLE, check_model, export_one
     from shail_sumo.sim.data import load_recording, scenario_manifest
 
-    model, run = _model_of(args, default="expert")
+    model, run = model_of(args, default="expert")
     policy = None
     if args.policy is not None:
         if not Path(args.policy).is_file():
@@ -432,7 +395,7 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
     scenario_manifest(args.scenario)
     if not 0 <= args.recording <= 999:
         raise InputError(f"--recording {args.recording}: give a recording number 0-999")
-    cfg = EvalConfig(str(args.scenario), model=model, reactive=_reactive(args), run_dir=run,
+    cfg = EvalConfig(str(args.scenario), model=model, reactive=reactive(args), run_dir=run,
                      test_recordings=(args.recording,))
     rec = load_recording(args.scenario, args.recording)
     if args.ego is not None:
@@ -522,85 +485,8 @@ def _add_evaluate(sub: argparse._SubParsersAction) -> None:
             "shail-sumo evaluate --model sumo --scenario sumo_nets/SYN_Roundabout --max-egos 5 --traffic replay "
             "--out runs/eval_syn_sumo",
         ))
-    p.add_argument("--experiment", choices=("A", "B", "C"), default="A",
-                   help="A: test FT 000; B: test FT 004; C (trained on 000-003 of several scenes): test 004 of "
-                        "--scenario; with --recordings: the experiment the model was trained for")
-    _add_model_source(p, required=True)
-    p.add_argument("--scenario", type=Path, required=True, metavar="DIR",
-                   help="converted scenario: FT with recordings 0-4 for experiments A and B, or any scene with "
-                        "--recording(s)")
-    p.add_argument("--out", type=Path, required=True, metavar="DIR",
-                   help="evaluation directory (created or overwritten)")
-    _add_traffic(p)
-    p.add_argument("--max-egos", type=int, default=None, metavar="N",
-                   help="evaluate only the first N test egos, for smoke runs (default: every test ego)")
-    p.add_argument("--expert-from", type=Path, default=None, metavar="EVAL",
-                   help="reuse the expert episodes of an earlier evaluation of the same scenario, recordings and "
-                        "settings (e.g. of --model expert) instead of running them again: the expert is "
-                        "deterministic, the summary is the same, and the expert's share of the time is saved "
-                        "(default: run the expert's episodes)")
-    rec = p.add_mutually_exclusive_group()
-    rec.add_argument("--recordings", default=None, metavar="0-4",
-                     help="test on these recordings of --scenario instead of the experiment's (any converted scene, "
-                          "e.g. a model trained on FT tested on EP 0-4; episodes pooled); the table groups it as "
-                          "'B on SCENE 000-004' (default: the experiment's test recording)")
-    rec.add_argument("--recording", type=int, default=None, metavar="N", help="one recording: --recordings N")
-    p.set_defaults(func=cmd_evaluate)
-
-
-@contextmanager
-def _progress(title: str, total: int | None) -> Iterator[Callable[[int, int], None]]:
-    """A transient rich progress bar; yields the ``(done, total)`` callback that advances it."""
-    from rich.progress import Progress
-
-    with Progress(transient=True) as bar:
-        task = bar.add_task(title, total=total)
-        yield lambda n, t: bar.update(task, completed=n, total=t)
-
-
-def cmd_evaluate(args: argparse.Namespace) -> int:
-    from rich.console import Console
-    from rich.table import Table
-
-    from shail_sumo.errors import InputError
-    from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
-
-    model, run = _model_of(args)
-    if args.max_egos is not None and args.max_egos < 1:
-        raise InputError(f"--max-egos {args.max_egos}: give at least 1")
-    recordings = None
-    if args.recording is not None:
-        if not 0 <= args.recording <= 999:
-            raise InputError(f"--recording {args.recording}: give a recording number 0-999")
-        recordings = (args.recording,)
-    elif args.recordings is not None:
-        from shail_sumo.paths import parse_recordings
-
-        recordings = tuple(parse_recordings(args.recordings))
-    cfg = EvalConfig(str(args.scenario), args.experiment, model, _reactive(args), max_egos=args.max_egos,
-                     run_dir=run, test_recordings=recordings)
-    with _progress(f"{model} on experiment {args.experiment}", None) as advance:
-        summary = evaluate(cfg, args.out, advance, expert_from=args.expert_from)
-    failed = args.out / "failed_episodes.csv"
-    if failed.is_file():
-        lines = failed.read_text().splitlines()[1:]
-        Console(stderr=True).print(f"[red]{len(lines)} episode(s) failed[/] (left out of the metrics; "
-                                   f"{failed}): " + "; ".join(lines[:5]))
-    t = Table(title=f"{model}, experiment {args.experiment} ({summary['n_episodes']} episodes)")
-    t.add_column("metric")
-    t.add_column("value", justify="right")
-    for k, v in summary.items():
-        t.add_row(k, f"{v:.4g}" if isinstance(v, float) else str(v))
-    Console().print(t)
-    return 0
-
-
-def _speed_list(text: str) -> tuple[float, ...]:
-    try:
-        speeds = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of speeds in m/s, e.g. 0,1,2,4") from None
-    return speeds
+    add_evaluate_arguments(p)
+    p.set_defaults(func=evaluate_command)
 
 
 def _add_train(sub: argparse._SubParsersAction) -> None:
@@ -624,176 +510,8 @@ def _add_train(sub: argparse._SubParsersAction) -> None:
             "# continue an interrupted run to its full step count",
             "shail-sumo train --resume runs/shail_A_1",
         ))
-    p.add_argument("--model", choices=("bc", "gail", "hail", "shail"), help="what to train (needed unless --resume)")
-    p.add_argument("--resume", type=Path, metavar="RUN", help="continue a gail, hail or shail run from its last "
-                                                              "checkpoint (RUN/checkpoint) to its full step count")
-    p.add_argument("--steps", type=int, default=None,
-                   metavar="N", help="gail, hail, shail: low-level environment steps (default: 1000000)")
-    p.add_argument("--max-epochs", type=int, default=None, metavar="N",
-                   help="bc: the most epochs before it stops; it stops earlier when the held-out NLL has not improved "
-                        "for 15 epochs (default: 200)")
-    p.add_argument("--options", choices=("constant", "smooth"), default="constant",
-                   help="hail, shail: the options' controller family (constant: the paper's; smooth: jerk-limited)")
-    p.add_argument("--speeds", type=_speed_list, default=None, metavar="V,V,...",
-                   help="hail, shail: the options' target speeds in m/s (default: 0,1,2,4,6,8,10, the paper's)")
-    p.add_argument("--predictor", choices=("fixed", "no_tail", "reference"), default="fixed",
-                   help="shail: the safety predictor (fixed; no_tail: without the braking tail; reference: the "
-                        "paper's, B1 included)")
-    p.add_argument("--no-early-termination", action="store_true", help="shail: mask only, options run to their end")
-    p.add_argument("--experiment", choices=("A", "B", "C"), default="A",
-                   help="A: FT 000; B: FT 000-003; C: recordings 000-003 of every --scenario (several scenes)")
-    p.add_argument("--scenario", type=Path, nargs="+", metavar="DIR",
-                   help="converted FT scenario with recordings 0-4 (experiment C: two or more scenes, e.g. out/FT "
-                        "out/EP; each training worker runs one of them)")
-    p.add_argument("--seed", type=int, default=0, metavar="N", help="random seed")
-    p.add_argument("--out", type=Path, metavar="DIR",
-                   help="run directory (config.json, the policy; gail, hail, shail: status, checkpoint/, tensorboard/)")
-    _add_traffic(p)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
-    p.set_defaults(func=cmd_train)
-
-
-def _resume(run: Path) -> int:
-    """``train --resume RUN``: the run's config.json says what to train; its checkpoint where from."""
-    import json
-
-    from shail_sumo.errors import InputError
-    from shail_sumo.training.expert_data import training_expert_data
-    from shail_sumo.training.vec import scenario_list
-
-    try:
-        cfg_json = json.loads((run / "config.json").read_text())
-        model = cfg_json["model"]
-    except (OSError, ValueError, KeyError, TypeError):
-        raise InputError(f"--resume {run}: not a training run (no readable config.json); pass a directory made by "
-                         "'shail-sumo train'") from None
-    if model not in ("gail", "hail", "shail"):
-        raise InputError(f"--resume {run}: a {model!r} run; --resume continues gail, hail and shail runs "
-                         "(bc keeps no checkpoint: train it anew)")
-    if (run / "status").is_file() and (run / "status").read_text().strip() == "done":
-        print(f"{run}: already complete")
-        return 0
-    scenario, experiment = cfg_json["scenario"], cfg_json["experiment"]
-    if model == "gail":
-        from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
-
-        g = dict(cfg_json["gail"])
-        cfg = GAILConfig(**{**g, "recordings": tuple(g["recordings"])})
-    else:
-        from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
-
-        h = dict(cfg_json["hail"])
-        cfg = HAILConfig(**{**h, **{k: tuple(h[k]) for k in ("recordings", "speeds", "durations")}})
-    data = training_expert_data(scenario_list(scenario), cfg.recordings)
-    with _progress(f"{model.upper()} (resumed), experiment {experiment}, seed {cfg.seed}", cfg.total_steps) as advance:
-        if model == "gail":
-            _train_with_status(run, lambda: train_gail(scenario, data, cfg, run, progress=advance, resume=True))
-            save_run_config(run, experiment, scenario, cfg)
-        else:
-            _, _, done = _train_with_status(run, lambda: train_hail(scenario, data, cfg, run, progress=advance,
-                                                                    resume=True))
-            save_hail_config(run, experiment, scenario, cfg, done)
-    print(f"resumed and trained {model} to {cfg.total_steps} steps -> {run}")
-    return 0
-
-
-def _train_with_status(run: Path, train: Callable):
-    """``train()``'s value, with ``RUN/status`` ``running`` while it runs, ``done`` after, ``failed: <reason>``."""
-    run.mkdir(parents=True, exist_ok=True)
-    (run / "status").write_text("running\n")
-    try:
-        value = train()
-    except BaseException as exc:
-        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        (run / "status").write_text(f"failed: {reason}\n")
-        raise
-    (run / "status").write_text("done\n")
-    return value
-
-
-def check_train_budget(args: argparse.Namespace) -> None:
-    """The rules on a training budget that parsing alone does not check (``train`` and the sweep config's
-    ``args`` share them): --steps and --max-epochs positive, --max-epochs for bc only."""
-    from shail_sumo.errors import InputError
-
-    if args.steps is not None and args.steps < 1:
-        raise InputError(f"--steps {args.steps}: give a positive number of low-level steps, e.g. 1000000")
-    if args.max_epochs is not None and args.model != "bc":
-        raise InputError(f"--max-epochs is for bc; {args.model} trains for a number of steps (--steps)")
-    if args.max_epochs is not None and args.max_epochs < 1:
-        raise InputError(f"--max-epochs {args.max_epochs}: give a positive number of epochs, e.g. 200")
-
-
-def cmd_train(args: argparse.Namespace) -> int:
-    import json
-    from dataclasses import asdict
-
-    from shail_sumo.errors import InputError
-    from shail_sumo.evaluation.evaluate import EXPERIMENT_TRAIN_RECORDINGS
-    from shail_sumo.sim.data import scenario_manifest
-    from shail_sumo.training.bc import BCConfig, train_bc
-    from shail_sumo.training.expert_data import training_expert_data
-    from shail_sumo.training.vec import scenario_list, scenario_value
-
-    if args.resume is not None:
-        if args.model or args.out or args.scenario:
-            raise InputError("--resume RUN takes the model, scenario and run directory from RUN; leave out "
-                             "--model, --scenario and --out")
-        return _resume(args.resume)
-    if not args.model or not args.scenario or not args.out:
-        raise InputError("train needs --model, --scenario and --out (or --resume RUN)")
-    check_train_budget(args)
-    scenarios = scenario_list(args.scenario)  # one directory given twice is refused before anything is written
-    if args.experiment == "C" and len(scenarios) < 2:
-        raise InputError(f"--experiment C trains on several scenes; give two or more after --scenario, e.g. "
-                         f"--scenario {scenarios[0]} out/EP")
-    if args.experiment != "C" and len(scenarios) > 1:
-        raise InputError(f"--experiment {args.experiment} trains on one scene, got {len(scenarios)} after --scenario; "
-                         "give one, or use --experiment C to train on several")
-    for sc in scenarios:
-        scenario_manifest(sc)
-    recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
-    data = training_expert_data(scenarios, recs)
-    scenario = scenario_value(scenarios)  # what config.json stores
-    if args.model in ("hail", "shail"):
-        from shail_sumo.training.hail import HAILConfig, save_run_config as save_hail_config, train_hail
-
-        hcfg = HAILConfig(safe=args.model == "shail", predictor=args.predictor,
-                          early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
-                          recordings=tuple(recs), reactive=_reactive(args),
-                          **({"total_steps": args.steps} if args.steps else {}),
-                          **({"speeds": args.speeds} if args.speeds else {}))
-        title = f"{args.model.upper()} ({args.options} options), experiment {args.experiment}, seed {args.seed}"
-        args.out.mkdir(parents=True, exist_ok=True)
-        save_hail_config(args.out, args.experiment, scenario, hcfg, 0)  # first: --resume reads it
-        with _progress(title, hcfg.total_steps) as advance:
-            _, _, done = _train_with_status(args.out, lambda: train_hail(scenarios, data, hcfg, args.out,
-                                                                         progress=advance))
-        save_hail_config(args.out, args.experiment, scenario, hcfg, done)
-        print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}, {done} low-level steps) -> {args.out}")
-        return 0
-    if args.model == "gail":
-        from shail_sumo.training.gail import GAILConfig, save_run_config, train_gail
-
-        gcfg = GAILConfig(seed=args.seed, recordings=tuple(recs), reactive=_reactive(args),
-                          **({"total_steps": args.steps} if args.steps else {}))
-        args.out.mkdir(parents=True, exist_ok=True)
-        save_run_config(args.out, args.experiment, scenario, gcfg)  # first: --resume reads it
-        with _progress(f"GAIL, experiment {args.experiment}, seed {args.seed}", gcfg.total_steps) as advance:
-            _train_with_status(args.out, lambda: train_gail(scenarios, data, gcfg, args.out, progress=advance))
-        print(f"trained gail (experiment {args.experiment}, seed {args.seed}, {gcfg.total_steps} steps) -> {args.out}")
-        return 0
-    cfg = BCConfig(seed=args.seed, **({"max_epochs": args.max_epochs} if args.max_epochs else {}))
-    with _progress(f"BC, experiment {args.experiment}, seed {args.seed} (epochs, early stopping)",
-                   cfg.max_epochs) as advance:
-        policy, history = train_bc(data, cfg, log_dir=args.out / "tensorboard", progress=advance)
-    args.out.mkdir(parents=True, exist_ok=True)
-    policy.save(args.out / "policy.pt")
-    (args.out / "config.json").write_text(json.dumps(
-        {"model": args.model, "experiment": args.experiment, "train_recordings": list(recs), "scenario": scenario,
-         "bc": asdict(cfg)}, indent=1) + "\n")
-    print(f"trained {args.model} (experiment {args.experiment}, seed {args.seed}) on {len(data)} pairs: "
-          f"best validation NLL {history['best_val_nll']:.3f} at epoch {history['best_epoch']} -> {args.out}")
-    return 0
+    add_train_arguments(p)
+    p.set_defaults(func=train_command)
 
 
 def _add_table(sub: argparse._SubParsersAction) -> None:
@@ -978,7 +696,7 @@ def _watch(args: argparse.Namespace, models: list[str]) -> int:
     if args.delay_ms < 0:
         raise InputError(f"--delay-ms {args.delay_ms}: give a delay of 0 or more milliseconds, e.g. 100")
     if args.run:
-        model, run_dir = _run_model(args.run[0]), args.run[0]
+        model, run_dir = run_model(args.run[0]), args.run[0]
     elif models:
         model, run_dir = models[0], None
     else:
@@ -998,7 +716,7 @@ def _add_sweep(sub: argparse._SubParsersAction) -> None:
                     "ordinary shail-sumo command in its own process. Run it again after an interruption: done "
                     "runs are skipped, interrupted ones resume from their checkpoint, failed ones are recorded with "
                     "their reason. Either --config CONFIG.toml --out OUT, or --status OUT. The config format and "
-                    "OUT's layout: shail_sumo/training/sweep.py (e.g. scenarios/paper.toml).",
+                    "OUT's layout: shail_sumo/training/sweep/__init__.py (e.g. scenarios/paper.toml).",
         examples=(
             "# a tiny sweep on the embedded synthetic roundabout: about a minute on two cores",
             "shail-sumo sweep --config scenarios/tiny_sweep.toml --out runs/tiny_sweep",
