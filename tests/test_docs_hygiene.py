@@ -98,3 +98,30 @@ def test_the_pattern_finds_work_periods_and_lets_sumo_sessions_pass() -> None:
                  "SumoSession", f"each episode opens its own {s}", f"{stop} 5 m before the line", f"a {stop} 12.5 m on",
                  f"loaded once per {s}", "the vehicle stops 3 s later"):
         assert not PATTERN.search(fine), fine
+
+
+def _anchor(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading: lower case, punctuation dropped, spaces to hyphens."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def test_relative_links_in_the_docs_resolve() -> None:
+    """Every relative link of README.md, CONTRIBUTING.md, docs/*.md and benchmarks/README.md names a
+    file that exists and, for a Markdown target with ``#anchor``, one of its headings."""
+    pages = [REPO / "README.md", REPO / "CONTRIBUTING.md", REPO / "benchmarks" / "README.md",
+             *sorted((REPO / "docs").glob("*.md"))]
+    bad = []
+    for page in pages:
+        for m in re.finditer(r"\]\(([^)\s]+)\)", page.read_text(encoding="utf-8")):
+            target = m.group(1)
+            if target.startswith(("http://", "https://", "mailto:")):
+                continue
+            path, _, anchor = target.partition("#")
+            dest = (page.parent / path) if path else page
+            if not dest.exists():
+                bad.append(f"{page.relative_to(REPO)}: {target} (no such file)")
+            elif anchor and dest.suffix == ".md":
+                heads = {_anchor(h) for h in re.findall(r"^#+\s+(.*)$", dest.read_text(encoding="utf-8"), re.M)}
+                if anchor not in heads:
+                    bad.append(f"{page.relative_to(REPO)}: {target} (no such heading)")
+    assert not bad, "broken links:\n" + "\n".join(bad)
