@@ -6,7 +6,7 @@ segments). With numpy each call costs tens of array operations of about a micros
 their size; :func:`lane_points` does the same arithmetic in one compiled loop, and :func:`thin` the
 point thinning in another. ``tests/test_traffic_lanes.py`` checks both against the
 numpy computations (``converters.geometry.project_onto_polyline`` and ``numpy.interp``); the
-interpolation is :func:`shail_sumo.features.kernels._interp`, the simulator's.
+interpolation is :func:`converters.numeric._interp`, the simulator's as well.
 
 Compiled on first use (about 2 s) and cached on disk next to this module (``cache=True``).
 """
@@ -18,7 +18,7 @@ import math
 import numpy as np
 from numba import njit
 
-from shail_sumo.features.kernels import _interp  # numpy's interp arithmetic, bit for bit
+from converters.numeric import _interp  # numpy's interp arithmetic, bit for bit
 
 
 @njit(cache=True, nogil=True)

@@ -18,7 +18,7 @@ from typing import Mapping
 import numpy as np
 from lxml import etree
 
-from shail_sumo.errors import MapError
+from converters.errors import MapError
 
 #: Lanelet subtypes that carry motor vehicles; every other lanelet is skipped and counted.
 VEHICLE_SUBTYPES = frozenset({"road", "highway", "play_street", "emergency_lane", "bus_lane", ""})

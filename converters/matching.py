@@ -47,7 +47,7 @@ class MatchConfig:
     turn_reach: float = 30.0
 
     def __post_init__(self) -> None:
-        from shail_sumo.errors import ConfigError
+        from converters.errors import ConfigError
 
         if self.thin_spacing <= 0 or self.cell <= 0 or self.search_radius < 0:
             raise ConfigError("MatchConfig spacing, cell and radius must be positive; use lengths in metres > 0")

@@ -40,12 +40,12 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 from lxml import etree
 
+from converters.checks import check_number
+from converters.errors import ConversionError
 from converters.geometry import cumulative_length, point_in_polygon, resample_normalised, simplify_keep
 from converters.lanelet2 import Lanelet, LaneletMap
 from converters.right_of_way import Prohibition, carry_right_of_way
-from shail_sumo.checks import check_number
-from shail_sumo.errors import ConversionError
-from shail_sumo.sumo_home import sumo_binary
+from converters.sumo_home import sumo_binary
 
 DEFAULT_SPEED = 13.89  # m/s where the map has no speed limit
 

@@ -50,9 +50,9 @@ from typing import Callable, Iterable, Literal, Mapping, Sequence
 import numpy as np
 from lxml import etree
 
+from converters.errors import InputError
 from converters.geometry import point_in_polygon, point_segment_distance, project_onto_polyline, resample_normalised
 from converters.lanelet2 import Lanelet, LaneletMap, read_lanelet_map
-from shail_sumo.errors import InputError
 
 #: A pair that SUMO resolves as the map says: every conflicting yield link waits for the priority link.
 HOLDS = "holds"

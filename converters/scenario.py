@@ -28,13 +28,13 @@ import numpy as np
 from lxml import etree
 
 from converters import CONVERTER_VERSION
+from converters.errors import ConversionError, InputError
 from converters.lanelet2 import Origin, read_lanelet_map
 from converters.matching import MatchConfig, Matcher, MatchResult
 from converters.network import InferredConnection, MidRoadTurn, NetworkConfig, build_network
 from converters.sumonet import SumoNet, read_sumo_net
 from converters.tracks import Recording, Track, read_tracks
 from converters.traffic_lanes import LaneFit, TrafficLaneConfig, apply_lanes, fit_lanes, stream_partings
-from shail_sumo.errors import ConversionError, InputError
 
 #: Lane centre-line geometries (``ConvertRequest.lane_geometry``); ``auto``: ``traffic`` where there are
 #: recordings, else ``lanelet``.

@@ -31,6 +31,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from converters.errors import ConversionError, InputError
 from converters.synthetic_scene.geometry import (
     ARM_ANGLES_DEG,
     ARM_LENGTH,
@@ -59,7 +60,6 @@ from converters.synthetic_scene.traffic import (
     recording_texts,
     simulate,
 )
-from shail_sumo.errors import ConversionError, InputError
 
 __all__ = [
     "SCENE_NAME",

@@ -11,7 +11,7 @@ Vehicles (``car``, ``truck``) are kept; pedestrians and bicycles (``pedestrian/b
 ``pedestrian``, ``bicycle``) are skipped and counted per agent type. Their rows may leave
 ``psi_rad``, ``length`` and ``width`` empty. Any other agent type is an error.
 
-Validation is strict and every failure is a :class:`~shail_sumo.errors.TracksError` whose message is
+Validation is strict and every failure is a :class:`~converters.errors.TracksError` whose message is
 one line, ``"<file>:<line>: <problem>; <how to fix>"`` (1-based line numbers, the header is line 1)
 or ``"<file>: <problem>; <how to fix>"`` when the problem is not tied to one line.
 
@@ -32,7 +32,7 @@ from typing import Final
 
 import numpy as np
 
-from shail_sumo.errors import TracksError
+from converters.errors import TracksError
 
 __all__ = [
     "EXPECTED_HEADER",

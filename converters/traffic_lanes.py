@@ -32,10 +32,10 @@ from typing import TYPE_CHECKING, Iterable, Sequence
 import numpy as np
 
 from converters import kernels
+from converters.checks import check_number
+from converters.errors import ConfigError
 from converters.geometry import cumulative_length, simplify_keep
 from converters.tracks import Track
-from shail_sumo.checks import check_number
-from shail_sumo.errors import ConfigError
 
 if TYPE_CHECKING:
     from converters.network import NetworkBuild

@@ -1,4 +1,5 @@
-"""The project's small exception hierarchy.
+"""The project's small exception hierarchy: the classes of :mod:`converters.errors` (the lower layer,
+where they live), re-exported, so ``shail_sumo.errors.InputError`` is ``converters.errors.InputError``.
 
 Every message is one line that names the bad value, where it is, and how to fix it.
 The CLI turns any :class:`ShailSumoError` into that line on stderr and exit code 2.
@@ -6,26 +7,7 @@ The CLI turns any :class:`ShailSumoError` into that line on stderr and exit code
 
 from __future__ import annotations
 
+from converters.errors import (ConfigError, ConversionError, InputError, MapError, ShailSumoError,
+                               TracksError)
 
-class ShailSumoError(Exception):
-    """Base class of every error this project raises on purpose."""
-
-
-class InputError(ShailSumoError):
-    """A user-supplied file, path or value is missing or malformed."""
-
-
-class MapError(InputError):
-    """A Lanelet2 map cannot be read or is inconsistent (dangling reference, not Lanelet2)."""
-
-
-class TracksError(InputError):
-    """A recorded-tracks CSV cannot be read or fails validation."""
-
-
-class ConversionError(ShailSumoError):
-    """The conversion itself failed (netconvert error, recordings that do not fit the map)."""
-
-
-class ConfigError(ShailSumoError):
-    """A configuration value is out of range or inconsistent."""
+__all__ = ["ConfigError", "ConversionError", "InputError", "MapError", "ShailSumoError", "TracksError"]

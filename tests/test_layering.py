@@ -26,9 +26,8 @@ SKIPPED_DIRS = {"__pycache__", ".pytest_cache"}
 #: files over MAX_LINES that are being split; the check flips (strict xfail) once none remains
 KNOWN_LONG = ("benchmarks/fidelity.py", "converters/network.py", "shail_sumo/evaluation/metrics.py",
               "shail_sumo/sim/cosim.py")
-#: the shail_sumo modules converters imports; the check flips once it imports none
-KNOWN_CONVERTERS_IMPORTS = ("shail_sumo.checks", "shail_sumo.errors", "shail_sumo.features.kernels",
-                            "shail_sumo.sumo_home")
+#: the shail_sumo modules converters imports: none (it is the lower layer)
+KNOWN_CONVERTERS_IMPORTS: tuple[str, ...] = ()
 
 
 def _sources(folder: str) -> list[Path]:
@@ -117,7 +116,8 @@ def test_the_graph_sees_the_imports() -> None:
     assert "shail_sumo.commands" in graph["shail_sumo.cli"]  # from x import (a, b) at the top
     assert "shail_sumo.training.sweep" in graph["shail_sumo.cli"]  # inside cmd_sweep
     assert "shail_sumo.training.sweep.driver" in graph["shail_sumo.training.sweep"]  # a package re-exporting
-    assert "shail_sumo.errors" in graph["converters.synthetic_scene.geometry"]
+    assert "converters.errors" in graph["converters.synthetic_scene.geometry"]
+    assert "converters.errors" in graph["shail_sumo.errors"]  # the re-export
     assert "shail_sumo.evaluation.table" in graph["shail_sumo.training.sweep.report"]  # inside a function
 
 
@@ -162,8 +162,6 @@ def test_converters_import_no_more_of_shail_sumo() -> None:
     assert used <= set(KNOWN_CONVERTERS_IMPORTS), f"converters imports more of shail_sumo: {sorted(used)}"
 
 
-@pytest.mark.xfail(strict=True, reason="converters still imports shail_sumo.checks, shail_sumo.errors, "
-                                       "shail_sumo.features.kernels and shail_sumo.sumo_home")
 def test_converters_import_nothing_of_shail_sumo() -> None:
     graph = _graph()
     modules = _modules()

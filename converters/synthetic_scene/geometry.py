@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 from pyproj import Transformer
 
-from shail_sumo.errors import ConversionError
-from shail_sumo.sumo_home import sumo_binary
+from converters.errors import ConversionError
+from converters.sumo_home import sumo_binary
 
 SCENE_NAME = "SYN_Roundabout"
 """Scene name; the files are ``maps/SYN_Roundabout.osm`` and ``recorded_trackfiles/SYN_Roundabout/``."""

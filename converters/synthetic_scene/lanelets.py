@@ -14,8 +14,8 @@ from pathlib import Path
 import numpy as np
 from lxml import etree
 
+from converters.errors import ConversionError
 from converters.synthetic_scene.geometry import LANE_WIDTH, local_to_latlon
-from shail_sumo.errors import ConversionError
 
 _REGION = "us-ca"
 

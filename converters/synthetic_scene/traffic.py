@@ -12,9 +12,9 @@ from typing import Iterator, Sequence
 import numpy as np
 from lxml import etree
 
+from converters.sumo_home import sumo_binary
 from converters.synthetic_scene.geometry import run_tool
 from converters.synthetic_scene.lanelets import SceneMap
-from shail_sumo.sumo_home import sumo_binary
 
 # ----------------------------------------------------------------------------------------------
 # Recordings

@@ -15,7 +15,7 @@ computations (``tests/test_kernels.py``), which they match bit for bit:
   :func:`decided_other_overlaps` counts the returned pairs that overlap where no rounding can
   change the answer, and hands the rest (any ego contact) back to the exact test;
 * :func:`path_poses` walks a recorded path with numpy's ``interp`` arithmetic (:func:`_interp`,
-  bit for bit); :func:`fault_margin` is the safety module's fault test for one pair; the reactive
+  bit for bit, from :mod:`converters.numeric`, which the converter shares); :func:`fault_margin` is the safety module's fault test for one pair; the reactive
   world's kernels live in :mod:`shail_sumo.features.reactive`;
 * :func:`gather_scene` and :func:`has_neighbour` are small helpers, :func:`scene_contacts` one
   step's gather, collision screen and (when asked) ``"shail"`` observation in one call.
@@ -37,6 +37,8 @@ import math
 
 import numpy as np
 from numba import njit
+
+from converters.numeric import _interp, _interp_at, _locate  # noqa: F401  (re-exported: reactive, tests)
 
 #: Overlap (m) below which :func:`touch_pairs` rules a pair out; the exact test needs > 1e-6 m of
 #: overlap, and the two computations differ by float rounding (~1e-12 m), far less than this.
@@ -180,40 +182,6 @@ def decided_other_overlaps(j: np.ndarray, pen: np.ndarray, ego: int, tol: float,
             return -1
         count += d
     return count
-
-
-@njit(cache=True, nogil=True)
-def _locate(x: float, xp: np.ndarray) -> int:
-    """The segment of ``xp`` (ascending) that :func:`_interp` uses for ``x``: one less than the
-    first index with ``xp[index] > x``."""
-    lo, hi = 0, xp.shape[0]
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if xp[mid] > x:
-            hi = mid
-        else:
-            lo = mid + 1
-    return lo - 1
-
-
-@njit(cache=True, nogil=True)
-def _interp_at(j: int, x: float, xp: np.ndarray, fp: np.ndarray) -> float:
-    """:func:`_interp` with the segment ``j = _locate(x, xp)`` already found."""
-    n = xp.shape[0]
-    if j <= 0 and x < xp[0]:
-        return fp[0]
-    if j >= n - 1:
-        return fp[n - 1]
-    if xp[j] == x:
-        return fp[j]
-    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
-    return slope * (x - xp[j]) + fp[j]
-
-
-@njit(cache=True, nogil=True)
-def _interp(x: float, xp: np.ndarray, fp: np.ndarray) -> float:
-    """``np.interp(x, xp, fp)`` for one x inside [xp[0], xp[-1]], with numpy's exact arithmetic."""
-    return _interp_at(_locate(x, xp), x, xp, fp)
 
 
 @njit(cache=True, nogil=True)
