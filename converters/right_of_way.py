@@ -1,7 +1,7 @@
 """The map's right of way written into the network where SUMO's priority-road heuristic cannot express it.
 
 netconvert resolves the conflicts of a junction from its incoming edges' priorities (``rightOfWay=
-"edgePriority"``, set by :func:`converters.network._assign_right_of_way`): a link from a higher-priority
+"edgePriority"``, set by :func:`converters.passages._assign_right_of_way`): a link from a higher-priority
 edge goes first. One number per edge cannot say what a Lanelet2 map says where several priority streams
 cross, where relations go round (a yields to b at one place, b to a at another) or where one SUMO
 junction holds several of the map's conflict zones (GL's single junction, a roundabout joined into one

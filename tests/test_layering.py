@@ -14,8 +14,6 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-import pytest
-
 REPO = Path(__file__).resolve().parents[1]
 PACKAGES = ("shail_sumo", "converters")
 #: the folders whose source files are held to MAX_LINES (tests aside)
@@ -23,9 +21,8 @@ SIZED = ("shail_sumo", "converters", "benchmarks")
 MAX_LINES = 800
 SKIPPED_DIRS = {"__pycache__", ".pytest_cache"}
 
-#: files over MAX_LINES that are being split; the check flips (strict xfail) once none remains
-KNOWN_LONG = ("benchmarks/fidelity.py", "converters/network.py", "shail_sumo/evaluation/metrics.py",
-              "shail_sumo/sim/cosim.py")
+#: files over MAX_LINES that are being split (none now: every source file is within MAX_LINES)
+KNOWN_LONG: tuple[str, ...] = ()
 #: the shail_sumo modules converters imports: none (it is the lower layer)
 KNOWN_CONVERTERS_IMPORTS: tuple[str, ...] = ()
 
@@ -148,8 +145,6 @@ def test_no_long_file_beyond_those_being_split() -> None:
     assert not long, f"source files over {MAX_LINES} lines (split them by what they do): {long}"
 
 
-@pytest.mark.xfail(strict=True, reason="over 800 lines, to be split: benchmarks/fidelity.py, converters/network.py, "
-                                       "shail_sumo/evaluation/metrics.py, shail_sumo/sim/cosim.py")
 def test_no_source_file_over_800_lines() -> None:
     long = _long_files()
     assert not long, f"source files over {MAX_LINES} lines (split them by what they do): {long}"
