@@ -4,7 +4,10 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test install clean
+# pytest-xdist workers of the suites (auto: one per CPU)
+TEST_JOBS ?= auto
+
+.PHONY: demo test test-fast test-slow bench install clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
@@ -17,8 +20,21 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/shail-sumo demo
 
+# the suite: every test but those marked slow
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --maxschedchunk 1
+
+# unit tests on hand-made inputs: no dataset, no whole pipelines
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --maxschedchunk 1 -m "not slow and not dataset and not integration"
+
+# the longer checks (every recording, whole sweeps, the README's quick start); .ci/run runs them after make test
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --maxschedchunk 1 -m slow
+
+# the quick benchmarks, on the embedded synthetic scene, into bench_out/ (benchmarks/README.md lists them all)
+bench: $(STAMP)
+	bash benchmarks/quick.sh bench_out
 
 clean:
 	rm -rf $(VENV) build *.egg-info

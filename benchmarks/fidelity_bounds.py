@@ -12,7 +12,9 @@ map, not the converter), the recorded tracks and, when given, a converted scenar
   for) and those inside none.
 
     python benchmarks/fidelity_bounds.py --data-root ../shared/interaction \
-        --scene DR_USA_Roundabout_EP --scenario out/EP --recording 0
+        --scene DR_USA_Roundabout_EP --scenario out/EP --recording 0 [--json FILE]
+
+It prints its report; ``--json FILE`` writes it too (none is kept in ``benchmarks/results/``).
 """
 
 from __future__ import annotations

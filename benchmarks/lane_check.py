@@ -3,6 +3,8 @@ counting SUMO vehicles without a lane after every step; each recording in its ow
 a native crash is reported, not fatal.
 
     python benchmarks/lane_check.py out/FT:0-4 out/EP:0-4 out/EP0:0 out/MA:0
+
+It prints the count per recording (vehicles without a lane, crashed recordings) and writes no JSON.
 """
 
 from __future__ import annotations

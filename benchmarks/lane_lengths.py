@@ -5,7 +5,8 @@ or crawl there.
     python benchmarks/lane_lengths.py out/FT/*.net.xml [more .net.xml ...]
 
 Prints, per network, how many lanes (edges' and internal) have a ``length`` off their shape's
-polyline length by more than max(0.5 m, 5 %), and the worst of them.
+polyline length by more than max(0.5 m, 5 %), and the worst of them. It writes no JSON: the
+count per network is its whole result (``make bench`` runs it on the embedded scene).
 """
 
 from __future__ import annotations

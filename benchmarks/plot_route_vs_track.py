@@ -3,6 +3,8 @@
 
     python benchmarks/plot_route_vs_track.py --data-root ../shared/interaction \
         --scene DR_USA_Roundabout_FT --scenario out/FT --recording 0 --tracks 59 93 --out docs/figures/ft_routes.png
+
+Its output is the figure at ``--out`` (no JSON).
 """
 
 from __future__ import annotations

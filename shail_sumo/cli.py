@@ -329,13 +329,15 @@ def _add_demo(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--steps", type=int, default=30_000, metavar="N", help="training steps of GAIL and SHAIL")
     p.add_argument("--egos", type=int, default=20, metavar="N", help="test egos of experiment A evaluated")
     p.add_argument("--seed", type=int, default=1, metavar="N", help="the training seed")
+    p.add_argument("--envs", type=int, default=None, metavar="N",
+                   help="training environments of GAIL and SHAIL, a SUMO worker process each (default: train's, 8)")
     p.set_defaults(func=cmd_demo)
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
     from shail_sumo.demo import run_demo
 
-    return run_demo(args.out, steps=args.steps, egos=args.egos, seed=args.seed)
+    return run_demo(args.out, steps=args.steps, egos=args.egos, seed=args.seed, envs=args.envs)
 
 
 def _add_export_fcd(sub: argparse._SubParsersAction) -> None:

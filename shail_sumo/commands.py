@@ -34,16 +34,25 @@ COMMANDS = ("train", "evaluate")
 class TrainBudget:
     """How long ``train`` trains ``model``: gail, hail and shail for ``steps`` low-level steps, bc for at
     most ``max_epochs`` epochs (None: the model's default). It holds the rules on a budget that parsing
-    alone does not check, which ``train`` and the sweep config's ``args`` share: --steps and
-    --max-epochs positive, --max-epochs for bc only; a bad budget is an :class:`InputError`."""
+    alone does not check, which ``train`` and the sweep config's ``args`` share: --steps, --max-epochs,
+    --envs and --checkpoint-every positive, --max-epochs for bc only, --envs and --checkpoint-every
+    for the models that train in SUMO only; a bad budget is an :class:`InputError`."""
 
     model: str
     steps: int | None = None
     max_epochs: int | None = None
+    envs: int | None = None
+    checkpoint_every: int | None = None
 
     def __post_init__(self) -> None:
         if self.steps is not None and self.steps < 1:
             raise InputError(f"--steps {self.steps}: give a positive number of low-level steps, e.g. 1000000")
+        for flag, value, example in (("--envs", self.envs, 8), ("--checkpoint-every", self.checkpoint_every, 5)):
+            if value is not None and self.model == "bc":
+                raise InputError(f"{flag} is for gail, hail and shail; bc trains on the recordings without SUMO "
+                                 "workers or checkpoints: leave it out")
+            if value is not None and value < 1:
+                raise InputError(f"{flag} {value}: give a positive number, e.g. {example}")
         if self.max_epochs is not None and self.model != "bc":
             raise InputError(f"--max-epochs is for bc; {self.model} trains for a number of steps (--steps)")
         if self.max_epochs is not None and self.max_epochs < 1:
@@ -52,7 +61,8 @@ class TrainBudget:
     @classmethod
     def from_args(cls, args: argparse.Namespace) -> TrainBudget:
         """The budget of parsed ``train`` options (``--model``, ``--steps``, ``--max-epochs``)."""
-        return cls(args.model, args.steps, args.max_epochs)
+        return cls(args.model, args.steps, args.max_epochs, getattr(args, "envs", None),
+                   getattr(args, "checkpoint_every", None))
 
 
 # ----------------------------------------------------------------------------------- shared options
@@ -211,6 +221,11 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
                                                               "checkpoint (RUN/checkpoint) to its full step count")
     p.add_argument("--steps", type=int, default=None,
                    metavar="N", help="gail, hail, shail: low-level environment steps (default: 1000000)")
+    p.add_argument("--envs", type=int, default=None, metavar="N",
+                   help="gail, hail, shail: training environments, each a SUMO worker process of its own (default: 8; "
+                        "a rollout is 256 steps of each, so N changes what a seed trains)")
+    p.add_argument("--checkpoint-every", type=int, default=None, metavar="N",
+                   help="gail, hail, shail: rollouts between checkpoints in RUN/checkpoint (default: 5)")
     p.add_argument("--max-epochs", type=int, default=None, metavar="N",
                    help="bc: the most epochs before it stops; it stops earlier when the held-out NLL has not improved "
                         "for 15 epochs (default: 200)")
@@ -309,7 +324,7 @@ def hail_config(args: argparse.Namespace) -> HAILConfig:
     return HAILConfig(safe=args.model == "shail", predictor=args.predictor,
                       early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
                       recordings=tuple(recs), reactive=reactive(args),
-                      **({"total_steps": args.steps} if args.steps else {}),
+                      **({"total_steps": args.steps} if args.steps else {}), **_worker_options(args),
                       **({"speeds": args.speeds} if args.speeds else {}))
 
 
@@ -320,7 +335,13 @@ def gail_config(args: argparse.Namespace) -> GAILConfig:
 
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     return GAILConfig(seed=args.seed, recordings=tuple(recs), reactive=reactive(args),
-                      **({"total_steps": args.steps} if args.steps else {}))
+                      **({"total_steps": args.steps} if args.steps else {}), **_worker_options(args))
+
+
+def _worker_options(args: argparse.Namespace) -> dict[str, int]:
+    """``--envs`` and ``--checkpoint-every`` as config fields (left out: the config's defaults)."""
+    return {**({"n_envs": args.envs} if args.envs is not None else {}),
+            **({"checkpoint_every": args.checkpoint_every} if args.checkpoint_every is not None else {})}
 
 
 def bc_config(args: argparse.Namespace) -> BCConfig:

@@ -29,8 +29,9 @@ def _run(step: str, args: list[str], log: list[tuple[str, float]]) -> None:
         raise InputError(f"demo step '{step}' failed (exit {proc.returncode}): shail-sumo {' '.join(args)}")
 
 
-def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1) -> int:
-    """The demo into ``out`` (replaced piece by piece); returns 0."""
+def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1, envs: int | None = None) -> int:
+    """The demo into ``out`` (replaced piece by piece); returns 0. ``envs``: the training environments
+    of GAIL and SHAIL (None: train's default)."""
     from rich.console import Console
     from rich.table import Table
 
@@ -38,6 +39,9 @@ def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1) -> i
 
     if steps < 2048 or egos < 1:
         raise InputError(f"demo --steps {steps} / --egos {egos}: train at least 2048 steps on at least one ego")
+    if envs is not None and envs < 1:
+        raise InputError(f"demo --envs {envs}: give a positive number of training environments, e.g. 8")
+    workers = ["--envs", str(envs)] if envs is not None else []
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     scen = out / "scenario"
@@ -48,10 +52,10 @@ def run_demo(out: Path, steps: int = 30_000, egos: int = 20, seed: int = 1) -> i
     _replay(scen, log)
     runs = {"gail": out / "runs" / "gail_A", "shail": out / "runs" / "shail_A"}
     _run(f"train GAIL ({steps} steps)", ["train", "--model", "gail", "--experiment", "A", "--scenario", str(scen),
-                                         "--seed", str(seed), "--steps", str(steps), "--out", str(runs["gail"])], log)
+                                         "--seed", str(seed), "--steps", str(steps), *workers, "--out", str(runs["gail"])], log)
     _run(f"train SHAIL, smooth options ({steps} low-level steps)",
          ["train", "--model", "shail", "--options", "smooth", "--experiment", "A", "--scenario", str(scen),
-          "--seed", str(seed), "--steps", str(steps), "--out", str(runs["shail"])], log)
+          "--seed", str(seed), "--steps", str(steps), *workers, "--out", str(runs["shail"])], log)
     evals = []
     for name in ("expert", "idm", "sumo", "gail", "shail"):
         ev = out / "eval" / f"A_{name}"

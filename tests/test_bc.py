@@ -35,6 +35,7 @@ def synthetic(n_egos: int = 40, steps: int = 100, noise: float = 0.05, dim: int 
 FAST = BCConfig(lr=3e-3, batch_size=256, max_epochs=40, patience=8)
 
 
+@pytest.mark.integration
 def test_training_fits_held_out_egos() -> None:
     data, clean = synthetic()
     policy, h = train_bc(data, FAST)
@@ -137,6 +138,7 @@ def test_config_validation(kw: dict, name: str) -> None:
         BCConfig(**kw)
 
 
+@pytest.mark.integration
 def test_real_demonstrations_improve_validation_nll(tmp_path: Path) -> None:
     from shail_sumo.paths import SYNTHETIC_SCENARIO
     from shail_sumo.training.expert_data import generate_expert_data

@@ -7,7 +7,6 @@ libsumo allows one simulation per process, so every test closes what it opens.
 from __future__ import annotations
 
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -24,9 +23,9 @@ from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
 from shail_sumo.sim.data import load_recording
 from shail_sumo.sim.path import RecordedPath, expert_accelerations, step_dynamics
 
+from shared_data import DATA, needs_data
+
 REPO = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
-needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
 SCN = SYNTHETIC_SCENARIO
 
 
@@ -113,6 +112,7 @@ def test_expert_accelerations_are_smooth() -> None:
     assert np.std(np.diff(acc)) < 0.25 * np.std(np.diff(deadbeat))
 
 
+@pytest.mark.integration
 def test_ego_moves_along_its_recorded_path_with_commanded_acceleration(sim: CoSimulation) -> None:
     rec = sim.data[0]
     ego = int(rec.egos()[3])
@@ -164,6 +164,7 @@ def _stop_case(reactive: bool, stop_at: float, n_egos: int = 40, decel: float = 
     return out
 
 
+@pytest.mark.integration
 def test_ego_stopped_in_the_ring_is_not_rear_ended_and_its_follower_stops() -> None:
     off = _stop_case(False, 0.5)
     rear = [e for e, h, _, dh, _ in off if h and dh < 30.0]
@@ -174,6 +175,7 @@ def test_ego_stopped_in_the_ring_is_not_rear_ended_and_its_follower_stops() -> N
     assert sum(on[e][3] for e in rear) >= len(rear) // 2  # followers come to a stop behind it
 
 
+@pytest.mark.integration
 def test_ego_in_the_ring_is_not_hit_by_an_entering_vehicle() -> None:
     # an ego standing in the ring where an entry merges is hit in the side by vehicles that entered
     # on the recorded gap; handed over, they yield to it
@@ -184,6 +186,7 @@ def test_ego_in_the_ring_is_not_hit_by_an_entering_vehicle() -> None:
     assert not any(on[e][0] for e in side)
 
 
+@pytest.mark.integration
 def test_vehicles_spawning_behind_a_standing_ego_do_not_hit_it() -> None:
     off = _stop_case(False, 0.05)
     hit = [e for e, h, *_ in off if h]
@@ -205,6 +208,7 @@ def test_env_checker_and_spaces() -> None:
         env.close()
 
 
+@pytest.mark.integration
 def test_make_registered_env_and_same_seed_same_trajectory() -> None:
     def run(seed: int) -> np.ndarray:
         env = gym.make("ShailSumo-v0", scenario=str(SCN), recordings=[0], reactive=True)
@@ -240,6 +244,7 @@ def test_env_misuse_errors() -> None:
         env.close()
 
 
+@pytest.mark.integration
 def test_one_simulation_per_process() -> None:
     env = ShailSumoEnv(SCN, [0])
     try:
@@ -271,6 +276,7 @@ def test_episode_ends_with_success_at_the_end_of_the_path() -> None:
         env.close()
 
 
+@pytest.mark.integration
 def test_subproc_vec_env_two_workers() -> None:
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
@@ -289,6 +295,7 @@ def test_subproc_vec_env_two_workers() -> None:
         venv.close()
 
 
+@pytest.mark.integration
 def test_export_fcd_holds_recorded_poses_at_recorded_times(tmp_path: Path) -> None:
     import sumolib
 
@@ -342,6 +349,7 @@ def test_ft_expert_replay_within_half_a_metre() -> None:
     assert ok / len(rec.tracks) >= 0.95
 
 
+@pytest.mark.integration
 def test_export_fcd_with_a_checkpoint_policy(tmp_path: Path) -> None:
     from stable_baselines3 import PPO
 
@@ -391,6 +399,7 @@ def test_sumo_driver_mode_hands_the_ego_to_sumo() -> None:
         env.close()
 
 
+@pytest.mark.integration
 def test_sumo_driven_egos_drive_before_they_arrive() -> None:
     env = ShailSumoEnv(SCN, [0], ego_driver="sumo")
     try:
@@ -434,6 +443,7 @@ def test_handover_prediction_of_a_sumo_driven_ego_starts_where_sumo_has_it() -> 
 
 
 @pytest.mark.parametrize("reactive, pair_buffer", [(False, 64), (True, 64), (True, 0)])
+@pytest.mark.integration
 def test_collision_fast_path_equals_the_full_report(reactive: bool, pair_buffer: int) -> None:
     """The simulator's per-step shortcut (cached replayed pairs, box tests near the ego only) gives
     exactly :func:`collision_report` of the step's snapshot, also when its buffer of candidate
@@ -459,6 +469,7 @@ def test_collision_fast_path_equals_the_full_report(reactive: bool, pair_buffer:
     assert ego_hits > 0 and (handovers > 0) == reactive  # both paths exercised
 
 
+@pytest.mark.integration
 def test_info_carries_the_collision_report_of_every_step() -> None:
     """The env's info spells out the no-collision entries itself (the usual step): they must be
     exactly the report's own ``as_info()``, on collision steps and on all others."""
@@ -479,6 +490,7 @@ def test_info_carries_the_collision_report_of_every_step() -> None:
     assert kinds == {False, True}
 
 
+@pytest.mark.integration
 def test_the_fused_observation_is_the_registered_one_of_every_step() -> None:
     """The default layout comes out of the simulation's scene kernel (StepResult.observation): it
     must equal the registered function on the step's snapshot, bit for bit; another layout is

@@ -17,6 +17,7 @@ from shail_sumo.paths import SYNTHETIC_SCENARIO
 REPO = Path(__file__).resolve().parents[1]
 
 
+@pytest.mark.integration
 def test_evaluate_reproduces_a_saved_summary_bit_for_bit(tmp_path: Path) -> None:
     cfg = EvalConfig(str(SYNTHETIC_SCENARIO), "A", "idm", max_egos=6)
     first = evaluate(cfg, tmp_path / "a")
@@ -29,12 +30,14 @@ def test_evaluate_reproduces_a_saved_summary_bit_for_bit(tmp_path: Path) -> None
         "success_rate", "travel_distance", "rmse_10s", "delta_v_avg", "accel_jsd"}
 
 
+@pytest.mark.integration
 def test_expert_scores_itself_perfectly(tmp_path: Path) -> None:
     s = evaluate(EvalConfig(str(SYNTHETIC_SCENARIO), "A", "expert", max_egos=8), tmp_path)
     assert s["success_rate"] == 1.0  # measured: the recorded drivers do not crash in the reactive replay
     assert s["rmse_10s"] == 0.0 and s["delta_v_avg"] == 0.0 and s["accel_jsd"] == 0.0
 
 
+@pytest.mark.integration
 def test_config_errors_and_cli(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="experiment 'D'"):
         EvalConfig(str(SYNTHETIC_SCENARIO), "D")
@@ -45,6 +48,7 @@ def test_config_errors_and_cli(tmp_path: Path) -> None:
     assert "success_rate" in proc.stdout and (tmp_path / "o" / "summary.json").is_file()
 
 
+@pytest.mark.integration
 def test_train_bc_then_evaluate_the_run(tmp_path: Path) -> None:
     import shutil
 
@@ -101,6 +105,7 @@ def test_table_aggregates_seeds(tmp_path: Path) -> None:
     assert proc.returncode == 2 and "not an evaluation directory" in proc.stderr
 
 
+@pytest.mark.integration
 def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
     import numpy as np
 
@@ -117,11 +122,12 @@ def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
 
 
+@pytest.mark.integration
 def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> None:
     """The whole demo with the smallest budgets (make demo runs it with the defaults)."""
     out = tmp_path / "demo"
     proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "demo", "--out", str(out), "--steps", "2048",
-                           "--egos", "2"], capture_output=True, text=True, cwd=REPO, timeout=1200)
+                           "--egos", "2", "--envs", "2"], capture_output=True, text=True, cwd=REPO, timeout=1200)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert (out / "scenario" / "manifest.json").is_file()
     assert "headless SUMO replay of recording 000" in proc.stdout
@@ -134,6 +140,7 @@ def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> Non
     assert "everything is in" in " ".join(proc.stdout.split())
 
 
+@pytest.mark.integration
 def test_expert_from_reuses_the_expert_episodes_and_gives_the_same_summary(tmp_path: Path) -> None:
     from shail_sumo.errors import InputError
 

@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from shail_sumo.paths import SYNTHETIC_SCENARIO
 
 REPO = Path(__file__).resolve().parents[1]
@@ -21,6 +23,7 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "shail_sumo.cli", *args], capture_output=True, text=True, cwd=REPO)
 
 
+@pytest.mark.integration
 def test_an_episode_whose_sumo_crashes_is_failed_and_the_others_go_on(tmp_path: Path, monkeypatch) -> None:
     from shail_sumo.envs.shail_env import ShailSumoEnv
     from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
@@ -50,6 +53,7 @@ def test_an_episode_whose_sumo_crashes_is_failed_and_the_others_go_on(tmp_path: 
     assert seen == set(egos) - {victim}
 
 
+@pytest.mark.integration
 def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -> None:
     bad_run = tmp_path / "run"
     bad_run.mkdir()
@@ -90,6 +94,7 @@ def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -
         assert not (tmp_path / out).exists(), out
 
 
+@pytest.mark.integration
 def test_evaluate_on_another_recording_and_the_table_groups_it_there(tmp_path: Path) -> None:
     """A model can be tested on any converted scene and recording (generalisation); the table keeps
     those runs apart from the experiment's own test."""

@@ -6,11 +6,13 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from shail_sumo.paths import SYNTHETIC_SCENARIO
 from shail_sumo.training.expert_data import ExpertData, expert_data, generate_expert_data
 
 
+@pytest.mark.integration
 def test_expert_data_is_deterministic_and_well_formed() -> None:
     a = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=6)
     b = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=6)

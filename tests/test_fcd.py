@@ -19,9 +19,9 @@ from shail_sumo.paths import SYNTHETIC_SCENARIO
 from shail_sumo.sim.data import load_recording
 from shail_sumo.sim.fcd import expert_policy, export_fcd_batch
 
+from shared_data import needs_data
+
 REPO = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
-needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
 SCN = SYNTHETIC_SCENARIO
 
 
@@ -48,6 +48,7 @@ def test_isolated_calls_return_values_errors_and_deaths() -> None:
     assert got == {1: 1, 2: 4, 3: 9, 4: 16, 5: 25}
 
 
+@pytest.mark.integration
 def test_batch_export_writes_one_trace_per_ego_and_a_crash_costs_only_its_ego(tmp_path: Path) -> None:
     rec = load_recording(SCN, 0)
     egos = [int(e) for e in rec.egos()[:3]]
@@ -74,6 +75,7 @@ def test_batch_export_writes_one_trace_per_ego_and_a_crash_costs_only_its_ego(tm
     assert [int(r["ego"]) for r in table] == egos and table[1]["status"] == "failed"
 
 
+@pytest.mark.integration
 def test_export_fcd_egos_cli_and_its_bad_input(tmp_path: Path) -> None:
     rec = load_recording(SCN, 0)
     egos = [int(e) for e in rec.egos()[:2]]
@@ -97,16 +99,10 @@ def test_export_fcd_egos_cli_and_its_bad_input(tmp_path: Path) -> None:
     assert proc.returncode == 2 and str(corrupt) in proc.stderr and not (tmp_path / "c").exists(), proc.stderr
 
 
-@pytest.fixture(scope="module")
-def ft0(tmp_path_factory) -> Path:
-    if not (DATA / "maps").is_dir():
-        pytest.skip(f"INTERACTION data not found at {DATA}")
-    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
-
-    out = tmp_path_factory.mktemp("ft") / "FT0"
-    map_path, recs = recordings_from_root(DATA, "DR_USA_Roundabout_FT", [0])
-    convert_scenario(ConvertRequest(map_path, out, recs, scene="DR_USA_Roundabout_FT"))
-    return out
+@pytest.fixture()
+def ft0(shared_scenario) -> Path:
+    """FT with recording 000 (the default conversion, made once per test process)."""
+    return shared_scenario("DR_USA_Roundabout_FT", [0])
 
 
 @needs_data
@@ -162,6 +158,7 @@ def _ego_centres(trace: Path, ego: int, length: float) -> dict[float, tuple[floa
 
 
 @pytest.mark.parametrize("model", ["idm", "sumo"])
+@pytest.mark.integration
 def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, tmp_path: Path) -> None:
     """The traces of ``export-fcd`` are ``evaluate``'s episodes: same egos, steps and ego positions
     (FCD rounds positions to 0.01 m and angles to 0.01 deg; the front bumper is turned back into the

@@ -17,7 +17,6 @@ import json
 import subprocess
 import sys
 import time
-import os
 from pathlib import Path
 from types import ModuleType
 
@@ -29,8 +28,9 @@ from pyproj import Transformer
 
 from shail_sumo.sumo_home import sumo_binary
 
+from shared_data import DATA, needs_data
+
 _BENCH = Path(__file__).resolve().parents[1] / "benchmarks" / "fidelity.py"
-_SHARED = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", Path(__file__).resolve().parents[2] / "shared" / "interaction"))
 
 
 def _load_benchmark() -> ModuleType:
@@ -92,7 +92,7 @@ ROUTE_MAIN = ["in_a", "in_b", "main_out"]
 LANE_Y = -1.6  # centre line of the east-bound lanes (right-hand traffic, 3.2 m lanes)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def net_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The test network, built once per module."""
     d = tmp_path_factory.mktemp("fidelity_net")
@@ -107,7 +107,7 @@ def net_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def index(net_path: Path) -> object:
     """The benchmark's network index of the test network."""
     return fb.NetIndex.read(net_path)
@@ -253,17 +253,17 @@ def test_parse_right_of_way_and_expected_count(tmp_path: Path) -> None:
 
 
 @pytest.mark.dataset
-@pytest.mark.skipif(not (_SHARED / "maps").is_dir(), reason="INTERACTION files absent")
+@needs_data
 def test_right_of_way_counts_of_shared_maps() -> None:
     for scene, count in fb.EXPECTED_RIGHT_OF_WAY_COUNTS.items():
-        elements = fb.parse_right_of_way(_SHARED / "maps" / f"{scene}.osm")
+        elements = fb.parse_right_of_way(DATA / "maps" / f"{scene}.osm")
         assert len(elements) == count, scene
         assert all(e.yield_lanelets and e.right_of_way_lanelets for e in elements)
         fb.check_expected_right_of_way_count(scene, elements)
-        successors = fb.lanelet_successors(fb.parse_lanelet_ends(_SHARED / "maps" / f"{scene}.osm"))
+        successors = fb.lanelet_successors(fb.parse_lanelet_ends(DATA / "maps" / f"{scene}.osm"))
         for e in elements:  # every member lanelet leads somewhere (the absorbed-lanelet fallback needs it)
             assert all(successors.get(ll) for ll in e.yield_lanelets + e.right_of_way_lanelets), (scene, e)
-    ft = fb.lanelet_successors(fb.parse_lanelet_ends(_SHARED / "maps" / "DR_USA_Roundabout_FT.osm"))
+    ft = fb.lanelet_successors(fb.parse_lanelet_ends(DATA / "maps" / "DR_USA_Roundabout_FT.osm"))
     assert "30020" in ft["30035"] and ft["30020"] == ["30039"]  # the roundabout ring at element 50004
 
 
@@ -644,7 +644,7 @@ def test_right_of_way_pairs_are_judged_from_the_request_table(tmp_path: Path, ne
 # ------------------------------------------------------------------ turnarounds, lane checks
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def turn_index(tmp_path_factory: pytest.TempPathFactory) -> object:
     """A two-way road A <-> B whose dead ends netconvert closes with turnarounds (direction ``t``)."""
     d = tmp_path_factory.mktemp("fidelity_turn")
@@ -939,19 +939,17 @@ def test_length_error_on_the_map_leaves_out_what_was_driven_off_it(index: object
     assert bare.length_error_on_map_p90 is None and "length p90" in fb.recording_failures("X", bare)
 
 
-@pytest.mark.skipif(not (_SHARED / "maps").is_dir(), reason=f"INTERACTION data not found at {_SHARED}")
-def test_the_default_conversion_of_ft_003_meets_every_route_target(tmp_path: Path) -> None:
+@needs_data
+def test_the_default_conversion_of_ft_003_meets_every_route_target(shared_scenario) -> None:
     """The fidelity targets on the default conversion of FT 003: every track routed, >= 99 % of the points
     on the map in their route lanes, route length error median <= 5 %, p90 <= 10 %, no route > 30 %
     longer (track 2 starts mid-turn beside the 4.8 m lanelet 30035#1: joining the road beside a stream
     stretch into a junction makes its route 34 % longer), every right_of_way element held."""
-    from converters.scenario import ConvertRequest, convert_scenario, recordings_from_root
-
     scene = "DR_USA_Roundabout_FT"
-    map_path, recs = recordings_from_root(_SHARED, scene, [3])
-    manifest = convert_scenario(ConvertRequest(map_path, tmp_path / "FT", recs, scene=scene))
+    out = shared_scenario(scene, [3])
+    manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["network"]["lane_geometry"]["kind"] == "traffic"
-    report = fb.measure_scene(scene, _SHARED, tmp_path / "FT", [3])
+    report = fb.measure_scene(scene, DATA, out, [3])
     (rec,) = report.recordings
     assert rec.routed == rec.tracks == 136
     assert fb.recording_failures(scene, rec) == [], (rec.routes_longer, rec.length_error_on_map_p90)

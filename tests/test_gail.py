@@ -13,6 +13,7 @@ from shail_sumo.training.expert_data import generate_expert_data
 from shail_sumo.training.gail import Discriminator, GAILConfig, train_gail
 
 
+@pytest.mark.integration
 def test_discriminator_separates_expert_from_other_actions() -> None:
     rng = np.random.default_rng(0)
     obs = rng.uniform(0, 1, (3000, 27)).astype(np.float32)
@@ -32,6 +33,7 @@ def test_discriminator_separates_expert_from_other_actions() -> None:
     assert disc.reward(obs[:200], act[:200]).mean() > disc.reward(obs[:200], gen_act[:200]).mean()
 
 
+@pytest.mark.integration
 def test_tiny_gail_run(tmp_path: Path) -> None:
     expert = generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=10)
     cfg = GAILConfig(total_steps=512, n_envs=2, n_steps=128, batch_size=64, n_epochs=2, disc_updates=5, seed=1)
@@ -60,6 +62,7 @@ def test_gail_config_errors() -> None:
         GAILConfig(recordings=())
 
 
+@pytest.mark.integration
 def test_gail_same_seed_same_policy(tmp_path: Path) -> None:
     """Two runs with one seed give bit-identical generator and discriminator weights."""
     import torch

@@ -16,7 +16,7 @@ from shail_sumo.paths import SYNTHETIC_SCENARIO
 from shail_sumo.training.vec import scenario_list, scenario_value, training_venv
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def second_scene(tmp_path_factory) -> Path:
     """A second converted scene: a copy of the synthetic one in another directory."""
     from shail_sumo.training.expert_data import expert_data
@@ -27,6 +27,7 @@ def second_scene(tmp_path_factory) -> Path:
     return d
 
 
+@pytest.mark.integration
 def test_one_scene_workers_are_make_vec_env_s() -> None:
     """Single-scene runs are unchanged: the same observations, seed for seed, as SB3's make_vec_env."""
     from stable_baselines3.common.env_util import make_vec_env
@@ -52,6 +53,7 @@ def test_one_scene_workers_are_make_vec_env_s() -> None:
         ours.close()
 
 
+@pytest.mark.integration
 def test_several_scenes_alternate_over_the_workers(second_scene: Path) -> None:
     venv = training_venv([str(SYNTHETIC_SCENARIO), str(second_scene)], [0], 4, 0, 5.0)
     try:
@@ -87,6 +89,7 @@ def test_eval_config_recordings() -> None:
         EvalConfig("s", "D")
 
 
+@pytest.mark.integration
 def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, second_scene: Path, capsys,
                                                              monkeypatch) -> None:
     """``train --experiment C --scenario X Y``: the expert data of both scenes, the run's config names
@@ -131,6 +134,7 @@ def test_experiment_c_trains_on_two_scenes_and_tests_on_each(tmp_path: Path, sec
         assert says in capsys.readouterr().err and not bad.exists()
 
 
+@pytest.mark.integration
 def test_zero_shot_evaluation_pools_recordings(tmp_path: Path) -> None:
     """``evaluate --recordings 1-3``: every test ego of each recording once, pooled in one summary,
     grouped in the table as where it was tested."""

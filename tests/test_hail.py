@@ -17,7 +17,7 @@ from shail_sumo.training.hail import HAILConfig, discounted_option_rewards, trai
 TINY = dict(total_steps=600, n_envs=2, n_steps=16, batch_size=16, n_epochs=2, disc_updates=3)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def expert():
     return generate_expert_data(SYNTHETIC_SCENARIO, 0, max_egos=8)
 
@@ -46,6 +46,7 @@ def test_semi_mdp_buffer_discounts_each_transition_by_its_duration() -> None:
                                            1 + 0.9 * 10])
 
 
+@pytest.mark.integration
 def test_tiny_shail_run_stores_the_masks_it_used(tmp_path: Path, expert, monkeypatch) -> None:
     """The rollout buffer holds, per decision, the mask MaskablePPO sampled under; a wide margin
     makes the synthetic scene's masks bite."""
@@ -87,6 +88,7 @@ def test_tiny_shail_run_stores_the_masks_it_used(tmp_path: Path, expert, monkeyp
     assert np.all(buf.discounts <= 0.99 ** 1 + 1e-6) and np.any(buf.discounts > 0.99 ** 5 - 1e-6)
 
 
+@pytest.mark.integration
 def test_two_shail_runs_with_one_seed_give_identical_weights(tmp_path: Path, expert) -> None:
     import torch
 
@@ -111,6 +113,7 @@ def test_hail_config_errors() -> None:
     assert HAILConfig(safe=False).env_kwargs()["predictor"] is None
 
 
+@pytest.mark.integration
 def test_cli_trains_and_evaluates_hail_and_shail(tmp_path: Path) -> None:
     """``train --model hail|shail`` writes a run whose config names its options; ``evaluate --run``
     drives it through the same protocol (low-level episodes, metrics) and logs its decisions."""
@@ -119,8 +122,9 @@ def test_cli_trains_and_evaluates_hail_and_shail(tmp_path: Path) -> None:
     for model, family in (("shail", "smooth"), ("hail", "constant")):
         run = tmp_path / model
         assert main(["train", "--model", model, "--options", family, "--steps", "300", "--scenario",
-                     str(SYNTHETIC_SCENARIO), "--seed", "1", "--out", str(run)]) == 0
+                     str(SYNTHETIC_SCENARIO), "--seed", "1", "--envs", "2", "--out", str(run)]) == 0
         cfg = json.loads((run / "config.json").read_text())
+        assert cfg["hail"]["n_envs"] == 2
         assert cfg["model"] == model and cfg["options_env"]["options"]["family"] == family
         assert cfg["options_env"]["early_termination"] == (model == "shail") and cfg["low_level_steps"] >= 300
         out = tmp_path / f"eval_{model}"

@@ -8,7 +8,6 @@ ground truth (the centre line every lanelet was drawn around) that orientation c
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import numpy as np
@@ -19,14 +18,10 @@ import maps_factory as mf
 from converters.lanelet2 import Lanelet, LaneletMap, Origin, Projector, read_lanelet_map
 from shail_sumo.errors import InputError, MapError
 
-
-def _data_root() -> Path:
-    """The INTERACTION files: ``$SHAIL_SUMO_DATA_ROOT`` or ``../shared/interaction`` beside the project."""
-    env = os.environ.get("SHAIL_SUMO_DATA_ROOT")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "shared" / "interaction"
+from shared_data import DATA
 
 
-FT_MAP = _data_root() / "maps" / "DR_USA_Roundabout_FT.osm"
+FT_MAP = DATA / "maps" / "DR_USA_Roundabout_FT.osm"
 MPH = 0.44704
 
 

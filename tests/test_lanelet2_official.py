@@ -21,7 +21,6 @@ where our reader refuses the map, and it drops the same regulatory element membe
 from __future__ import annotations
 
 import functools
-import os
 from pathlib import Path
 
 import numpy as np
@@ -37,16 +36,12 @@ import maps_factory as mf  # noqa: E402
 from converters.lanelet2 import LaneletMap, Origin, read_lanelet_map  # noqa: E402
 from shail_sumo.errors import MapError  # noqa: E402
 
+from shared_data import DATA  # noqa: E402
+
 CM = 0.01
 
 
-def _data_root() -> Path:
-    """The INTERACTION files: ``$SHAIL_SUMO_DATA_ROOT`` or ``../shared/interaction`` beside the project."""
-    env = os.environ.get("SHAIL_SUMO_DATA_ROOT")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "shared" / "interaction"
-
-
-MAPS = _data_root() / "maps"
+MAPS = DATA / "maps"
 SHARED = ("DR_CHN_Merging_ZS", "DR_DEU_Merging_MT", "DR_USA_Intersection_EP0", "DR_USA_Intersection_MA",
           "DR_USA_Roundabout_EP", "DR_USA_Roundabout_FT")
 

@@ -23,7 +23,7 @@ from converters.network import build_network
 from converters.sumonet import read_sumo_net
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def matcher(tmp_path_factory: pytest.TempPathFactory) -> Matcher:
     tmp = tmp_path_factory.mktemp("batched")
     osm = mf.roundabout().write(tmp)
@@ -74,6 +74,7 @@ def test_candidates_of_a_whole_track_match_a_point_by_point_search(matcher: Matc
     assert 0 < n_empty < len(xy)  # points near lanes and points off the network both occur
 
 
+@pytest.mark.integration
 def test_candidates_of_points_off_the_network_are_empty(matcher: Matcher) -> None:
     far = np.array([[1e5, 1e5], [-1e5, 3.0]])
     for st, cost, outside in matcher._candidates_all(far, np.zeros(2), np.array([True, False])):

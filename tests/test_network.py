@@ -74,7 +74,7 @@ class Built:
         return int(c.getFromLane().getParam("lanelet")), int(c.getToLane().getParam("lanelet"))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def built(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str], Built]:
     cache: dict[str, Built] = {}
 
@@ -454,6 +454,7 @@ def test_cli_converts_a_tiny_map(tmp_path: Path) -> None:
     assert {e.getID() for e in net.getEdges()} == {"30000", "30001", "30002"}
 
 
+@pytest.mark.integration
 def test_a_conversion_is_reproducible_byte_for_byte_and_names_no_folder(tmp_path: Path) -> None:
     nets = []
     for name in ("a", "b"):
@@ -491,6 +492,7 @@ def test_cli_non_xml_map_exits_2_and_writes_nothing(tmp_path: Path) -> None:
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.osm"]
 
 
+@pytest.mark.integration
 def test_cli_failure_keeps_an_existing_good_scenario(tmp_path: Path) -> None:
     out = tmp_path / "scen"
     assert _cli("--map", mf.map_path("straight"), "--out", out, "--quiet", cwd=tmp_path).returncode == 0
@@ -547,6 +549,7 @@ def test_no_lane_change_passage_across_a_solid_line() -> None:
     assert _lane_change_passages(*_passage_inputs("solid")) == []
 
 
+@pytest.mark.integration
 def test_a_way_in_a_lanelet_role_warns_and_the_right_of_way_still_holds(tmp_path: Path) -> None:
     """As on a public map: a right_of_way element lists its stop line (also its ref_line) as
     'right_of_way'. The map converts (the member is dropped, with a warning in the manifest and the
@@ -650,6 +653,7 @@ def test_the_road_beside_a_stream_junction_is_not_joined_into_a_junction(tmp_pat
     assert row["junction"] == edge.getFromNode().getID() and row["yield_edges"] == [str(side)]
 
 
+@pytest.mark.integration
 def test_cli_join_short_roads_in_the_manifest_and_a_bad_value_exits_2(tmp_path: Path) -> None:
     tm = mf.merge_then_diverge(1.0)
     osm = tm.write(tmp_path / "maps")

@@ -347,6 +347,7 @@ def test_options_env_passes_gymnasium_checks() -> None:
     check_env(env, skip_render_check=True)
 
 
+@pytest.mark.integration
 def test_prediction_scene_matches_the_snapshot_every_step() -> None:
     """Every other vehicle of the sim's prediction scene sits, at its arc length, where the
     snapshot has it (replayed and handed-over ones), and the ego too."""

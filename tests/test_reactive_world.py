@@ -11,7 +11,6 @@ the recording, bit for bit (no handover, every episode record equal to pure repl
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 from typing import Callable
 
@@ -23,9 +22,9 @@ from converters.scenario import ConvertRequest, convert_scenario
 from converters.tracks import EXPECTED_HEADER
 from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
 
+from shared_data import needs_data
+
 REPO = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
-needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
 DT = 0.1
 
 
@@ -195,26 +194,22 @@ def _episodes(scenario: str, recording: int, model: str, reactive: bool, max_ego
 @pytest.mark.parametrize("scene", ["DR_USA_Roundabout_FT", "DR_USA_Roundabout_EP", "DR_USA_Intersection_EP0",
                                    "DR_USA_Intersection_MA"])
 @needs_data
-def test_the_expert_on_its_recording_is_the_recording(scene: str, tmp_path: Path) -> None:
+def test_the_expert_on_its_recording_is_the_recording(scene: str, shared_scenario) -> None:
     """Recording 004 of every shared scene, its first 40 egos (every recording and every ego:
     ``benchmarks/reactive_world.py``, and the ``slow`` test below)."""
-    _expert_equals_replay(scene, [4], tmp_path, max_egos=40)
+    _expert_equals_replay(shared_scenario(scene, [4]), [4], max_egos=40)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("scene", ["DR_USA_Roundabout_FT", "DR_USA_Roundabout_EP", "DR_USA_Intersection_EP0",
                                    "DR_USA_Intersection_MA"])
 @needs_data
-def test_the_expert_on_every_recording_is_the_recording(scene: str, tmp_path: Path) -> None:
-    _expert_equals_replay(scene, [0, 1, 2, 3, 4], tmp_path, max_egos=None)
+def test_the_expert_on_every_recording_is_the_recording(scene: str, shared_scenario) -> None:
+    _expert_equals_replay(shared_scenario(scene, [0, 1, 2, 3, 4]), [0, 1, 2, 3, 4], max_egos=None)
 
 
-def _expert_equals_replay(scene: str, recordings: list[int], tmp_path: Path, max_egos: int | None) -> None:
-    from converters.scenario import recordings_from_root
-
-    map_path, recs = recordings_from_root(DATA, scene, recordings)
-    out = tmp_path / scene
-    convert_scenario(ConvertRequest(map_path, out, recs, scene=scene))
+def _expert_equals_replay(out: Path, recordings: list[int], max_egos: int | None) -> None:
+    scene = out.name
     for r in recordings:
         world = _episodes(str(out), r, "expert", True, max_egos)
         replay = _episodes(str(out), r, "expert", False, max_egos)

@@ -69,6 +69,7 @@ def test_strip_and_gif_panels_are_the_shared_drawing(tmp_path: Path) -> None:
     assert np.array_equal(rows[:160, 201:], panel[:, 1:])  # below the legend: the first time's panels
 
 
+@pytest.mark.integration
 def test_render_writes_a_strip_and_a_gif(tmp_path: Path) -> None:
     from PIL import Image
 

@@ -59,21 +59,23 @@ def test_env_checker_passes_with_rgb_array_frames() -> None:
 def test_env_checker_passes_in_human_mode_with_the_matplotlib_window() -> None:
     import matplotlib.pyplot as plt
 
+    before = set(plt.get_fignums())  # figures other tests of the run left open are not the env's
     env = ShailSumoEnv(SCN, [0], render_mode="human", human_backend="matplotlib", time_limit_s=3.0,
                        render_size=(160, 120))
     try:
         assert _render_warnings(env) == []
         env.reset(seed=2)
         env.step(np.array([0.2], np.float32))
-        (num,) = plt.get_fignums()
+        (num,) = set(plt.get_fignums()) - before
         image = plt.figure(num).axes[0].images[0].get_array()
         assert np.array_equal(np.asarray(image), env.frame())  # the window shows the last step's frame
         assert env.render() is None
     finally:
         env.close()
-    assert plt.get_fignums() == []
+    assert set(plt.get_fignums()) == before
 
 
+@pytest.mark.integration
 def test_made_env_renders_ego_centred_frames_of_the_asked_size() -> None:
     env = gym.make("ShailSumo-v0", scenario=str(SCN), recordings=[0], render_mode="rgb_array", time_limit_s=5.0,
                    render_size=(320, 240), render_view_m=60.0)
@@ -184,6 +186,7 @@ def test_human_backend_auto_takes_sumo_gui_only_with_a_display(monkeypatch: pyte
     assert RenderConfig("rgb_array").backend() is None
 
 
+@pytest.mark.integration
 def test_sumo_gui_that_cannot_start_is_a_simulation_error(monkeypatch: pytest.MonkeyPatch) -> None:
     env = ShailSumoEnv(SCN, [0], render_mode="human", human_backend="sumo-gui", gui_delay_ms=0, time_limit_s=2.0)
     try:

@@ -225,6 +225,7 @@ def test_a_converted_merge_holds_and_a_lanelet_without_links_is_missing(tmp_path
     assert check.summary.failing == 1
 
 
+@pytest.mark.integration
 def test_conversion_is_the_same_under_every_hash_seed(tmp_path: Path) -> None:
     """GL's "yields to" order has cycles (two edges each yield to the other); where it is cut must
     not depend on Python's string hashing, so two processes with different hash seeds write the same

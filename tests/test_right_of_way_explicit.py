@@ -25,7 +25,7 @@ def _prohibitions(plain_con: Path) -> list[tuple[str, str]]:
     return [(p.get("prohibitor"), p.get("prohibited")) for p in root.iterfind("prohibition")]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def crossroads(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict, mf.CrossroadsIds]:
     """The GL pattern converted once: (map, scenario directory, manifest, lanelet ids)."""
     d = tmp_path_factory.mktemp("crossroads")

@@ -207,6 +207,7 @@ def test_without_inference_the_turn_the_map_lacks_keeps_the_longest_part(tmp_pat
             assert all(c.getParam("inferred", "") == "" for c in conns)
 
 
+@pytest.mark.integration
 def test_the_cli_reports_inferred_connections_and_can_turn_them_off(tmp_path: Path) -> None:
     import subprocess
     import sys

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -18,9 +17,9 @@ from shail_sumo.errors import InputError, TracksError
 from shail_sumo.paths import SYNTHETIC_ROOT, SYNTHETIC_SCENARIO, SYNTHETIC_SCENE
 from shail_sumo.replay import replay_headless
 
+from shared_data import DATA, needs_data
+
 REPO = Path(__file__).resolve().parents[1]
-DATA = Path(os.environ.get("SHAIL_SUMO_DATA_ROOT", REPO.parent / "shared" / "interaction"))
-needs_data = pytest.mark.skipif(not (DATA / "maps").is_dir(), reason=f"INTERACTION data not found at {DATA}")
 CLI = [sys.executable, "-m", "shail_sumo.cli"]
 
 
@@ -33,7 +32,7 @@ def _connected(net, edges: list[str]) -> bool:
     return all(b in succ.get(a, ()) for a, b in zip(edges, edges[1:]))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def synthetic(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("syn") / SYNTHETIC_SCENE
     map_path, recs = recordings_from_root(SYNTHETIC_ROOT, SYNTHETIC_SCENE, [0, 1, 2, 3, 4])
@@ -41,6 +40,7 @@ def synthetic(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
+@pytest.mark.integration
 def test_synthetic_round_trip_matches_the_simulated_routes(synthetic: Path) -> None:
     manifest = json.loads((synthetic / "manifest.json").read_text())
     lanelets_of = manifest["network"]["edges"]
@@ -130,10 +130,9 @@ def test_a_joined_junction_keeps_the_passage_that_was_driven(tmp_path: Path) -> 
 
 
 @needs_data
-def test_ft_conversion(tmp_path: Path) -> None:
-    out = tmp_path / "FT"
-    map_path, recs = recordings_from_root(DATA, "DR_USA_Roundabout_FT", [0])
-    manifest = convert_scenario(ConvertRequest(map_path, out, recs, scene="DR_USA_Roundabout_FT"))
+def test_ft_conversion(shared_scenario) -> None:
+    out = shared_scenario("DR_USA_Roundabout_FT", [0])
+    manifest = json.loads((out / "manifest.json").read_text())
     counts = manifest["recordings"]["000"]["counts"]
     assert counts["vehicle_tracks"] == 151 and counts["matched"] >= 0.99 * 151
     net = read_sumo_net(out / "DR_USA_Roundabout_FT.net.xml")

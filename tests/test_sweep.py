@@ -22,6 +22,8 @@ import pytest
 
 from shail_sumo.paths import REPO_ROOT, SYNTHETIC_SCENARIO
 
+from shared_data import made_once
+
 TINY = REPO_ROOT / "scenarios" / "tiny_sweep.toml"
 PAPER = REPO_ROOT / "scenarios" / "paper.toml"
 
@@ -85,31 +87,39 @@ def session_pids(sid: int) -> list[int]:
     return pids
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def broken_scenario(tmp_path_factory) -> Path:
     """The synthetic scenario without recording 000's route file: every training env raises."""
-    d = tmp_path_factory.mktemp("broken") / "SYN_broken"
-    shutil.copytree(SYNTHETIC_SCENARIO, d)
-    (d / "recordings" / "000.rou.xml").unlink()
-    return d
+    def make(d: Path) -> None:
+        shutil.copytree(SYNTHETIC_SCENARIO, d / "SYN_broken")
+        (d / "SYN_broken" / "recordings" / "000.rou.xml").unlink()
+
+    return made_once(tmp_path_factory, "sweep_broken_scenario", make) / "SYN_broken"
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def one_node(tmp_path_factory, broken_scenario) -> tuple[Path, subprocess.CompletedProcess, float]:
-    """expert + bc (seeds 1, 2) + a gail whose env raises, on a local Ray of two CPUs."""
-    tmp = tmp_path_factory.mktemp("one_node")
-    cfg = write(tmp, "sweep.toml", FAST + f"""
+    """expert + bc (seeds 1, 2) + a gail whose env raises, on a local Ray of two CPUs; made once per
+    test run (the tests that take it read it; the one that sweeps again works on a copy)."""
+    def make(tmp: Path) -> None:
+        cfg = write(tmp, "sweep.toml", FAST + f"""
 [models.gail_broken]
 model = "gail"
 steps = 4096
 seeds = [1]
 scenario = "{broken_scenario}"
 """)
-    t0 = time.time()
-    res = sweep("--config", cfg, "--out", tmp / "out", "--cpus", 2)
-    return tmp / "out", res, time.time() - t0
+        t0 = time.time()
+        res = sweep("--config", cfg, "--out", tmp / "out", "--cpus", 2)
+        (tmp / "result.json").write_text(json.dumps({"returncode": res.returncode, "stdout": res.stdout,
+                                                     "stderr": res.stderr, "seconds": time.time() - t0}))
+
+    tmp = made_once(tmp_path_factory, "sweep_one_node", make)
+    r = json.loads((tmp / "result.json").read_text())
+    return tmp / "out", subprocess.CompletedProcess(["sweep"], r["returncode"], r["stdout"], r["stderr"]), r["seconds"]
 
 
+@pytest.mark.integration
 def test_failed_run_is_recorded_and_the_others_finish(one_node) -> None:
     out, res, seconds = one_node
     assert res.returncode == 1, res.stdout + res.stderr
@@ -133,17 +143,21 @@ def test_failed_run_is_recorded_and_the_others_finish(one_node) -> None:
     assert "gail_broken" in shown.stdout and "failed" in shown.stdout and "done" in shown.stdout
 
 
-def test_second_run_skips_what_is_done(one_node) -> None:
-    out, _, _ = one_node
+@pytest.mark.integration
+def test_second_run_skips_what_is_done(one_node, tmp_path) -> None:
+    first, _, _ = one_node
+    out = tmp_path / "out"
+    shutil.copytree(first, out)  # the copy is swept again: the other tests read the first run as it was
     done = out / "A" / "bc" / "seed_1"
     before = snapshot(done, skip_eval=False)
-    res = sweep("--config", out.parent / "sweep.toml", "--out", out, "--cpus", 2)
+    res = sweep("--config", first.parent / "sweep.toml", "--out", out, "--cpus", 2)
     assert res.returncode == 1  # the broken run fails again, the rest is skipped untouched
     assert snapshot(done, skip_eval=False) == before
     assert len([a for a in map(json.loads, (out / "A" / "gail_broken" / "seed_1" / "attempts.jsonl").read_text()
                                 .splitlines()) if a["event"] == "start"]) == 2
 
 
+@pytest.mark.integration
 def test_two_node_cluster_gives_the_same_summaries(one_node, tmp_path) -> None:
     from ray.cluster_utils import Cluster
 
@@ -169,11 +183,13 @@ def test_two_node_cluster_gives_the_same_summaries(one_node, tmp_path) -> None:
     print(f"two-node cluster sweep (5 tasks): {seconds:.1f} s")
 
 
+@pytest.mark.integration
 def test_killed_driver_resumes_interrupted_run_and_leaves_finished_ones(tmp_path) -> None:
     cfg = write(tmp_path, "sweep.toml", FAST.replace("seeds = [1, 2]", "seeds = [1]") + """
 [models.gail]
 model = "gail"
-steps = 30720   # checkpoints at 10,240 and 20,480 (every 5 rollouts), done at 30,720
+steps = 30720   # 2 envs x 256 a rollout: a checkpoint every 4 rollouts (2,048 steps), done at 30,720
+args = ["--envs", "2", "--checkpoint-every", "4"]
 """)
     out = tmp_path / "out"
     gail, expert, bc = out / "A" / "gail" / "seed_1", out / "A" / "expert" / "eval", out / "A" / "bc" / "seed_1"
@@ -323,7 +339,7 @@ recordings = "1,3"
 """
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def second_scene(tmp_path_factory) -> Path:
     """A copy of the synthetic scene under another directory name: experiment C's second scene."""
     d = tmp_path_factory.mktemp("scenes") / "SYN_Copy"
@@ -523,6 +539,7 @@ def test_status_says_not_run_where_the_reused_expert_evaluation_failed(tmp_path,
     assert "1 not run" in buf.getvalue()
 
 
+@pytest.mark.integration
 def test_sweep_reusing_the_expert_gives_the_same_summary(tmp_path) -> None:
     """A baseline's evaluation waits for the expert's and reuses its episodes: the same summary as a
     plain evaluate."""

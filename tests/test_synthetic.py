@@ -86,7 +86,7 @@ def _resample(pts: np.ndarray, n: int = 20) -> np.ndarray:
     return np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def osm() -> Osm:
     root = etree.parse(str(MAP)).getroot()
     nodes = {int(n.get("id")): np.array(latlon_to_local(float(n.get("lat")), float(n.get("lon"))))
@@ -124,7 +124,7 @@ class Recording:
     ground_truth: dict[str, list[int]]
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def recordings() -> dict[int, Recording]:
     out = {}
     for rec in RECORDINGS:
@@ -140,7 +140,7 @@ def recordings() -> dict[int, Recording]:
     return out
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def generator_map(tmp_path_factory: pytest.TempPathFactory) -> SceneMap:
     work = tmp_path_factory.mktemp("syn_net")
     return build_scene_map(build_network(work))

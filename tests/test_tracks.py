@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import random
 from pathlib import Path
 
@@ -12,15 +11,11 @@ import pytest
 from converters.tracks import EXPECTED_HEADER, Recording, Track, read_tracks
 from shail_sumo.errors import InputError, TracksError
 
+from shared_data import DATA as SHARED_DATA
+
 DATA = Path(__file__).resolve().parent / "data" / "tracks"
 HEADER = ",".join(EXPECTED_HEADER)
 OLD_HEADER = ",".join(name for name in EXPECTED_HEADER if name != "agent_type")
-
-
-def _data_root() -> Path:
-    """The INTERACTION files: ``$SHAIL_SUMO_DATA_ROOT`` or ``../shared/interaction`` beside the project."""
-    env = os.environ.get("SHAIL_SUMO_DATA_ROOT")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "shared" / "interaction"
 
 
 def _write(tmp_path: Path, text: str, name: str = "vehicle_tracks_000.csv") -> Path:
@@ -333,7 +328,7 @@ def test_track_with_two_agent_types(tmp_path: Path) -> None:
 # Real data
 # --------------------------------------------------------------------------------------------------
 
-_FT_000 = _data_root() / "recorded_trackfiles" / "DR_USA_Roundabout_FT" / "vehicle_tracks_000.csv"
+_FT_000 = SHARED_DATA / "recorded_trackfiles" / "DR_USA_Roundabout_FT" / "vehicle_tracks_000.csv"
 
 
 @pytest.mark.dataset

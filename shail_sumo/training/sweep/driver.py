@@ -83,7 +83,8 @@ def _start_ray(address: str | None, cpus: int | None) -> ModuleType:
             raise InputError(f"--address {address}: cannot join a Ray cluster there ({first}); start one with "
                              "'ray start --head' or leave out --address for a local Ray") from None
     else:
-        ray.init(num_cpus=cpus or os.cpu_count() or 1, object_store_memory=128 * 2**20, **kw)
+        # "local": a Ray of its own, even where another one (a "ray start" cluster) runs on this machine
+        ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, object_store_memory=128 * 2**20, **kw)
     return ray
 
 
