@@ -277,16 +277,20 @@ def test_bad_config_cases_in_process(tmp_path) -> None:
         load_config(tmp_path / "missing.toml")
 
 
-def test_configs_in_the_repository_are_valid() -> None:
+def test_configs_in_the_repository_are_valid(tmp_path: Path) -> None:
     from shail_sumo.training.sweep import load_config, plan
 
     tiny = load_config(TINY)
     assert [m.name for m in tiny.models] == ["expert", "bc", "gail"]
+    # paper.toml names out/FT and out/EP; the plan depends on the config alone, so the embedded scene
+    # (five recordings too) stands in for both
+    text = PAPER.read_text()
+    assert '"out/FT"' in text and '"out/EP"' in text
     for scene in ("FT", "EP"):
-        if not (REPO_ROOT / "out" / scene / "manifest.json").is_file():
-            pytest.skip(f"scenarios/paper.toml needs the converted {scene} scenario in out/{scene} (experiment C "
-                        "and the zero-shot test use out/EP)")
-    jobs = plan(load_config(PAPER), Path("/tmp/paper"))
+        shutil.copytree(SYNTHETIC_SCENARIO, tmp_path / scene, ignore=shutil.ignore_patterns("expert"))
+        text = text.replace(f'"out/{scene}"', f'"{tmp_path / scene}"')
+    (tmp_path / "paper.toml").write_text(text)
+    jobs = plan(load_config(tmp_path / "paper.toml"), Path("/tmp/paper"))
     trains = [j for j in jobs if j.kind == "train"]
     evals = [j for j in jobs if j.kind == "eval"]
     # A: bc, gail, hail, shail smooth x 5; shail constant and three ablations x 3; B: bc, gail, hail, shail x 5;
