@@ -312,17 +312,7 @@ def followed_lanelets(links: Iterable[Link], lmap: LaneletMap, carried: Iterable
 
 def _segments_cross(a: np.ndarray, b: np.ndarray) -> bool:
     """Whether polylines ``a`` and ``b`` have crossing or touching segments."""
-    if len(a) < 2 or len(b) < 2:
-        return False
-    p, r = a[:-1], np.diff(a, axis=0)
-    q, s = b[:-1], np.diff(b, axis=0)
-    rxs = r[:, None, 0] * s[None, :, 1] - r[:, None, 1] * s[None, :, 0]
-    qp = q[None, :, :] - p[:, None, :]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (qp[..., 0] * s[None, :, 1] - qp[..., 1] * s[None, :, 0]) / rxs
-        u = (qp[..., 0] * r[:, None, 1] - qp[..., 1] * r[:, None, 0]) / rxs
-    ok = (np.abs(rxs) > 1e-12) & (t >= 0.0) & (t <= 1.0) & (u >= 0.0) & (u <= 1.0)
-    return bool(np.any(ok))
+    return len(_crossing_points(a, b)) > 0
 
 
 def lanelets_meet(a: Lanelet, b: Lanelet) -> bool:

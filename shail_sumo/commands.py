@@ -61,8 +61,7 @@ class TrainBudget:
     @classmethod
     def from_args(cls, args: argparse.Namespace) -> TrainBudget:
         """The budget of parsed ``train`` options (``--model``, ``--steps``, ``--max-epochs``)."""
-        return cls(args.model, args.steps, args.max_epochs, getattr(args, "envs", None),
-                   getattr(args, "checkpoint_every", None))
+        return cls(args.model, args.steps, args.max_epochs, args.envs, args.checkpoint_every)
 
 
 # ----------------------------------------------------------------------------------- shared options
