@@ -47,11 +47,17 @@ def shared_scenario(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, 
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """A test that takes ``shared_scenario`` reads the dataset; the long tests (``integration``,
-    ``dataset``) run first, so that parallel workers finish together (a stable sort: the order within
-    each kind is the files'; the Makefile hands tests to the workers one at a time, ``--maxschedchunk 1``)."""
+    """A test that takes ``shared_scenario`` reads the dataset; the longest tests (``heavy``) run
+    first, then the long ones (``integration``, ``dataset``), so that parallel workers finish together
+    (a stable sort: the order within each kind is the files'; the Makefile hands tests to the workers
+    one at a time, ``--maxschedchunk 1``)."""
     for item in items:
         if "shared_scenario" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.dataset)
-    items.sort(key=lambda item: item.get_closest_marker("integration") is None
-               and item.get_closest_marker("dataset") is None)
+
+    def kind(item: pytest.Item) -> int:
+        if item.get_closest_marker("heavy") is not None:
+            return 0
+        return 1 if item.get_closest_marker("integration") or item.get_closest_marker("dataset") else 2
+
+    items.sort(key=kind)

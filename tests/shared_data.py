@@ -1,10 +1,15 @@
-"""The INTERACTION data root of the tests, the mark of the tests that read it, and what a test run makes once."""
+"""The INTERACTION data root of the tests, the mark of the tests that read it, what a test run makes
+once, and the command line run in the test's own process."""
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
+import io
 import os
 import shutil
+import subprocess
+import traceback
 from pathlib import Path
 from typing import Callable, TypeVar
 
@@ -42,3 +47,23 @@ def made_once(tmp_path_factory: pytest.TempPathFactory, name: str, make: Callabl
             make(d)
             (d.parent / f"{name}.done").touch()
     return d
+
+
+def cli_in_process(*args: str | Path) -> subprocess.CompletedProcess:
+    """``shail-sumo ARGS`` run by :func:`shail_sumo.cli.main` in this process, its stdout and stderr
+    captured, as :func:`subprocess.run` would report the console script (argparse's exit code on a
+    bad option; an uncaught exception's traceback on stderr with exit code 1). For commands that
+    stop at their input checks, where a child process would spend its time importing."""
+    from shail_sumo.cli import main
+
+    argv = [str(a) for a in args]
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(argv)
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        except Exception:  # noqa: BLE001 - reported as the console script would report it
+            traceback.print_exc()
+            code = 1
+    return subprocess.CompletedProcess(["shail-sumo", *argv], code, out.getvalue(), err.getvalue())

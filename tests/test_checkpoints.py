@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+from shared_data import cli_in_process
 
 from shail_sumo.errors import InputError
 from shail_sumo.paths import SYNTHETIC_SCENARIO
@@ -98,7 +99,7 @@ def test_train_bad_input_exits_2_and_writes_nothing(tmp_path: Path) -> None:
          "--max-epochs 0"),
     ]
     for args, says in cases:
-        proc = _cli("train", *args)
+        proc = cli_in_process("train", *args)
         assert proc.returncode == 2 and says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1
     assert not any((tmp_path / r).exists() for r in ("r1", "r2", "r3", "r4", "r5"))

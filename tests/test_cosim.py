@@ -23,7 +23,7 @@ from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
 from shail_sumo.sim.data import load_recording
 from shail_sumo.sim.path import RecordedPath, expert_accelerations, step_dynamics
 
-from shared_data import DATA, needs_data
+from shared_data import DATA, cli_in_process, needs_data
 
 REPO = Path(__file__).resolve().parents[1]
 SCN = SYNTHETIC_SCENARIO
@@ -326,8 +326,7 @@ def test_export_fcd_holds_recorded_poses_at_recorded_times(tmp_path: Path) -> No
 
 
 def test_export_fcd_bad_input_exits_2(tmp_path: Path) -> None:
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(tmp_path),
-                           "--ego", "1", "--out", str(tmp_path / "t.xml")], capture_output=True, text=True, cwd=REPO)
+    proc = cli_in_process("export-fcd", "--scenario", tmp_path, "--ego", "1", "--out", tmp_path / "t.xml")
     assert proc.returncode == 2 and "manifest.json" in proc.stderr and "Traceback" not in proc.stderr
 
 
@@ -368,9 +367,7 @@ def test_export_fcd_with_a_checkpoint_policy(tmp_path: Path) -> None:
     assert out.stat().st_size > 1000 and f'id="{ego}"' in out.read_text()
     bad = tmp_path / "bad.zip"
     bad.write_text("no")
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "export-fcd", "--scenario", str(SCN), "--ego",
-                           str(ego), "--policy", str(bad), "--out", str(tmp_path / "t2.xml")],
-                          capture_output=True, text=True, cwd=REPO)
+    proc = cli_in_process("export-fcd", "--scenario", SCN, "--ego", ego, "--policy", bad, "--out", tmp_path / "t2.xml")
     assert proc.returncode == 2 and "not a Stable-Baselines3 checkpoint" in proc.stderr
     assert not (tmp_path / "t2.xml").exists()
 

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from shared_data import cli_in_process
 
 from shail_sumo.errors import ConfigError
 from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
@@ -67,8 +68,7 @@ def test_train_bc_then_evaluate_the_run(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     s = json.loads((out / "summary.json").read_text())
     assert s["n_episodes"] == 10 and 0.0 <= s["success_rate"] <= 1.0 and s["travel_distance"] > 10.0
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "evaluate", "--run", str(tmp_path), "--scenario",
-                           str(scn), "--out", str(out)], capture_output=True, text=True, cwd=REPO)
+    proc = cli_in_process("evaluate", "--run", tmp_path, "--scenario", scn, "--out", out)
     assert proc.returncode == 2 and "not a training run" in proc.stderr
 
 
@@ -96,12 +96,10 @@ def test_table_aggregates_seeds(tmp_path: Path) -> None:
     old = tmp_path.parent / f"{tmp_path.name}_old.json"
     old.write_text(json.dumps({"A": {"gail": res["A"]["bc"], "idm": {**res["A"]["idm"], "n": "old"}},
                                "B": {"bc": res["A"]["bc"]}}))
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", *map(str, sorted(tmp_path.iterdir())),
-                           "--merge", str(old)], capture_output=True, text=True, cwd=REPO)
+    proc = cli_in_process("table", *sorted(tmp_path.iterdir()), "--merge", old)
     assert proc.returncode == 0 and "| A | GAIL | 70.0 ± 20.0" in proc.stdout and "| B | BC |" in proc.stdout
     assert proc.stdout.count("| A | IDM | 50.0") == 1
-    proc = subprocess.run([sys.executable, "-m", "shail_sumo.cli", "table", str(tmp_path)], capture_output=True,
-                          text=True, cwd=REPO)
+    proc = cli_in_process("table", tmp_path)
     assert proc.returncode == 2 and "not an evaluation directory" in proc.stderr
 
 
@@ -122,6 +120,7 @@ def test_table_figure_draws_the_pooled_accelerations(tmp_path: Path) -> None:
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
 
 
+@pytest.mark.heavy
 @pytest.mark.integration
 def test_demo_converts_replays_trains_evaluates_and_draws(tmp_path: Path) -> None:
     """The whole demo with the smallest budgets (make demo runs it with the defaults)."""

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from shared_data import cli_in_process
 
 from shail_sumo.paths import SYNTHETIC_SCENARIO
 
@@ -87,7 +88,7 @@ def test_evaluate_and_table_bad_input_exit_2_and_write_nothing(tmp_path: Path) -
         (["table", str(tmp_path / "missing"), "--json", str(tmp_path / "o7.json")], "missing", "o7.json"),
     ]
     for args, says, out in cases:
-        proc = _cli(*args)
+        proc = cli_in_process(*args)
         assert proc.returncode == 2, (args, proc.stderr)
         assert says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
@@ -110,5 +111,5 @@ def test_evaluate_on_another_recording_and_the_table_groups_it_there(tmp_path: P
         assert {int(r["recording"]) for r in csv.DictReader(fh)} == {1}
     table = _cli("table", str(out))
     assert table.returncode == 0 and "| A on SYN_Roundabout 001 | IDM |" in table.stdout, table.stdout
-    bad = _cli("evaluate", "--model", "idm", "--scenario", str(SCN), "--recording", "42", "--out", str(tmp_path / "x"))
+    bad = cli_in_process("evaluate", "--model", "idm", "--scenario", str(SCN), "--recording", "42", "--out", str(tmp_path / "x"))
     assert bad.returncode == 2 and "042" in bad.stderr and not (tmp_path / "x").exists(), bad.stderr

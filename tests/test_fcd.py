@@ -19,7 +19,7 @@ from shail_sumo.paths import SYNTHETIC_SCENARIO
 from shail_sumo.sim.data import load_recording
 from shail_sumo.sim.fcd import expert_policy, export_fcd_batch
 
-from shared_data import needs_data
+from shared_data import cli_in_process, needs_data
 
 REPO = Path(__file__).resolve().parents[1]
 SCN = SYNTHETIC_SCENARIO
@@ -87,14 +87,14 @@ def test_export_fcd_egos_cli_and_its_bad_input(tmp_path: Path) -> None:
     for args, says in ((["--egos", "99999"], "99999"), (["--egos", "1-x"], "--egos"),
                        (["--egos", "all", "--policy", str(tmp_path / "none.zip")], "--policy")):
         bad = tmp_path / "bad"
-        proc = _cli("export-fcd", "--scenario", str(SCN), *args, "--out", str(bad))
+        proc = cli_in_process("export-fcd", "--scenario", str(SCN), *args, "--out", str(bad))
         assert proc.returncode == 2 and says in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1 and not bad.exists()
-    proc = _cli("export-fcd", "--scenario", str(SCN), "--egos", "all", "--out", str(tmp_path / "t.xml"))
+    proc = cli_in_process("export-fcd", "--scenario", str(SCN), "--egos", "all", "--out", str(tmp_path / "t.xml"))
     assert proc.returncode == 2 and "directory" in proc.stderr and not (tmp_path / "t.xml").exists()
     corrupt = tmp_path / "policy.zip"
     corrupt.write_bytes(b"not a zip")
-    proc = _cli("export-fcd", "--scenario", str(SCN), "--egos", str(egos[0]), "--policy", str(corrupt),
+    proc = cli_in_process("export-fcd", "--scenario", str(SCN), "--egos", str(egos[0]), "--policy", str(corrupt),
                 "--out", str(tmp_path / "c"))
     assert proc.returncode == 2 and str(corrupt) in proc.stderr and not (tmp_path / "c").exists(), proc.stderr
 

@@ -157,12 +157,13 @@ def test_second_run_skips_what_is_done(one_node, tmp_path) -> None:
                                 .splitlines()) if a["event"] == "start"]) == 2
 
 
+@pytest.mark.heavy
 @pytest.mark.integration
 def test_two_node_cluster_gives_the_same_summaries(one_node, tmp_path) -> None:
     from ray.cluster_utils import Cluster
 
     ref, _, _ = one_node
-    cfg = write(tmp_path, "sweep.toml", FAST)
+    cfg = write(tmp_path, "sweep.toml", FAST.replace("seeds = [1, 2]", "seeds = [1]"))  # the expert and bc at once
     cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "include_dashboard": False})
     try:
         cluster.add_node(num_cpus=1)
@@ -174,21 +175,22 @@ def test_two_node_cluster_gives_the_same_summaries(one_node, tmp_path) -> None:
         cluster.shutdown()
     assert res.returncode == 0, res.stdout + res.stderr
     got = summaries(tmp_path / "out")
-    assert set(got) == {"A/expert/eval", "A/bc/seed_1/eval", "A/bc/seed_2/eval"}
+    assert set(got) == {"A/expert/eval", "A/bc/seed_1/eval"}
     want = {k: v for k, v in summaries(ref).items() if k in got}
     assert got == want
     nodes = {a["node"] for f in (tmp_path / "out").rglob("attempts.jsonl")
              for a in map(json.loads, f.read_text().splitlines()) if a["event"] == "start"}
     assert len(nodes) == 2 and None not in nodes  # the tasks ran on both nodes
-    print(f"two-node cluster sweep (5 tasks): {seconds:.1f} s")
+    print(f"two-node cluster sweep (3 tasks): {seconds:.1f} s")
 
 
+@pytest.mark.heavy
 @pytest.mark.integration
 def test_killed_driver_resumes_interrupted_run_and_leaves_finished_ones(tmp_path) -> None:
     cfg = write(tmp_path, "sweep.toml", FAST.replace("seeds = [1, 2]", "seeds = [1]") + """
 [models.gail]
 model = "gail"
-steps = 30720   # 2 envs x 256 a rollout: a checkpoint every 4 rollouts (2,048 steps), done at 30,720
+steps = 20480   # 2 envs x 256 a rollout: a checkpoint every 4 rollouts (2,048 steps), done at 20,480
 args = ["--envs", "2", "--checkpoint-every", "4"]
 """)
     out = tmp_path / "out"
@@ -218,7 +220,7 @@ args = ["--envs", "2", "--checkpoint-every", "4"]
         time.sleep(0.5)
     assert session_pids(driver.pid) == []
     killed_at = json.loads((gail / "checkpoint" / "state.json").read_text())["steps"]
-    assert 0 < killed_at < 30720
+    assert 0 < killed_at < 20480
     finished = {d: snapshot(d, skip_eval=d.name != "eval")
                 for d in [p.parent for p in out.rglob("status")] if status(d) == "done"}
     assert expert in finished and bc in finished
@@ -230,8 +232,8 @@ args = ["--envs", "2", "--checkpoint-every", "4"]
     starts = [a for a in map(json.loads, (gail / "attempts.jsonl").read_text().splitlines()) if a["event"] == "start"]
     assert [a["mode"] for a in starts] == ["fresh", f"resume from checkpoint at {killed_at} low-level steps"]
     assert starts[1]["resumed_from"] == killed_at
-    assert "resumed and trained gail to 30720 steps" in (gail / "train.log").read_text()
-    assert json.loads((gail / "checkpoint" / "state.json").read_text())["steps"] >= 30720
+    assert "resumed and trained gail to 20480 steps" in (gail / "train.log").read_text()
+    assert json.loads((gail / "checkpoint" / "state.json").read_text())["steps"] >= 20480
     for d in (gail, gail / "eval", bc, bc / "eval", expert):
         assert status(d) == "done", d
     assert (out / "table.md").is_file()
