@@ -109,6 +109,72 @@ def schedule_step(s: float, v: float, v_next: float, s_cap: float, dt: float) ->
 
 
 @njit(cache=True, nogil=True)
+def binding_constraints(cons: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The constraints (gap, leader speed) of ``cons`` (n, m, 2) whose car-following speed can be
+    the lowest of their vehicle's: of the entries with a finite gap, those that no other one of the
+    same row dominates (a gap no longer and a leader no faster: a car-following speed rises with the
+    gap and with the leader's speed, so the dominated one's is never lower; of equal ones the first
+    is kept). Returns their row and column indices, row-major."""
+    n, m = cons.shape[0], cons.shape[1]
+    rows = np.empty(n * m, np.int64)
+    cols = np.empty(n * m, np.int64)
+    q = 0
+    for i in range(n):
+        for o in range(m):
+            gap, lead = cons[i, o, 0], cons[i, o, 1]
+            if not np.isfinite(gap):
+                continue
+            dominated = False
+            for p in range(m):
+                if p == o or not np.isfinite(cons[i, p, 0]):
+                    continue
+                g2, l2 = cons[i, p, 0], cons[i, p, 1]
+                if g2 <= gap and l2 <= lead and (g2 < gap or l2 < lead or p < o):
+                    dominated = True
+                    break
+            if not dominated:
+                rows[q], cols[q] = i, o
+                q += 1
+    return rows[:q], cols[:q]
+
+
+@njit(cache=True, nogil=True)
+def advance_all(s: np.ndarray, v: np.ndarray, ks: np.ndarray, j_next: np.ndarray, s_off: np.ndarray,
+                s_all: np.ndarray, v_all: np.ndarray, cons: np.ndarray, rows: np.ndarray, v_follow: np.ndarray,
+                stop_decel: float, a_max: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One step of every handed-over vehicle (tracks ``ks`` at arc lengths ``s``, speeds ``v``):
+    towards its free speed (:func:`free_speed`); no faster than the car-following speeds
+    ``v_follow`` of its binding constraints (vehicle ``rows[q]``'s, :func:`binding_constraints`),
+    and, for every constraint of it (the entries of ``cons[i]`` = (gap, leader speed) with a finite
+    gap), than what stops it 0.3 m short braking with ``stop_decel``; braking with at most
+    ``a_max``; never past its recorded arc length at frame index ``j_next``
+    (:func:`schedule_step`; schedules packed as in :func:`predict_free_many`). Returns the new arc
+    lengths and speeds."""
+    n = ks.shape[0]
+    v_next = np.empty(n)
+    for i in range(n):
+        k = ks[i]
+        v_next[i] = free_speed(s[i], v[i], s_all[s_off[k]:s_off[k + 1]], v_all[s_off[k]:s_off[k + 1]], dt)
+    for q in range(rows.shape[0]):
+        v_next[rows[q]] = min(v_next[rows[q]], v_follow[q])
+    for i in range(n):
+        for o in range(cons.shape[1]):
+            gap = cons[i, o, 0]
+            if np.isfinite(gap):
+                v_next[i] = min(v_next[i], math.sqrt(2.0 * stop_decel * max(gap - 0.3, 0.0)) + cons[i, o, 1])
+    s_new = np.empty(n)
+    v_new = np.empty(n)
+    for i in range(n):
+        k = ks[i]
+        a, b = s_off[k], s_off[k + 1]
+        j = j_next[i]
+        s_cap = s_all[a + j] if j < b - a else math.inf
+        vn = max(v_next[i], v[i] - a_max * dt, 0.0)
+        s_new[i], v_new[i] = schedule_step(s[i], v[i], vn, s_cap, dt)
+    return s_new, v_new
+
+
+@njit(cache=True, nogil=True)
 def predict_free(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s_now: float, v_now: float,
                  s_frames: np.ndarray, v_frames: np.ndarray, j_now: int, hf: np.ndarray,
                  dt: float) -> tuple[np.ndarray, np.ndarray]:

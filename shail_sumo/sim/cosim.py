@@ -46,13 +46,13 @@ from shail_sumo.features.kernels import (
 from shail_sumo.features.reactive import (
     DV_BAND,
     LAG_BAND,
+    advance_all,
+    binding_constraints,
     box_meets_any,
     conflicts_all,
-    free_speed,
     handover_all,
     predict_on_path,
     schedule_at,
-    schedule_step,
 )
 from shail_sumo.features.safety import (
     PENETRATION_TOL,
@@ -645,18 +645,20 @@ class CoSimulation:
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._hide(k)
 
-    def _conflicts(self, f: int) -> np.ndarray:
+    def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None) -> np.ndarray:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
         vehicle, the ego and the handed-over ones by their predictions, the replayed ones by their
-        recorded futures, over ``horizon_s`` from frame ``f`` (:func:`conflicts_all`)."""
+        recorded futures, over ``horizon_s`` from frame ``f`` (:func:`conflicts_all`); ``s_now`` and
+        ``v_now``: the handed-over vehicles' arc lengths and speeds, when the caller has them."""
         rec = self.rec
         sl = self._rows
         hf = self._hf_conf
         e_pose, e_on, _ = self._ego_future(f, hf)
         g = self._group_arrays()
         group, ks = g["group"], g["ks"]
-        s_now = np.array([r.s for r in group])
-        v_now = np.array([r.v for r in group])
+        if s_now is None:
+            s_now = np.array([r.s for r in group])
+            v_now = np.array([r.v for r in group])
         may_pass = np.array([not self._approaches_minor_link(r.vid) for r in group])
         offsets, points = rec.flat_paths
         s_off, s_all, v_all = rec.flat_schedules
@@ -697,23 +699,20 @@ class CoSimulation:
         if not self.reactive:
             return
         rec = self.rec
-        f = self.frame
         cfg = self.config
-        vehicle = self.t.vehicle
-        for r, cons in zip(list(self.reactive.values()), self._conflicts(f)):
-            v = r.v
-            p = r.path
-            v_next = free_speed(r.s, v, p.s_at_frame, p.speed_at_frame, DT)
-            j = f + 1 - int(rec.first_frame[r.k])
-            s_cap = float(p.s_at_frame[j]) if j < len(p.s_at_frame) else math.inf  # its recorded schedule
-            for gap, lead in cons[np.isfinite(cons[:, 0])].tolist():
-                # SUMO's car-following models take the gap net of minGap (IDM's s0); libsumo's
-                # getFollowSpeed needs a lane, which every placed vehicle has (KEEP_ROUTE)
-                v_cf = vehicle.getFollowSpeed(r.vid, v, max(gap - r.min_gap, 0.0), lead, cfg.leader_decel)
-                v_stop = math.sqrt(2.0 * cfg.stop_decel * max(gap - 0.3, 0.0)) + lead
-                v_next = min(v_next, v_cf, v_stop)
-            v_next = max(v_next, v - A_MAX * DT, 0.0)  # braking as hard as the ego can at most
-            s_new, v_new = schedule_step(r.s, v, v_next, s_cap, DT)  # never ahead of its schedule
-            r.move(s_new, v_new, (v_new - v) / DT)
-
-
+        g = self._group_arrays()
+        group, ks = g["group"], g["ks"]
+        s_now = np.array([r.s for r in group])
+        v_now = np.array([r.v for r in group])
+        cons = self._conflicts(self.frame, s_now, v_now)
+        rows, cols = binding_constraints(cons)
+        follow = self.t.vehicle.getFollowSpeed
+        # SUMO's car-following models take the gap net of minGap (IDM's s0); libsumo's getFollowSpeed
+        # needs a lane, which every placed vehicle has (KEEP_ROUTE)
+        v_follow = np.array([follow(group[i].vid, group[i].v, max(cons[i, o, 0] - group[i].min_gap, 0.0),
+                                    cons[i, o, 1], cfg.leader_decel) for i, o in zip(rows.tolist(), cols.tolist())])
+        s_off, s_all, v_all = rec.flat_schedules
+        s_new, v_new = advance_all(s_now, v_now, ks, self.frame + 1 - rec.first_frame[ks], s_off, s_all, v_all, cons,
+                                   rows, v_follow.reshape(-1), cfg.stop_decel, A_MAX, DT)
+        for r, s1, v1 in zip(group, s_new.tolist(), v_new.tolist()):
+            r.move(s1, v1, (v1 - r.v) / DT)
