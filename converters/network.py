@@ -44,6 +44,7 @@ from converters.netxml import (
     run_netconvert, write_plain_xml,
 )
 from converters.passages import U_TURN_BULGE, _assign_right_of_way, _dedup, _is_u_turn, _lane_change_passages, _u_turn
+from converters.request_table import HOLDS
 from converters.right_of_way import Prohibition, carry_right_of_way
 from converters.units import (
     DEFAULT_SPEED, NetworkConfig, Unit, _pad_and_close, _runs, _sample_unit, build_units, dead_end_turnarounds,
@@ -101,6 +102,11 @@ class NetworkBuild:
     prohibitions: tuple[Prohibition, ...] = ()
     #: one line per right_of_way pair that SUMO does not apply as the map says, or that no link follows
     right_of_way_warnings: list[str] = field(default_factory=list)
+    #: lanelets whose short road pieces ``join_short_roads`` made part of a junction
+    short_joined: frozenset[int] = frozenset()
+    #: lanelets kept as roads, against ``join_short_roads``, so that the junctions they joined stay
+    #: apart and carry the right of way (:func:`build_network`; empty where none was needed)
+    kept_roads: tuple[int, ...] = ()
 
 
 def _split_road(u: Unit, first: int, last: int, cfg: NetworkConfig) -> list[tuple[int, int]]:
@@ -240,15 +246,17 @@ JunctionStretches = Mapping[str, Sequence[tuple[float, float]]]
 
 
 def build_network_plan(m: LaneletMap, cfg: NetworkConfig = NetworkConfig(), apart: frozenset[int] = frozenset(),
-                       turns: Sequence[MidRoadTurn] = (), stretches: JunctionStretches | None = None) -> NetworkBuild:
+                       turns: Sequence[MidRoadTurn] = (), stretches: JunctionStretches | None = None,
+                       keep_roads: frozenset[int] = frozenset()) -> NetworkBuild:
     """Compute units, junction runs, edges, nodes and connections (no I/O); lanelets in ``apart`` are
     not bundled with their neighbours; ``turns`` cut roads and join them where traffic turned mid-road;
-    ``stretches`` of units become junction."""
-    return _plan(m, cfg, apart, turns, stretches)
+    ``stretches`` of units become junction; the road pieces of lanelets in ``keep_roads`` are never
+    joined into a junction for being short (``join_short_roads``)."""
+    return _plan(m, cfg, apart, turns, stretches, keep_roads)
 
 
 def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Sequence["MidRoadTurn"] = (),
-          stretches: JunctionStretches | None = None) -> NetworkBuild:
+          stretches: JunctionStretches | None = None, keep_roads: frozenset[int] = frozenset()) -> NetworkBuild:
     succ = lanelet_successors(m, cfg.successor_tolerance)
     units, where = build_units(m, cfg, apart)
     related: set[tuple[int, int]] = set()
@@ -298,6 +306,8 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
     done = _join_cuts(pieces, joins, uf)
     # self-loops (a road piece starting and ending at one junction) become part of that junction, and so
     # do road pieces shorter than join_short_roads between two junctions
+    kept = {where[lid][0] for lid in keep_roads if lid in where}
+    short_joined: set[int] = set()
     for _ in range(3 if cfg.join_short_roads <= 0 else 8):
         loop = False
         for ui, lst in enumerate(pieces):
@@ -306,16 +316,19 @@ def _plan(m: LaneletMap, cfg: NetworkConfig, apart: frozenset[int], turns: Seque
                     a, b = _piece_keys(m, units, pieces, p)
                     ra, rb = uf.find(a), uf.find(b)
                     short = (units[ui].s[p.last] - units[ui].s[p.first] < cfg.join_short_roads
-                             and not units[ui].forced_road[p.first : p.last + 1].any())
+                             and not units[ui].forced_road[p.first : p.last + 1].any() and ui not in kept)
                     if (ra == rb or short) and _is_junction_root(ra, uf, pieces) and _is_junction_root(rb, uf, pieces):
                         units[ui].mark[p.first : p.last + 1] = True
                         loop = True
+                        if short:
+                            short_joined.update(units[ui].lanelets)
         if not loop:
             break
         pieces = _make_pieces(units, cfg, cuts)
         uf, jpiece = _assign_nodes(m, units, where, pieces, overlaps, succ)
         done = _join_cuts(pieces, joins, uf)
     build = _emit(m, units, where, pieces, uf, succ, cfg.junction_lane_changes)
+    build.short_joined = frozenset(short_joined)
     if turns:
         by_piece = {(e["unit"], e["piece"]): eid for eid, e in build.edges.items()}
         wanted = {(where[t.from_lanelet][0], where[t.to_lanelet][0]): t for t in turns
@@ -570,32 +583,51 @@ def build_network(m: LaneletMap, net_path: Path, cfg: NetworkConfig = NetworkCon
     plan is compiled again with explicit prohibitions (:func:`_carry_right_of_way`): the verdicts go to
     ``build.right_of_way`` (``pairs``, ``explicit``, ``prohibitions``), what cannot be carried to
     ``build.right_of_way_warnings``."""
-    apart: frozenset[int] = frozenset()
     prefix = net_path.parent / (net_path.name.removesuffix(".net.xml") + ".plain")
 
-    def compile_net(prohibitions: Sequence[Prohibition] = ()) -> list[str]:
-        paths = write_plain_xml(build, prefix, prohibitions)
-        try:
-            return run_netconvert(paths, net_path)
-        finally:
-            if not keep_plain:
-                for p in paths.values():
-                    p.unlink(missing_ok=True)
+    def attempt(keep_roads: frozenset[int]) -> tuple[NetworkBuild, list[str]]:
+        apart: frozenset[int] = frozenset()
 
-    for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
-        build = build_network_plan(m, cfg, apart, turns, stretches)
-        add_inferred_connections(build, inferred)
-        if lanes is not None:
-            lanes(build)
-        warnings = compile_net()
-        more = _lanes_off_length(net_path) - apart
-        if not more:
-            break
-        apart = apart | more
-    _finish_net_file(build, net_path)
-    if m.right_of_way:
-        warnings = _carry_right_of_way(m, build, net_path, compile_net, warnings)
+        def compile_net(prohibitions: Sequence[Prohibition] = ()) -> list[str]:
+            paths = write_plain_xml(build, prefix, prohibitions)
+            try:
+                return run_netconvert(paths, net_path)
+            finally:
+                if not keep_plain:
+                    for p in paths.values():
+                        p.unlink(missing_ok=True)
+
+        for _ in range(4):  # same-direction neighbours too different in length for one edge: plan them apart
+            build = build_network_plan(m, cfg, apart, turns, stretches, keep_roads)
+            add_inferred_connections(build, inferred)
+            if lanes is not None:
+                lanes(build)
+            warnings = compile_net()
+            more = _lanes_off_length(net_path) - apart
+            if not more:
+                break
+            apart = apart | more
+        _finish_net_file(build, net_path)
+        if m.right_of_way:
+            warnings = _carry_right_of_way(m, build, net_path, compile_net, warnings)
+        return build, warnings
+
+    build, warnings = attempt(frozenset())
+    failing = _failing_pairs(build)
+    if failing and build.short_joined:
+        # short roads joined junctions that one request table cannot order as the map does (e.g. a
+        # ring's passages meeting twice): split them again, keeping those roads, where that carries more
+        split, split_warnings = attempt(build.short_joined)
+        if _failing_pairs(split) < failing:
+            split.kept_roads = tuple(sorted(build.short_joined))
+            return split, split_warnings
+        build, warnings = attempt(frozenset())  # the first plan again, written as it was
     return build, warnings
+
+
+def _failing_pairs(build: NetworkBuild) -> int:
+    """How many of the build's right_of_way pairs SUMO does not apply as the map says."""
+    return sum(p["verdict"] != HOLDS for rec in build.right_of_way for p in rec.get("pairs", []))
 
 
 def _carry_right_of_way(m: LaneletMap, build: NetworkBuild, net_path: Path,

@@ -249,6 +249,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "stream_junctions": {uid: [[round(a, 2), round(b, 2)] for a, b in v] for uid, v in sorted(stretches.items())},
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "right_of_way_warnings": list(build.right_of_way_warnings),
+            **({"right_of_way_kept_roads": list(build.kept_roads)} if build.kept_roads else {}),
             "inferred_connections": _inferred_records(build, used_by, turned_by),
             "netconvert_warnings": warnings,
             "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},

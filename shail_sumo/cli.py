@@ -280,6 +280,10 @@ def print_summary(manifest: dict, out: Path) -> None:
               f"{net['counts']['connections']} connections; right of way {row_ok}/{len(rows)} elements carried"
               + (f" ({explicit} with explicit prohibitions)" if explicit else "")
               + f"; {len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+    kept = net.get("right_of_way_kept_roads", [])
+    if kept:
+        con.print(f"junctions kept apart for the right of way: the short roads of lanelets "
+                  f"{', '.join(map(str, kept))} stay roads (--join-short-roads would join them)")
     geo = net.get("lane_geometry", {})
     if geo:
         chosen = ""

@@ -108,23 +108,30 @@ def test_roundabout_entries_merging_in_junctions_with_the_ring_hold(tmp_path: Pa
     assert manifest["network"]["right_of_way_warnings"] == []
 
 
-def test_a_ring_joined_into_one_junction_converts_and_names_what_it_cannot_carry(tmp_path: Path) -> None:
-    """Joined into a single junction, a roundabout's long passages meet twice (a car going round past
-    another's entry, and that one past the first's): one junction holds one order per link pair, so
-    some pairs cannot hold; the conversion still succeeds and names each such pair and why."""
+def test_a_ring_joined_into_one_junction_is_split_again_and_every_pair_holds(tmp_path: Path,
+                                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    """Joined into a single junction (--join-short-roads 14), a roundabout's long passages meet twice
+    (a car going round past another's entry, and that one past the first's), and one request table
+    holds one order per link pair: the converter keeps the short ring roads that joined the entries'
+    junctions, every pair holds, and the manifest and the summary say which roads it kept."""
     m = mf.roundabout()
     osm = m.write(tmp_path)
     out = tmp_path / "scenario"
     manifest = _convert(osm, out, "roundabout", NetworkConfig(join_short_roads=14.0))
-    assert manifest["network"]["counts"]["junctions"] == 1
+    ids = mf.roundabout_ids()
+    net = manifest["network"]
+    assert net["counts"]["junctions"] == 3 * 2  # each entry's merge and each exit's diverge
     check = check_scenario(out, osm)
-    failing = [p for p in check.pairs if p.failing]
-    warnings = manifest["network"]["right_of_way_warnings"]
-    assert failing and len(warnings) == len(failing)
-    for p, w in zip(failing, warnings):
-        assert w.startswith(f"right_of_way {p.element}: yield lanelet {p.yield_lanelet} / priority lanelet "
-                            f"{p.priority_lanelet} is {p.verdict}")
-        assert "orders them the other way" in w and "--join-short-roads" in w and "\n" not in w
+    assert [p.verdict for p in check.pairs] == [HOLDS] * 3
+    assert len({p.junctions for p in check.pairs}) == 3  # three junctions, one per entry
+    assert net["right_of_way_warnings"] == []
+    assert set(net["right_of_way_kept_roads"]) >= set(ids.gap)
+    print_summary(manifest, out)
+    said = " ".join(capsys.readouterr().out.split())
+    assert "junctions kept apart for the right of way" in said and str(ids.gap[0]) in said
+    # the default join keeps the ring's roads by itself: nothing to split, no key in the manifest
+    default = _convert(osm, tmp_path / "default", "roundabout")
+    assert "right_of_way_kept_roads" not in default["network"]
 
 
 def test_an_element_whose_lanelet_no_connection_follows_is_warned(tmp_path: Path,
