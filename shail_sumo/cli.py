@@ -20,6 +20,7 @@ from shail_sumo.commands import (
     model_of,
     reactive,
     run_model,
+    sumo_traffic,
     train_command,
 )
 from shail_sumo.errors import ShailSumoError
@@ -401,8 +402,8 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
     scenario_manifest(args.scenario)
     if not 0 <= args.recording <= 999:
         raise InputError(f"--recording {args.recording}: give a recording number 0-999")
-    cfg = EvalConfig(str(args.scenario), model=model, reactive=reactive(args), run_dir=run,
-                     test_recordings=(args.recording,))
+    cfg = EvalConfig(str(args.scenario), model=model, reactive=reactive(args), sumo_traffic=sumo_traffic(args),
+                     run_dir=run, test_recordings=(args.recording,))
     rec = load_recording(args.scenario, args.recording)
     if args.ego is not None:
         rec.index_of(args.ego)

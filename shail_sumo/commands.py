@@ -67,18 +67,25 @@ class TrainBudget:
 # ----------------------------------------------------------------------------------- shared options
 
 
-def add_traffic(p: argparse.ArgumentParser) -> None:
-    """``--traffic reactive|replay``: what the other vehicles do."""
-    p.add_argument("--traffic", choices=("reactive", "replay"), default="reactive",
+def add_traffic(p: argparse.ArgumentParser, sumo: bool = True) -> None:
+    """``--traffic reactive|replay|sumo``: what the other vehicles do (``sumo``: where it is offered)."""
+    p.add_argument("--traffic", choices=("reactive", "replay", "sumo") if sumo else ("reactive", "replay"),
+                   default="reactive",
                    help="reactive: replayed vehicles whose recorded future meets the ego's or a handed-over "
                         "vehicle's are handed over to SUMO car following and yield; replay: every other vehicle "
-                        "replays its recording")
+                        "replays its recording" + ("; sumo: every other vehicle enters at its recorded time, "
+                                                   "place and speed and SUMO drives it" if sumo else ""))
     p.add_argument("--no-reactive", action="store_true", help=argparse.SUPPRESS)  # --traffic replay
 
 
 def reactive(args: argparse.Namespace) -> bool:
     """``--traffic``'s choice (``--no-reactive`` is ``--traffic replay``)."""
     return args.traffic == "reactive" and not args.no_reactive
+
+
+def sumo_traffic(args: argparse.Namespace) -> bool:
+    """Whether ``--traffic sumo`` was chosen."""
+    return args.traffic == "sumo" and not args.no_reactive
 
 
 def add_model_source(p: argparse.ArgumentParser, required: bool, extra: tuple[str, ...] = (),
@@ -171,8 +178,8 @@ def eval_config(args: argparse.Namespace) -> EvalConfig:
         from shail_sumo.paths import parse_recordings
 
         recordings = tuple(parse_recordings(args.recordings))
-    cfg = EvalConfig(str(args.scenario), args.experiment, model, reactive(args), max_egos=args.max_egos,
-                     run_dir=run, test_recordings=recordings)
+    cfg = EvalConfig(str(args.scenario), args.experiment, model, reactive(args), sumo_traffic=sumo_traffic(args),
+                     max_egos=args.max_egos, run_dir=run, test_recordings=recordings)
     return cfg
 
 
@@ -244,7 +251,7 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, metavar="N", help="random seed")
     p.add_argument("--out", type=Path, metavar="DIR",
                    help="run directory (config.json, the policy; gail, hail, shail: status, checkpoint/, tensorboard/)")
-    add_traffic(p)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
+    add_traffic(p, sumo=False)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
 
 
 def command_parser(command: str) -> argparse.ArgumentParser:

@@ -157,17 +157,17 @@ def _ego_centres(trace: Path, ego: int, length: float) -> dict[float, tuple[floa
     return out
 
 
-@pytest.mark.parametrize("model", ["idm", "sumo"])
+@pytest.mark.parametrize("model, traffic", [("idm", "reactive"), ("sumo", "reactive"), ("idm", "sumo")])
 @pytest.mark.integration
-def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, tmp_path: Path) -> None:
+def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, traffic: str, tmp_path: Path) -> None:
     """The traces of ``export-fcd`` are ``evaluate``'s episodes: same egos, steps and ego positions
     (FCD rounds positions to 0.01 m and angles to 0.01 deg; the front bumper is turned back into the
-    centre here), and the same handover and induced-collision flags."""
+    centre here), and the same handover and induced-collision flags; in SUMO-driven traffic too."""
     from shail_sumo.evaluation.evaluate import EvalConfig, evaluate
     from shail_sumo.evaluation.fcd_export import export_batch
     from shail_sumo.evaluation.metrics import read_episodes_csv
 
-    cfg = EvalConfig(str(SCN), "A", model, max_egos=4)
+    cfg = EvalConfig(str(SCN), "A", model, max_egos=4, reactive=traffic == "reactive", sumo_traffic=traffic == "sumo")
     evaluate(cfg, tmp_path / "eval")
     episodes = read_episodes_csv(tmp_path / "eval" / "episodes.csv")
     rows = export_batch(cfg, [e.ego for e in episodes], tmp_path / "fcd", jobs=2)

@@ -30,7 +30,7 @@ import numpy as np
 from shail_sumo.errors import ConfigError, InputError, ShailSumoError
 from shail_sumo.evaluation.drawing import SceneDrawer, ViewConfig, drawer_for
 from shail_sumo.features.observations import get_observation, shail_observation_fast
-from shail_sumo.sim.cosim import CoSimConfig, CoSimulation, StepResult
+from shail_sumo.sim.cosim import TRAFFIC_MODES, CoSimConfig, CoSimulation, StepResult
 from shail_sumo.sim.path import A_MAX, DT
 from shail_sumo.sim.session import GuiConfig, display_available
 
@@ -106,13 +106,17 @@ class ShailSumoEnv(gym.Env):
                  observation: str = "shail", time_limit_s: float = 100.0, egos: Sequence[int] | None = None,
                  min_ego_frames: int = 10, cosim: CoSimConfig | None = None, ego_driver: str = "path",
                  render_mode: str | None = None, render_size: tuple[int, int] = (600, 600),
-                 render_view_m: float = 80.0, human_backend: str = "auto", gui_delay_ms: int = 100) -> None:
+                 render_view_m: float = 80.0, human_backend: str = "auto", gui_delay_ms: int = 100,
+                 traffic: str | None = None) -> None:
         super().__init__()
         self.config = EnvConfig(time_limit_s, min_ego_frames, observation)
         self.obs_spec = get_observation(observation)
-        cfg = cosim or CoSimConfig(reactive=reactive, ego_driver=ego_driver)
-        if cosim is not None and (cosim.reactive != reactive or cosim.ego_driver != ego_driver):
-            cfg = CoSimConfig(**{**cosim.__dict__, "reactive": reactive, "ego_driver": ego_driver})
+        if traffic is not None and traffic not in TRAFFIC_MODES:
+            raise ConfigError(f"traffic={traffic!r}: use one of {', '.join(TRAFFIC_MODES)}")
+        if traffic is None:  # reactive=... (and a cosim's sumo_traffic) say it
+            traffic = "sumo" if cosim is not None and cosim.sumo_traffic else ("reactive" if reactive else "replay")
+        cfg = CoSimConfig(**{**(cosim.__dict__ if cosim is not None else {}), **TRAFFIC_MODES[traffic],
+                             "ego_driver": ego_driver})
         self.sim = CoSimulation(scenario, recordings, cfg)
         # the default layout comes with each step, computed in the simulation's scene kernel
         self.sim.shail_observation = self.obs_spec.fn is shail_observation_fast

@@ -40,6 +40,8 @@ class EvalConfig:
     experiment: str = "A"
     model: str = "expert"  # expert | idm | sumo | bc, gail, hail, shail (with run_dir)
     reactive: bool = True
+    #: SUMO drives the other vehicles (``--traffic sumo``; with ``reactive=False``)
+    sumo_traffic: bool = False
     time_limit_s: float = 100.0
     max_egos: int | None = None
     seed: int = 0
@@ -61,6 +63,9 @@ class EvalConfig:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
+        if self.sumo_traffic and self.reactive:
+            raise ConfigError("EvalConfig sumo_traffic=True with reactive=True: SUMO-driven traffic replaces the "
+                              "reactive replay; pass reactive=False")
         if self.test_recordings is not None:
             recs = tuple(self.test_recordings)
             if not recs or len(set(recs)) != len(recs) or not all(isinstance(r, int) and 0 <= r <= 999 for r in recs):
@@ -212,7 +217,7 @@ def episode_setup(cfg: EvalConfig, model: str) -> tuple:
     from shail_sumo.envs.shail_env import ShailSumoEnv
 
     env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
-                       ego_driver="sumo" if model == "sumo" else "path")
+                       ego_driver="sumo" if model == "sumo" else "path", traffic="sumo" if cfg.sumo_traffic else None)
     rec = cfg.recording
     if model == "expert":
         return env, lambda ego: run_episode(env, _expert_agent, ego, rec)
@@ -281,6 +286,7 @@ def reusable_expert_episodes(cfg: EvalConfig, source: Path) -> dict[tuple[int, i
                          "time_limit_s; pass a directory written by 'shail-sumo evaluate --out'") from None
     for what, mine, theirs in (("scenario", Path(cfg.scenario).resolve(), Path(src_scn).resolve()),
                                ("reactive", cfg.reactive, src_reactive),
+                               ("sumo_traffic", cfg.sumo_traffic, bool(src.get("sumo_traffic", False))),
                                ("time_limit_s", float(cfg.time_limit_s), src_limit)):
         if mine != theirs:
             raise InputError(f"--expert-from {source}: it evaluated {what}={theirs}, this evaluation uses "

@@ -24,6 +24,8 @@ MODE_COLUMNS = (("success_rate", "Success %", 100.0, 1), ("ego_at_fault_collisio
                 ("handover_episode_rate", "Handover ep. %", 100.0, 1), ("accel_jsd", "Accel. JSD", 1.0, 3))
 #: the suffix of an experiment's group evaluated in pure replay (``--traffic replay``)
 REPLAY = " (replay)"
+#: the suffix of an experiment's group evaluated in SUMO-driven traffic (``--traffic sumo``)
+SUMO_TRAFFIC = " (SUMO traffic)"
 MODEL_ORDER = ("expert", "idm", "sumo", "bc", "gail", "hail", "shail")
 
 
@@ -35,8 +37,10 @@ def row_key(eval_config: dict) -> str:
 
 def group_of(eval_config: dict) -> str:
     """The table group of an evaluation: its experiment (or where a generalisation test ran), with
-    :data:`REPLAY` appended when it ran in pure replay."""
+    :data:`REPLAY` appended when it ran in pure replay, :data:`SUMO_TRAFFIC` in SUMO-driven traffic."""
     exp = eval_config.get("tested_on") or eval_config["experiment"]
+    if eval_config.get("sumo_traffic", False):
+        return exp + SUMO_TRAFFIC
     return exp if eval_config.get("reactive", True) else exp + REPLAY
 
 

@@ -18,6 +18,10 @@ acceleration-controlled ego.
   another vehicle will occupy first (merges, crossings), and it never runs ahead of its recorded
   schedule; it stays handed over until it leaves. ``reactive=False`` (``--traffic replay``) is pure
   replay.
+* SUMO-driven traffic (``sumo_traffic=True``, ``--traffic sumo``): every other vehicle is placed
+  where and when it is first recorded in the episode, at its recorded speed, and from the next step
+  on SUMO drives it along its matched route (its vType's car following, the network's right of way,
+  lane changes; no moveToXY) until it arrives; the ego is a vehicle on its route that they see.
 
 SUMO time runs on across episodes (one SUMO session per process); ``frame`` is always the *recorded*
 frame. The FCD export and a SUMO-driven ego start a session of their own at the ego's first frame
@@ -63,7 +67,7 @@ from shail_sumo.features.safety import (
 from shail_sumo.features.observations import SHAIL_CONSTS, SHAIL_SIZE
 from shail_sumo.features.option_safety import PredictionScene
 from shail_sumo.features.snapshot import Snapshot
-from shail_sumo.sim.cosim_types import CoSimConfig, StepResult, _Reactive  # noqa: F401  (re-exported)
+from shail_sumo.sim.cosim_types import TRAFFIC_MODES, CoSimConfig, StepResult, _Reactive  # noqa: F401  (re-exported)
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import A_MAX, DT, RecordedPath, step_dynamics
 from shail_sumo.sim.session import GuiConfig, SimulationError, SumoSession
@@ -76,6 +80,10 @@ _DEG = 180.0 / math.pi
 #: always has a lane. keepRoute 2 (placement anywhere, off the network if need be) left 4.6 % of FT
 #: vehicle-steps without a lane, and SUMO's FCD writer crashed on some of them (docs/design.md).
 KEEP_ROUTE = 1
+#: SUMO-driven traffic's speed mode (SUMO's default: safe speed, acceleration and deceleration
+#: limits, right of way) and lane-change mode (SUMO's default, 0b011001010101)
+SUMO_SPEED_MODE = 31
+SUMO_LANE_CHANGE_MODE = 1621
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
 _NO_EXTRA = np.zeros((0, 6))
@@ -167,12 +175,14 @@ class CoSimulation:
         if not rec.first_frame[k] <= f0 < rec.last_frame[k]:
             raise InputError(f"start frame {f0} is outside track {ego_id}'s frames "
                              f"{rec.first_frame[k]}..{rec.last_frame[k]}")
-        if self.config.ego_driver == "sumo" and self.session is not None:
+        sumo_drives = self.config.ego_driver == "sumo" or self.config.sumo_traffic
+        if sumo_drives and self.session is not None:
             # SUMO's drivers carry state from one episode to the next (its random numbers, junction
-            # waiting times): each episode of a SUMO-driven ego gets a session of its own, so that it
-            # is the same whichever episodes ran before it (in evaluate, export-fcd, a fresh worker)
+            # waiting times): each episode of a SUMO-driven ego or of SUMO-driven traffic gets a session
+            # of its own, so that it is the same whichever episodes ran before it (in evaluate,
+            # export-fcd, a fresh worker)
             self.close()
-        if (self.config.fcd_file is not None or self.config.ego_driver == "sumo") and self.session is None:
+        if (self.config.fcd_file is not None or sumo_drives) and self.session is None:
             self._start(begin_frame=f0)  # SUMO time == recorded time (FCD timestep t is recorded time t)
         self._start()
         t = self.t
@@ -181,6 +191,7 @@ class CoSimulation:
         self._in_sumo.clear()
         self.reactive.clear()
         self._pending: list[int] = []  # vehicles waiting to enter until their entry is clear, in order
+        self._release: list[str] = []  # SUMO-driven traffic placed this step: SUMO drives them from the next
         self._garrays_key = None  # track indices of another recording mean other vehicles
         self._minor_link.clear()  # the same vehicle id is another track in another recording
         self.handover_total = 0
@@ -223,7 +234,64 @@ class CoSimulation:
         t.simulationStep()
         if self._sumo_ego:
             self._read_sumo_ego()
+        if self.config.sumo_traffic:
+            self._read_driven()
         return self._observe(handovers=0)
+
+    def drive_traffic(self, recording: int, last_frame: int | None = None) -> list[dict[str, object]]:
+        """SUMO-driven traffic alone (``sumo_traffic=True``; no ego): every routed vehicle of
+        ``recording`` enters at its first recorded frame, pose and speed, and SUMO drives it to its
+        route's end (or until ``last_frame``, default: the recording's end plus 60 s); a vehicle
+        whose entry is taken waits until there is room. Returns per vehicle its track id, route,
+        recorded entry and exit times and SUMO's arrival time (s; None: still driving or waiting at
+        the end)."""
+        if not self.config.sumo_traffic:
+            raise ConfigError("drive_traffic() needs CoSimConfig(sumo_traffic=True, reactive=False)")
+        if recording not in self.data:
+            raise InputError(f"recording {recording:03d} was not loaded; pass it in recordings={self.recordings}")
+        rec = self.rec = self.data[recording]
+        self.close()
+        self._start(begin_frame=rec.frame0)  # SUMO time == recorded time
+        t = self.t
+        self.reactive.clear()
+        self._release = []
+        self._in_sumo = set()
+        self._skip = set(rec.unrouted)
+        self._skip_mask = np.zeros(len(rec.track_ids), bool)
+        self._hidden = np.zeros(len(rec.track_ids), bool)
+        self._prefix = f"r{recording}_"
+        self._pending = []
+        self._pose, self._ego_len, self._ego_wid = (math.inf, math.inf, 0.0), 0.0, 0.0  # no ego
+        entry: dict[int, list[int]] = {}
+        for k in range(len(rec.track_ids)):
+            if k not in self._skip:
+                entry.setdefault(int(rec.first_frame[k]), []).append(k)
+        end = rec.frame_end + 600 if last_frame is None else int(last_frame)
+        arrived: dict[str, float] = {}
+        f = rec.frame0
+        while f <= end and (f <= rec.frame_end or self.reactive or self._pending):
+            for k in entry.get(f, ()):
+                if self._driven_entry_blocked(k, f):
+                    self._pending.append(k)  # it enters once there is room
+                    continue
+                self._add(k)
+                self._drive(k, f)
+            if self._pending:
+                self._enter_pending_driven(f)
+            t.simulationStep()
+            for vid in t.simulation.getArrivedIDList():
+                arrived[vid] = round(f * DT, 1)
+            self._read_driven()
+            f += 1
+        out = []
+        for k in sorted(k for ks in entry.values() for k in ks):
+            tid = int(rec.track_ids[k])
+            out.append({"track": tid, "route": list(rec.vehicles[tid].route),
+                        "entered_s": round(int(rec.first_frame[k]) * DT, 1),
+                        "recorded_exit_s": round(int(rec.last_frame[k]) * DT, 1),
+                        "arrived_s": arrived.get(vids_of(rec, k))})
+        self.close()
+        return out
 
     # ------------------------------------------------------------------------------------------
     def step(self, accel: float) -> StepResult:
@@ -244,6 +312,8 @@ class CoSimulation:
         self.t.simulationStep()
         if self._sumo_ego:
             self._read_sumo_ego()
+        if self.config.sumo_traffic:
+            self._read_driven()
         self.step_count += 1
         handovers = 0
         if self.config.reactive and self.step_count % self.config.check_every == 0:
@@ -345,17 +415,20 @@ class CoSimulation:
         in_sumo = self._in_sumo
         present = tracks - skip
         reactive = self.config.reactive and not first
+        driven = self.config.sumo_traffic
         for k in sorted(present - in_sumo):
-            if reactive and self._entry_blocked(k):
-                self._pending.append(k)  # it enters once its entry is clear, handed over
+            if (reactive and self._entry_blocked(k)) or (driven and not first and self._driven_entry_blocked(k, f)):
+                self._pending.append(k)  # it enters once its entry is clear (handed over, or driven by SUMO)
                 self._hide(k)
                 present.discard(k)
                 continue
             self._add(k)
             if reactive and self._enters_into_conflict(k, f):
                 present.discard(k)  # now placed by its state, below
+            elif driven:
+                self._drive(k, f)  # placed at its recorded pose now, driven by SUMO from the next step
         if self._pending:
-            self._enter_pending(f)
+            self._enter_pending_driven(f) if driven else self._enter_pending(f)
         try:
             for k, a in moves:
                 if k not in skip:
@@ -363,8 +436,11 @@ class CoSimulation:
         except self.t.TraCIException as exc:  # a recorded pose beyond match_threshold of its route's lanes
             raise SimulationError(f"recording {rec.recording:03d}, frame {f}: {exc} (the track leaves its "
                                   f"matched route; raise CoSimConfig.match_threshold or re-convert)") from exc
-        # reactive vehicles and the ego are placed by their state
+        # reactive vehicles and the ego are placed by their state (SUMO-driven traffic by SUMO)
         for k, r in list(self.reactive.items()):
+            if driven:
+                present.add(k)
+                continue
             if r.s >= r.path.length:
                 del self.reactive[k]
                 self._skip.add(k)
@@ -645,6 +721,86 @@ class CoSimulation:
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._hide(k)
 
+    def _drive(self, k: int, f: int) -> None:
+        """SUMO-driven traffic: vehicle ``k`` (just added) is placed at its recorded pose and speed of
+        frame ``f`` and joins the vehicles SUMO drives (from the next step: SUMO's default speed and
+        lane-change modes; its arc length on its recorded path follows its speed)."""
+        rec = self.rec
+        j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
+        vid = vids_of(rec, k)
+        x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
+        self._move(vid, x, y, h, float(rec.length[k]))
+        self.t.vehicle.setSpeed(vid, v)
+        path = rec.path(int(rec.track_ids[k]))
+        jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
+        info = rec.vehicles.get(int(rec.track_ids[k]))
+        self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), v, vid=vid, length=float(rec.length[k]),
+                                     width=float(rec.width[k]),
+                                     min_gap=float(info.vtype.get("minGap", 2.5)) if info else 2.5,
+                                     track_id=int(rec.track_ids[k]), pose=(x, y, h))
+        self._hide(k)
+        self._release.append(vid)
+
+    def _driven_entry_blocked(self, k: int, f: int) -> bool:
+        """SUMO-driven traffic: whether vehicle ``k`` cannot enter at its recorded pose of frame ``f``:
+        a vehicle still waiting to enter has its entry within 10 m (they enter in order), or the ego
+        or a SUMO-driven vehicle stands where it would be, or within the distance it needs to stop
+        from its recorded speed braking with 4.5 m/s^2 (plus 2 m) ahead of it."""
+        rec = self.rec
+        j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
+        x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
+        for q in self._pending:
+            i = int(rec.trk_start[q])
+            if q != k and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
+                return True
+        group = list(self.reactive.values())
+        xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
+        hd = np.array([self._pose[2]] + [r.pose[2] for r in group])
+        ln = np.array([self._ego_len] + [r.length for r in group])
+        wd = np.array([self._ego_wid] + [r.width for r in group])
+        ahead = v * v / (2.0 * 4.5) + 2.0
+        cx, cy = x + 0.5 * (ahead - 2.0) * math.cos(h), y + 0.5 * (ahead - 2.0) * math.sin(h)
+        return box_meets_any(cx, cy, h, float(rec.length[k]) + ahead + 2.0, float(rec.width[k]) + 0.4, xy[:, 0],
+                             xy[:, 1], hd, ln, wd, PENETRATION_TOL)
+
+    def _enter_pending_driven(self, f: int) -> None:
+        """SUMO-driven traffic: let in, in order, the vehicles waiting at their entries whose entry
+        (their first recorded pose, at their recorded entry speed) is clear now."""
+        rec = self.rec
+        waiting, self._pending = self._pending, []
+        for k in waiting:  # self._pending holds those before it still waiting
+            f0 = int(rec.first_frame[k])
+            if self._driven_entry_blocked(k, f0):
+                self._pending.append(k)
+                continue
+            self._add(k)
+            self._drive(k, f0)
+
+    def _read_driven(self) -> None:
+        """After a step: the SUMO-driven traffic's states (front bumper -> centre), those placed this
+        step handed to SUMO, and those that arrived at their route's end dropped."""
+        veh = self.t.vehicle
+        for vid in self._release:
+            veh.setSpeed(vid, -1.0)  # SUMO's own speed from now on
+            veh.setSpeedMode(vid, SUMO_SPEED_MODE)
+            veh.setLaneChangeMode(vid, SUMO_LANE_CHANGE_MODE)
+        self._release.clear()
+        ids = set(veh.getIDList())
+        for k, r in list(self.reactive.items()):
+            if r.vid not in ids:  # arrived
+                del self.reactive[k]
+                self._in_sumo.discard(k)
+                self._skip.add(k)
+                continue
+            x, y = veh.getPosition(r.vid)
+            h = math.radians(90.0 - veh.getAngle(r.vid))
+            v = veh.getSpeed(r.vid)
+            r.a = (v - r.v) / DT
+            r.s += DT * (v + r.v) / 2.0
+            r.v = v
+            r.pose = (x - 0.5 * r.length * math.cos(h), y - 0.5 * r.length * math.sin(h), h)
+            r.row = (*r.pose, v, r.length, r.width)
+
     def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None) -> np.ndarray:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
         vehicle, the ego and the handed-over ones by their predictions, the replayed ones by their
@@ -696,7 +852,7 @@ class CoSimulation:
         another vehicle will occupy before it could pass (a merge, a crossing), SUMO's
         car-following model gives the speed (the vType's, ``vehicle.getFollowSpeed``), capped by
         what lets it stop short (emergency braking with ``stop_decel``)."""
-        if not self.reactive:
+        if not self.reactive or self.config.sumo_traffic:
             return
         rec = self.rec
         cfg = self.config

@@ -15,6 +15,14 @@ from shail_sumo.features.snapshot import Snapshot
 from shail_sumo.sim.path import RecordedPath
 
 
+#: the CLI's ``--traffic`` modes as :class:`CoSimConfig` fields
+TRAFFIC_MODES: dict[str, dict[str, bool]] = {
+    "replay": {"reactive": False, "sumo_traffic": False},
+    "reactive": {"reactive": True, "sumo_traffic": False},
+    "sumo": {"reactive": False, "sumo_traffic": True},
+}
+
+
 @dataclass(frozen=True)
 class CoSimConfig:
     """How the co-simulation behaves."""
@@ -45,10 +53,22 @@ class CoSimConfig:
     #: handed to SUMO (its vType's IDM car following and SUMO's junction logic along its route)
     ego_driver: str = "path"
     sumo_driver_v0: float = 8.94  # desired speed of the SUMO-driven ego (the paper's IDM v0)
+    #: SUMO drives every other vehicle (``--traffic sumo``; needs ``reactive=False``): it enters where
+    #: and when it is first recorded in the episode, at its recorded speed, on its matched route, and
+    #: from the next step on SUMO's car following, junction right of way and lane changes move it
+    sumo_traffic: bool = False
+
+    @property
+    def traffic(self) -> str:
+        """The traffic mode: ``"replay"``, ``"reactive"`` or ``"sumo"`` (:data:`TRAFFIC_MODES`)."""
+        return "sumo" if self.sumo_traffic else ("reactive" if self.reactive else "replay")
 
     def __post_init__(self) -> None:
         if self.ego_driver not in ("path", "sumo"):
             raise ConfigError(f"ego_driver={self.ego_driver!r}: use 'path' or 'sumo'")
+        if self.sumo_traffic and self.reactive:
+            raise ConfigError("CoSimConfig sumo_traffic=True with reactive=True: SUMO-driven traffic replaces the "
+                              "reactive replay; pass reactive=False (or CoSimConfig(**TRAFFIC_MODES['sumo']))")
         if self.horizon_s <= 0 or self.check_every < 1 or self.lookahead_m <= 0 or self.match_threshold <= 0:
             raise ConfigError("CoSimConfig horizon_s, check_every, lookahead_m and match_threshold must be > 0")
         if self.pass_accel < 0 or self.pass_slack_s < 0:

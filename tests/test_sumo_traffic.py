@@ -1,0 +1,100 @@
+"""SUMO-driven traffic (``--traffic sumo``): every other vehicle enters at its recorded time, place and
+speed and SUMO drives it; on the embedded synthetic roundabout."""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import numpy as np
+import pytest
+
+from shail_sumo.errors import ConfigError
+from shail_sumo.paths import SYNTHETIC_SCENARIO
+from shail_sumo.sim.cosim import TRAFFIC_MODES, CoSimConfig, CoSimulation
+
+SCN = SYNTHETIC_SCENARIO
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _stop_case(traffic: str, stop_at: float, n_egos: int = 40, decel: float = -10.0) -> list[tuple[int, bool, float]]:
+    """Egos that brake to a stop once they have covered ``stop_at`` of their path (0.5: inside the
+    ring). Returns per ego: (ego, hit by another vehicle (not at fault)?, heading difference to the
+    hitter in degrees)."""
+    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES[traffic]))
+    out = []
+    try:
+        for ego in sim.data[0].egos()[:n_egos]:
+            sim.reset(0, int(ego))
+            hit, dh = False, 0.0
+            for _ in range(300):
+                braking = sim.ego_s >= stop_at * sim.ego_path.length
+                res = sim.step(decel if braking else 0.0)
+                c = res.collision
+                if c.ego_collided and not c.ego_at_fault:
+                    snap = res.snapshot
+                    j = int(np.flatnonzero(snap.ids == c.not_at_fault_ids[0])[0])
+                    dh = abs(math.degrees(_wrap(float(snap.heading[j]) - snap.ego_heading)))
+                    hit = True
+                    break
+                if c.ego_collided or res.reached_end:
+                    break
+            out.append((int(ego), hit, dh))
+    finally:
+        sim.close()
+    return out
+
+
+@pytest.mark.integration
+def test_sumo_traffic_stops_behind_and_yields_to_an_ego_standing_in_the_ring() -> None:
+    """Replayed traffic runs into an ego that stops in the ring, from behind and, entering, from the
+    side; SUMO's drivers see it: they stop behind it and wait at the entry (its junction is occupied)."""
+    replay = _stop_case("replay", 0.5)
+    rear = [e for e, hit, dh in replay if hit and dh < 30.0]
+    side = [e for e, hit, dh in replay if hit and dh >= 30.0]
+    assert rear and side, "replayed traffic does not hit a stopped ego: the case tests nothing"
+    driven = {e: hit for e, hit, _ in _stop_case("sumo", 0.5)}
+    assert not any(driven[e] for e in rear + side)
+
+
+def test_drive_traffic_reproduces_the_recorded_arrivals_per_exit() -> None:
+    """Every vehicle entering at its recorded time, place and speed and driven by SUMO leaves by its
+    route's exit: per exit with five or more recorded departures, SUMO's arrivals within the
+    recording's time are within 10 % of the recorded ones; travel times within 10 % at the median."""
+    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
+    rows = sim.drive_traffic(0)
+    assert len(rows) == len(sim.data[0].vehicles) and all(r["arrived_s"] is not None for r in rows)
+    end = max(r["recorded_exit_s"] for r in rows)
+    left = [r for r in rows if r["recorded_exit_s"] < end]  # the rest is still there when the recording ends
+    recorded = collections.Counter(r["route"][-1] for r in left)
+    sumo = collections.Counter(r["route"][-1] for r in rows if r["arrived_s"] <= end)
+    busy = [e for e, n in recorded.items() if n >= 5]
+    assert len(busy) >= 3
+    for e in busy:
+        assert abs(sumo[e] - recorded[e]) <= 0.1 * recorded[e], (e, recorded[e], sumo[e])
+    err = [(r["arrived_s"] - r["recorded_exit_s"]) / (r["recorded_exit_s"] - r["entered_s"]) for r in left]
+    assert abs(float(np.median(err))) <= 0.1
+
+
+def test_traffic_modes_are_checked() -> None:
+    assert CoSimConfig(**TRAFFIC_MODES["sumo"]).traffic == "sumo"
+    assert CoSimConfig().traffic == "reactive" and CoSimConfig(reactive=False).traffic == "replay"
+    with pytest.raises(ConfigError, match="reactive=False"):
+        CoSimConfig(sumo_traffic=True)
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    with pytest.raises(ConfigError, match="traffic='dense'"):
+        ShailSumoEnv(SCN, [0], traffic="dense")
+
+
+def test_evaluations_in_sumo_traffic_are_a_table_group_of_their_own() -> None:
+    from shail_sumo.evaluation.evaluate import EvalConfig
+    from shail_sumo.evaluation.table import group_of
+
+    assert group_of({"experiment": "A", "reactive": False, "sumo_traffic": True}) == "A (SUMO traffic)"
+    assert group_of({"experiment": "A", "reactive": False}) == "A (replay)"
+    with pytest.raises(ConfigError, match="reactive=False"):
+        EvalConfig(str(SCN), "A", "idm", sumo_traffic=True)
