@@ -65,7 +65,8 @@ def test_drive_traffic_reproduces_the_recorded_arrivals_per_exit() -> None:
     route's exit: per exit with five or more recorded departures, SUMO's arrivals within the
     recording's time are within 10 % of the recorded ones; travel times within 10 % at the median."""
     sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
-    rows = sim.drive_traffic(0)
+    run = sim.drive_traffic(0)
+    rows = run["vehicles"]
     assert len(rows) == len(sim.data[0].vehicles) and all(r["arrived_s"] is not None for r in rows)
     end = max(r["recorded_exit_s"] for r in rows)
     left = [r for r in rows if r["recorded_exit_s"] < end]  # the rest is still there when the recording ends

@@ -71,6 +71,7 @@ from shail_sumo.sim.cosim_types import TRAFFIC_MODES, CoSimConfig, StepResult, _
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import A_MAX, DT, RecordedPath, step_dynamics
 from shail_sumo.sim.session import GuiConfig, SimulationError, SumoSession
+from shail_sumo.sim.sumo_traffic import SumoTraffic
 
 _DEG = 180.0 / math.pi
 #: moveToXY's keepRoute for every placed vehicle (replayed, handed over, the path-driven ego): 1 maps
@@ -80,10 +81,6 @@ _DEG = 180.0 / math.pi
 #: always has a lane. keepRoute 2 (placement anywhere, off the network if need be) left 4.6 % of FT
 #: vehicle-steps without a lane, and SUMO's FCD writer crashed on some of them (docs/design.md).
 KEEP_ROUTE = 1
-#: SUMO-driven traffic's speed mode (SUMO's default: safe speed, acceleration and deceleration
-#: limits, right of way) and lane-change mode (SUMO's default, 0b011001010101)
-SUMO_SPEED_MODE = 31
-SUMO_LANE_CHANGE_MODE = 1621
 _NO_COLLISION = CollisionReport()
 _NO_ROWS = np.zeros(0, np.int64)
 _NO_EXTRA = np.zeros((0, 6))
@@ -95,8 +92,9 @@ def vids_of(rec: RecordingData, k: int) -> str:
     return str(int(rec.track_ids[k]))
 
 
-class CoSimulation:
-    """Thin stateful wrapper around the pure replay tables; one per process (libsumo)."""
+class CoSimulation(SumoTraffic):
+    """Thin stateful wrapper around the pure replay tables; one per process (libsumo). SUMO-driven
+    traffic's part is :class:`~shail_sumo.sim.sumo_traffic.SumoTraffic`."""
 
     def __init__(self, scenario: str | Path, recordings: Sequence[int] = (0,), config: CoSimConfig = CoSimConfig()) -> None:
         self.scenario = Path(scenario)
@@ -237,61 +235,6 @@ class CoSimulation:
         if self.config.sumo_traffic:
             self._read_driven()
         return self._observe(handovers=0)
-
-    def drive_traffic(self, recording: int, last_frame: int | None = None) -> list[dict[str, object]]:
-        """SUMO-driven traffic alone (``sumo_traffic=True``; no ego): every routed vehicle of
-        ``recording`` enters at its first recorded frame, pose and speed, and SUMO drives it to its
-        route's end (or until ``last_frame``, default: the recording's end plus 60 s); a vehicle
-        whose entry is taken waits until there is room. Returns per vehicle its track id, route,
-        recorded entry and exit times and SUMO's arrival time (s; None: still driving or waiting at
-        the end)."""
-        if not self.config.sumo_traffic:
-            raise ConfigError("drive_traffic() needs CoSimConfig(sumo_traffic=True, reactive=False)")
-        if recording not in self.data:
-            raise InputError(f"recording {recording:03d} was not loaded; pass it in recordings={self.recordings}")
-        rec = self.rec = self.data[recording]
-        self.close()
-        self._start(begin_frame=rec.frame0)  # SUMO time == recorded time
-        t = self.t
-        self.reactive.clear()
-        self._release = []
-        self._in_sumo = set()
-        self._skip = set(rec.unrouted)
-        self._skip_mask = np.zeros(len(rec.track_ids), bool)
-        self._hidden = np.zeros(len(rec.track_ids), bool)
-        self._prefix = f"r{recording}_"
-        self._pending = []
-        self._pose, self._ego_len, self._ego_wid = (math.inf, math.inf, 0.0), 0.0, 0.0  # no ego
-        entry: dict[int, list[int]] = {}
-        for k in range(len(rec.track_ids)):
-            if k not in self._skip:
-                entry.setdefault(int(rec.first_frame[k]), []).append(k)
-        end = rec.frame_end + 600 if last_frame is None else int(last_frame)
-        arrived: dict[str, float] = {}
-        f = rec.frame0
-        while f <= end and (f <= rec.frame_end or self.reactive or self._pending):
-            for k in entry.get(f, ()):
-                if self._driven_entry_blocked(k, f):
-                    self._pending.append(k)  # it enters once there is room
-                    continue
-                self._add(k)
-                self._drive(k, f)
-            if self._pending:
-                self._enter_pending_driven(f)
-            t.simulationStep()
-            for vid in t.simulation.getArrivedIDList():
-                arrived[vid] = round(f * DT, 1)
-            self._read_driven()
-            f += 1
-        out = []
-        for k in sorted(k for ks in entry.values() for k in ks):
-            tid = int(rec.track_ids[k])
-            out.append({"track": tid, "route": list(rec.vehicles[tid].route),
-                        "entered_s": round(int(rec.first_frame[k]) * DT, 1),
-                        "recorded_exit_s": round(int(rec.last_frame[k]) * DT, 1),
-                        "arrived_s": arrived.get(vids_of(rec, k))})
-        self.close()
-        return out
 
     # ------------------------------------------------------------------------------------------
     def step(self, accel: float) -> StepResult:
@@ -720,86 +663,6 @@ class CoSimulation:
                                      width=float(rec.width[k]), min_gap=min_gap,
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._hide(k)
-
-    def _drive(self, k: int, f: int) -> None:
-        """SUMO-driven traffic: vehicle ``k`` (just added) is placed at its recorded pose and speed of
-        frame ``f`` and joins the vehicles SUMO drives (from the next step: SUMO's default speed and
-        lane-change modes; its arc length on its recorded path follows its speed)."""
-        rec = self.rec
-        j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
-        vid = vids_of(rec, k)
-        x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
-        self._move(vid, x, y, h, float(rec.length[k]))
-        self.t.vehicle.setSpeed(vid, v)
-        path = rec.path(int(rec.track_ids[k]))
-        jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
-        info = rec.vehicles.get(int(rec.track_ids[k]))
-        self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), v, vid=vid, length=float(rec.length[k]),
-                                     width=float(rec.width[k]),
-                                     min_gap=float(info.vtype.get("minGap", 2.5)) if info else 2.5,
-                                     track_id=int(rec.track_ids[k]), pose=(x, y, h))
-        self._hide(k)
-        self._release.append(vid)
-
-    def _driven_entry_blocked(self, k: int, f: int) -> bool:
-        """SUMO-driven traffic: whether vehicle ``k`` cannot enter at its recorded pose of frame ``f``:
-        a vehicle still waiting to enter has its entry within 10 m (they enter in order), or the ego
-        or a SUMO-driven vehicle stands where it would be, or within the distance it needs to stop
-        from its recorded speed braking with 4.5 m/s^2 (plus 2 m) ahead of it."""
-        rec = self.rec
-        j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
-        x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
-        for q in self._pending:
-            i = int(rec.trk_start[q])
-            if q != k and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
-                return True
-        group = list(self.reactive.values())
-        xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
-        hd = np.array([self._pose[2]] + [r.pose[2] for r in group])
-        ln = np.array([self._ego_len] + [r.length for r in group])
-        wd = np.array([self._ego_wid] + [r.width for r in group])
-        ahead = v * v / (2.0 * 4.5) + 2.0
-        cx, cy = x + 0.5 * (ahead - 2.0) * math.cos(h), y + 0.5 * (ahead - 2.0) * math.sin(h)
-        return box_meets_any(cx, cy, h, float(rec.length[k]) + ahead + 2.0, float(rec.width[k]) + 0.4, xy[:, 0],
-                             xy[:, 1], hd, ln, wd, PENETRATION_TOL)
-
-    def _enter_pending_driven(self, f: int) -> None:
-        """SUMO-driven traffic: let in, in order, the vehicles waiting at their entries whose entry
-        (their first recorded pose, at their recorded entry speed) is clear now."""
-        rec = self.rec
-        waiting, self._pending = self._pending, []
-        for k in waiting:  # self._pending holds those before it still waiting
-            f0 = int(rec.first_frame[k])
-            if self._driven_entry_blocked(k, f0):
-                self._pending.append(k)
-                continue
-            self._add(k)
-            self._drive(k, f0)
-
-    def _read_driven(self) -> None:
-        """After a step: the SUMO-driven traffic's states (front bumper -> centre), those placed this
-        step handed to SUMO, and those that arrived at their route's end dropped."""
-        veh = self.t.vehicle
-        for vid in self._release:
-            veh.setSpeed(vid, -1.0)  # SUMO's own speed from now on
-            veh.setSpeedMode(vid, SUMO_SPEED_MODE)
-            veh.setLaneChangeMode(vid, SUMO_LANE_CHANGE_MODE)
-        self._release.clear()
-        ids = set(veh.getIDList())
-        for k, r in list(self.reactive.items()):
-            if r.vid not in ids:  # arrived
-                del self.reactive[k]
-                self._in_sumo.discard(k)
-                self._skip.add(k)
-                continue
-            x, y = veh.getPosition(r.vid)
-            h = math.radians(90.0 - veh.getAngle(r.vid))
-            v = veh.getSpeed(r.vid)
-            r.a = (v - r.v) / DT
-            r.s += DT * (v + r.v) / 2.0
-            r.v = v
-            r.pose = (x - 0.5 * r.length * math.cos(h), y - 0.5 * r.length * math.sin(h), h)
-            r.row = (*r.pose, v, r.length, r.width)
 
     def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None) -> np.ndarray:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other

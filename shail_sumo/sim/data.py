@@ -138,6 +138,13 @@ class RecordingData:
                 np.concatenate([p.speed_at_frame for p in paths]).astype(np.float64))
 
     @functools.cached_property
+    def desired_speed(self) -> np.ndarray:
+        """(M,) per track: the speed it drives at where nothing holds it up, taken as the 95th
+        percentile of its recorded speeds (m/s; at least 1 m/s): SUMO-driven traffic's desired speed."""
+        return np.array([max(float(np.percentile(self.trk_v[a:a + m], 95)), 1.0)
+                         for a, m in zip(self.trk_start.tolist(), self.trk_n.tolist())])
+
+    @functools.cached_property
     def row_s(self) -> np.ndarray:
         """(N,) per row: the arc length of its track's recorded path at the row's frame."""
         frame = np.repeat(np.arange(self.frame0, self.frame_end), np.diff(self.frame_start))
