@@ -365,11 +365,12 @@ class CoSimulation(SumoTraffic):
                 self._hide(k)
                 present.discard(k)
                 continue
+            if driven:
+                self._drive(k, f)  # placed at its recorded pose now, driven by SUMO from the next step
+                continue
             self._add(k)
             if reactive and self._enters_into_conflict(k, f):
                 present.discard(k)  # now placed by its state, below
-            elif driven:
-                self._drive(k, f)  # placed at its recorded pose now, driven by SUMO from the next step
         if self._pending:
             self._enter_pending_driven(f) if driven else self._enter_pending(f)
         try:

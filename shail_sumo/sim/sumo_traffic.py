@@ -80,7 +80,6 @@ class SumoTraffic:
                 if self._driven_entry_blocked(k, f):
                     self._pending.append(k)  # it enters once there is room
                     continue
-                self._add(k)
                 self._drive(k, f)
             if self._pending:
                 self._enter_pending_driven(f)
@@ -115,15 +114,21 @@ class SumoTraffic:
         return {"vehicles": out, "overlaps": sorted(overlaps), "overlap_steps": overlap_steps}
 
     def _drive(self, k: int, f: int) -> None:
-        """SUMO-driven traffic: vehicle ``k`` (just added) is placed at its recorded pose and speed of
-        frame ``f`` and joins the vehicles SUMO drives (from the next step: SUMO's default speed and
+        """SUMO-driven traffic: vehicle ``k`` enters SUMO at its recorded pose and speed of frame ``f``
+        and joins the vehicles SUMO drives (from the next step: SUMO's default speed and
         lane-change modes; its arc length on its recorded path follows its speed)."""
         rec = self.rec
         j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
         vid = _vid(rec, k)
         x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
-        self._move(vid, x, y, h, float(rec.length[k]))
         veh = self.t.vehicle
+        tid = int(rec.track_ids[k])
+        veh.add(vid, f"{self._prefix}{tid}", typeID=f"{self._prefix}t{tid}", depart="now", departLane="first",
+                departPos="base", departSpeed=f"{v:.2f}")
+        veh.setSpeedMode(vid, 0)  # placed where it is recorded, at its recorded speed
+        veh.setLaneChangeMode(vid, 0)
+        self._in_sumo.add(k)
+        self._move(vid, x, y, h, float(rec.length[k]))
         veh.setSpeed(vid, v)
         # its own desired speed, not the lanes' limit: SUMO's desired speed is min(maxSpeed, lane
         # speed x speedFactor); the factor lifts the limit above every recorded speed
@@ -171,7 +176,6 @@ class SumoTraffic:
             if self._driven_entry_blocked(k, f0):
                 self._pending.append(k)
                 continue
-            self._add(k)
             self._drive(k, f0)
 
     def _read_driven(self) -> None:
