@@ -23,6 +23,8 @@ from shail_sumo.sim.cosim import CoSimConfig, CoSimulation
 from shail_sumo.sim.data import load_recording
 from shail_sumo.sim.path import RecordedPath, expert_accelerations, step_dynamics
 
+from ring_cases import stop_case
+from ring_cases import wrap as _wrap
 from shared_data import DATA, cli_in_process, needs_data
 
 REPO = Path(__file__).resolve().parents[1]
@@ -34,10 +36,6 @@ def _centre_from_sumo(t, vid: str, length: float) -> tuple[float, float, float]:
     x, y = t.vehicle.getPosition(vid)
     h = math.radians(90.0 - t.vehicle.getAngle(vid))
     return x - 0.5 * length * math.cos(h), y - 0.5 * length * math.sin(h), h
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 @pytest.fixture()
@@ -130,38 +128,8 @@ def test_ego_moves_along_its_recorded_path_with_commanded_acceleration(sim: CoSi
     assert sim.ego_v == 0.0 and res.snapshot.ego_accel == 0.0
 
 
-def _stop_case(reactive: bool, stop_at: float, n_egos: int = 40, decel: float = -10.0):
-    """Egos that brake once they have covered ``stop_at`` of their path (the synthetic scene's
-    paths run entry -> ring -> exit, so about 0.5 stops them inside the ring).
-
-    Returns per ego: (ego, not-at-fault hit?, handovers, heading difference to the hitter in
-    degrees, a handed-over follower came to a stop?).
-    """
-    sim = CoSimulation(SCN, [0], CoSimConfig(reactive=reactive))
-    out = []
-    try:
-        rec = sim.data[0]
-        for ego in rec.egos()[:n_egos]:
-            sim.reset(0, int(ego))
-            hit, dh, stopped_behind = False, 0.0, False
-            for k in range(300):
-                braking = sim.ego_s >= stop_at * sim.ego_path.length
-                res = sim.step(decel if braking else 0.0)
-                c = res.collision
-                if c.ego_collided and not c.ego_at_fault:
-                    snap = res.snapshot
-                    j = int(np.flatnonzero(snap.ids == c.not_at_fault_ids[0])[0])
-                    dh = abs(math.degrees(_wrap(float(snap.heading[j]) - snap.ego_heading)))
-                    hit = True
-                    break
-                if c.ego_collided or res.reached_end:
-                    break
-                if braking and sim.ego_v == 0.0 and sim.reactive:
-                    stopped_behind = stopped_behind or any(r.v < 0.05 for r in sim.reactive.values())
-            out.append((int(ego), hit, sim.handover_total, dh, stopped_behind))
-    finally:
-        sim.close()
-    return out
+def _stop_case(reactive: bool, stop_at: float) -> list[tuple[int, bool, int, float, bool]]:
+    return stop_case(CoSimConfig(reactive=reactive), stop_at)
 
 
 @pytest.mark.integration

@@ -4,10 +4,10 @@ speed and SUMO drives it; on the embedded synthetic roundabout."""
 from __future__ import annotations
 
 import collections
-import math
 
 import numpy as np
 import pytest
+from ring_cases import stop_case
 
 from shail_sumo.errors import ConfigError
 from shail_sumo.paths import SYNTHETIC_SCENARIO
@@ -16,36 +16,10 @@ from shail_sumo.sim.cosim import TRAFFIC_MODES, CoSimConfig, CoSimulation
 SCN = SYNTHETIC_SCENARIO
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def _stop_case(traffic: str, stop_at: float, n_egos: int = 40, decel: float = -10.0) -> list[tuple[int, bool, float]]:
-    """Egos that brake to a stop once they have covered ``stop_at`` of their path (0.5: inside the
-    ring). Returns per ego: (ego, hit by another vehicle (not at fault)?, heading difference to the
-    hitter in degrees)."""
-    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES[traffic]))
-    out = []
-    try:
-        for ego in sim.data[0].egos()[:n_egos]:
-            sim.reset(0, int(ego))
-            hit, dh = False, 0.0
-            for _ in range(300):
-                braking = sim.ego_s >= stop_at * sim.ego_path.length
-                res = sim.step(decel if braking else 0.0)
-                c = res.collision
-                if c.ego_collided and not c.ego_at_fault:
-                    snap = res.snapshot
-                    j = int(np.flatnonzero(snap.ids == c.not_at_fault_ids[0])[0])
-                    dh = abs(math.degrees(_wrap(float(snap.heading[j]) - snap.ego_heading)))
-                    hit = True
-                    break
-                if c.ego_collided or res.reached_end:
-                    break
-            out.append((int(ego), hit, dh))
-    finally:
-        sim.close()
-    return out
+def _stop_case(traffic: str, stop_at: float) -> list[tuple[int, bool, float]]:
+    """(ego, hit by another vehicle?, heading difference to the hitter) of egos stopping at ``stop_at``
+    of their path (:func:`ring_cases.stop_case`) in ``traffic``."""
+    return [(e, hit, dh) for e, hit, _, dh, _ in stop_case(CoSimConfig(**TRAFFIC_MODES[traffic]), stop_at)]
 
 
 @pytest.mark.integration
