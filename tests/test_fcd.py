@@ -179,7 +179,9 @@ def test_export_fcd_writes_the_episodes_evaluate_runs(model: str, traffic: str, 
         trace = _ego_centres(tmp_path / "fcd" / row["file"], ep.ego, float(rec.length[rec.index_of(ep.ego)]))
         worst = max(math.dist(trace[round(float(t), 1)], (x, y)) for t, x, y in zip(ep.t, ep.x, ep.y)
                     if round(float(t), 1) in trace)
-        assert len(trace) >= len(ep.t) - 1 and worst < 0.05, (ep.ego, worst)
+        # FCD rounds to 0.01 m; in SUMO-driven traffic SUMO has no sublanes and puts the ego on its
+        # lane's centre line (shail_sumo/sim/sumo_traffic.py)
+        assert len(trace) >= len(ep.t) - 1 and worst < (0.05 if traffic != "sumo" else 0.5), (ep.ego, worst)
     assert any(len(ep.t) > 50 for ep in episodes)
     umask = os.umask(0o022)
     os.umask(umask)

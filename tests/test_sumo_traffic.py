@@ -36,21 +36,25 @@ def test_sumo_traffic_stops_behind_and_yields_to_an_ego_standing_in_the_ring() -
 
 def test_drive_traffic_reproduces_the_recorded_arrivals_per_exit() -> None:
     """Every vehicle entering at its recorded time, place and speed and driven by SUMO leaves by its
-    route's exit: per exit with five or more recorded departures, SUMO's arrivals within the
-    recording's time are within 10 % of the recorded ones; travel times within 10 % at the median."""
-    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
-    run = sim.drive_traffic(0)
-    rows = run["vehicles"]
-    assert len(rows) == len(sim.data[0].vehicles) and all(r["arrived_s"] is not None for r in rows)
-    end = max(r["recorded_exit_s"] for r in rows)
-    left = [r for r in rows if r["recorded_exit_s"] < end]  # the rest is still there when the recording ends
-    recorded = collections.Counter(r["route"][-1] for r in left)
-    sumo = collections.Counter(r["route"][-1] for r in rows if r["arrived_s"] <= end)
-    busy = [e for e, n in recorded.items() if n >= 5]
-    assert len(busy) >= 3
-    for e in busy:
-        assert abs(sumo[e] - recorded[e]) <= 0.1 * recorded[e], (e, recorded[e], sumo[e])
-    err = [(r["arrived_s"] - r["recorded_exit_s"]) / (r["recorded_exit_s"] - r["entered_s"]) for r in left]
+    route's exit: per recording and exit with five or more recorded departures, SUMO's arrivals within
+    the recording's time are within 10 % of the recorded ones; travel times (recordings 000-004 pooled)
+    within 10 % at the median."""
+    sim = CoSimulation(SCN, list(range(5)), CoSimConfig(**TRAFFIC_MODES["sumo"]))
+    err = []
+    for r in range(5):
+        run = sim.drive_traffic(r)
+        rows = run["vehicles"]
+        assert len(rows) == len(sim.data[r].vehicles) and all(v["arrived_s"] is not None for v in rows)
+        end = max(v["recorded_exit_s"] for v in rows)
+        left = [v for v in rows if v["recorded_exit_s"] < end]  # the rest is still there when the recording ends
+        recorded = collections.Counter(v["route"][-1] for v in left)
+        sumo = collections.Counter(v["route"][-1] for v in rows if v["arrived_s"] <= end)
+        busy = [e for e, n in recorded.items() if n >= 5]
+        assert len(busy) >= 3
+        for e in busy:
+            assert abs(sumo[e] - recorded[e]) <= 0.1 * recorded[e], (r, e, recorded[e], sumo[e])
+        err += [(v["arrived_s"] - v["recorded_exit_s"]) / (v["recorded_exit_s"] - v["entered_s"]) for v in left]
+        assert not run["overlaps"], run["overlaps"]
     assert abs(float(np.median(err))) <= 0.1
 
 

@@ -140,8 +140,9 @@ class CoSimulation(SumoTraffic):
                 etree.SubElement(root, "vType", vt)
                 etree.SubElement(root, "route", {"id": f"r{r}_{tid}", "edges": " ".join(info.route)})
         etree.ElementTree(root).write(str(add))
-        extra: list[str] = ["--collision.action", "warn" if self.config.sumo_collisions else "none",
-                            "--lateral-resolution", f"{self.config.lateral_resolution:g}"]
+        extra: list[str] = ["--collision.action", "warn" if self.config.sumo_collisions else "none"]
+        if not self.config.sumo_traffic:  # SUMO-driven traffic: lanes without sublanes (sumo_traffic.py)
+            extra += ["--lateral-resolution", f"{self.config.lateral_resolution:g}"]
         if self.config.fcd_file is not None:
             extra += ["--fcd-output", str(self.config.fcd_file), "--fcd-output.acceleration", "true"]
             if self.config.fcd_geo:

@@ -36,7 +36,7 @@ class CoSimConfig:
     match_threshold: float = 100.0
     #: SUMO's --lateral-resolution (m): the sublane model, which keeps every placed vehicle on a lane
     #: of its route at its exact recorded position (see :data:`shail_sumo.sim.cosim.KEEP_ROUTE`); below
-    #: every vehicle's width
+    #: every vehicle's width. Not with ``sumo_traffic`` (SUMO's drivers then keep to their lanes)
     lateral_resolution: float = 1.0
     leader_decel: float = 2.5  # assumed leader max deceleration for getFollowSpeed
     stop_decel: float = 8.0  # m/s^2 a handed-over vehicle may brake with to avoid a collision

@@ -6,6 +6,12 @@ matched route (placed once with ``moveToXY``); from the next step on SUMO drives
 speed and lane-change modes (car following, the network's right of way, lane changes) at its own
 desired speed (:attr:`~shail_sumo.sim.data.RecordingData.desired_speed`) until it arrives. A vehicle
 whose entry is taken waits, as SUMO inserts vehicles. Its state is read back after every step.
+
+SUMO runs without the sublane model here: with it, SUMO's drivers pass one another inside one lane and
+then block each other in the merged junctions (on FT, 520 of 749 vehicles of recordings 000-004 found
+their entry taken for good; without it 44). SUMO then places a vehicle moved with ``moveToXY`` (the
+ego) on its lane's centre line, so the ego's FCD position lies up to a few decimetres beside its path
+(its own pose, which the observations and metrics use, is exact).
 """
 
 from __future__ import annotations
