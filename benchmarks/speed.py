@@ -1,4 +1,5 @@
-"""Simulation speed: bare libsumo replay vs the Gymnasium env (reactive traffic off and on), and a soak.
+"""Simulation speed: bare libsumo replay vs the Gymnasium env (reactive traffic off and on, SUMO-driven
+traffic), and a soak.
 
     python benchmarks/speed.py --scenario DIR [--recording 0] [--steps 20000] [--repeat 3] [--warmup 2000]
                                [--soak 200000] [--json OUT]
@@ -18,6 +19,8 @@ long training run; between runs only its SUMO session is closed, for the bare ru
 ``sumo_calls_alone``: every libsumo call of one env run per mode is recorded, then replayed alone in
 a fresh session (``--repeat`` times, each after a bare run): what SUMO itself costs the env per
 step without the env's Python work, next to the bare replay, with the mean SUMO vehicles per step.
+``sumo_traffic``: the env in SUMO-driven traffic (``traffic="sumo"``; every episode starts a SUMO
+session of its own, which the rate includes).
 """
 
 from __future__ import annotations
@@ -91,18 +94,20 @@ def bare_replay(scenario: Path, recording: int, steps: int, keep_route: int = KE
     return (rate, off / max(held, 1)) if lane_check_every else rate
 
 
-def make_env(scenario: Path, recording: int, reactive: bool, wrapped: bool):
+def make_env(scenario: Path, recording: int, reactive: bool | str, wrapped: bool):
+    """The env of a mode: ``reactive`` True / False, or a traffic mode's name (``"sumo"``)."""
     import gymnasium as gym
 
     import shail_sumo  # noqa: F401
     from shail_sumo.envs.shail_env import ShailSumoEnv
 
+    traffic = reactive if isinstance(reactive, str) else ("reactive" if reactive else "replay")
     if wrapped:
-        return gym.make("ShailSumo-v0", scenario=str(scenario), recordings=[recording], reactive=reactive)
-    return ShailSumoEnv(scenario, [recording], reactive=reactive)
+        return gym.make("ShailSumo-v0", scenario=str(scenario), recordings=[recording], traffic=traffic)
+    return ShailSumoEnv(scenario, [recording], traffic=traffic)
 
 
-def env_rate(scenario: Path, recording: int, reactive: bool, steps: int, wrapped: bool, seed: int = 0,
+def env_rate(scenario: Path, recording: int, reactive: bool | str, steps: int, wrapped: bool, seed: int = 0,
              env=None) -> dict:
     """Steps/s of ``steps`` seeded random-action steps (resets included). With ``env``, that env
     is stepped (its caches warm from earlier runs, as in a long training run) and only its SUMO
@@ -229,12 +234,12 @@ def main() -> int:
     res: dict = {"scenario": str(args.scenario), "recording": args.recording, "steps": args.steps,
                  "repeat": args.repeat, "warmup": args.warmup}
     runs: dict[str, list[dict]] = {k: [] for k in ("reactive_off", "reactive_off_gym_make", "reactive_on",
-                                                    "reactive_on_gym_make")}
+                                                    "reactive_on_gym_make", "sumo_traffic")}
     if args.soak:  # first, in a process that holds no other env or call recording
         res["soak"] = soak(args.scenario, args.recording, args.soak)
     bare = []
     modes = {"reactive_off": (False, False), "reactive_on": (True, False), "reactive_off_gym_make": (False, True),
-             "reactive_on_gym_make": (True, True)}
+             "reactive_on_gym_make": (True, True), "sumo_traffic": ("sumo", False)}
     envs = {key: make_env(args.scenario, args.recording, *mode) for key, mode in modes.items()}
     if args.warmup:  # the first SUMO run of a process is slow (cold caches), and so are the envs': discarded
         bare_replay(args.scenario, args.recording, args.warmup)
@@ -283,6 +288,9 @@ def main() -> int:
     print(f"libsumo calls alone: bare {alone['bare_us_per_step']:.0f} us/step; " + "; ".join(
         f"{key} {alone[key]['us_per_step']:.0f} us/step ({alone[key]['vehicles_per_step']:.2f} vehicles)"
         for key in ("reactive_off", "reactive_on")))
+    r = res["sumo_traffic"]
+    print(f"env sumo_traffic         {r['steps_per_s']:8.0f} steps/s  ({r['time_per_step_vs_bare']:.2f} x bare; "
+          f"{r['episodes']} episodes; each in a SUMO session of its own)")
     if args.soak:
         s = res["soak"]
         print(f"soak {s['steps']} steps: RSS {s['rss_after_warmup_mb']:.1f} -> {s['rss_end_mb']:.1f} MB "
