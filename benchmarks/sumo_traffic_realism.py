@@ -1,6 +1,6 @@
 """Realism of SUMO-driven traffic (``--traffic sumo``) against the recording.
 
-    python benchmarks/sumo_traffic_realism.py SCENARIO:RECORDINGS [...] [--json OUT]
+    python benchmarks/sumo_traffic_realism.py SCENARIO:RECORDINGS [...] [--traffic-scale F ...] [--json OUT]
     python benchmarks/sumo_traffic_realism.py out/FT:0-4 out/EP:0-4 out/EP0:0-4 out/MA:0-4 \
         --json benchmarks/results/sumo_traffic_realism.json
 
@@ -19,6 +19,9 @@ compared with its recorded one. Per scene, recordings pooled:
 * ``overlaps``: pairs of vehicles whose boxes overlapped at some step and steps with any (the
   geometric test the metrics use; SUMO's collision check is off), ``waiting_at_end``: vehicles that
   never found room to enter, ``teleports``: 0 (SUMO runs with ``--time-to-teleport -1``).
+
+With ``--traffic-scale 1 1.5 2`` each scene is measured at F times the recorded demand (extra vehicles
+copying recorded ones' routes, entry places and speeds at other recorded vehicles' entry times).
 
 Targets (the SUMO-traffic issue): speed JSD <= 0.05, median travel-time error <= 10 %, no overlaps.
 Prints a table; ``--json`` writes every number with the command.
@@ -52,8 +55,10 @@ def _recorded_at(rec, k: int, t: float) -> tuple[float, float] | None:
     return None
 
 
-def measure(scenario: Path, recordings: list[int]) -> dict:
-    """The realism numbers of one scene, its ``recordings`` pooled."""
+def measure(scenario: Path, recordings: list[int], traffic_scale: float = 1.0) -> dict:
+    """The realism numbers of one scene, its ``recordings`` pooled (with ``traffic_scale`` F > 1 the
+    extra vehicles count in the speeds, the throughput, the overlaps and the waiting; the position
+    and travel-time errors are the recorded vehicles')."""
     sim = CoSimulation(scenario, recordings, CoSimConfig(**TRAFFIC_MODES["sumo"]))
     err5, err10, tt_err, v_sim, v_rec = [], [], [], [], []
     overlaps = overlap_steps = waiting = n = 0
@@ -61,7 +66,7 @@ def measure(scenario: Path, recordings: list[int]) -> dict:
     thr_sim: Counter = Counter()
     t0 = time.perf_counter()
     for r in recordings:
-        run = sim.drive_traffic(r, trajectories=True)
+        run = sim.drive_traffic(r, trajectories=True, traffic_scale=traffic_scale)
         rec = sim.data[r]
         overlaps += len(run["overlaps"])
         overlap_steps += run["overlap_steps"]
@@ -69,12 +74,13 @@ def measure(scenario: Path, recordings: list[int]) -> dict:
         for v in run["vehicles"]:
             n += 1
             k = rec.index_of(v["track"])
-            v_rec.append(rec.trk_v[int(rec.trk_start[k]):int(rec.trk_start[k]) + int(rec.trk_n[k])])
+            if v["copy"] == 0:
+                v_rec.append(rec.trk_v[int(rec.trk_start[k]):int(rec.trk_start[k]) + int(rec.trk_n[k])])
             if v["entered_sumo_s"] is None:
                 waiting += 1
                 continue
             v_sim.append(v["v"])
-            for dt, out in ((5.0, err5), (10.0, err10)):
+            for dt, out in ((5.0, err5), (10.0, err10)) if v["copy"] == 0 else ():
                 t = v["entered_sumo_s"] + dt
                 want = _recorded_at(rec, k, t)
                 i = int(np.searchsorted(v["t"], t - 1e-6))
@@ -83,7 +89,7 @@ def measure(scenario: Path, recordings: list[int]) -> dict:
             if v["recorded_exit_s"] < end:  # it left within the recording
                 thr_rec[v["route"][0]] += 1
                 thr_sim[v["route"][0]] += v["arrived_s"] is not None and v["arrived_s"] <= end
-                if v["arrived_s"] is not None:
+                if v["arrived_s"] is not None and v["copy"] == 0:
                     rec_tt = v["recorded_exit_s"] - v["entered_s"]
                     tt_err.append((v["arrived_s"] - v["entered_sumo_s"] - rec_tt) / max(rec_tt, 0.1))
     h_sim = np.histogram(np.clip(np.concatenate(v_sim), 0, 20), SPEED_BINS)[0]
@@ -94,7 +100,7 @@ def measure(scenario: Path, recordings: list[int]) -> dict:
         return {"median": float(np.median(a)) if a else None, "p90": float(np.percentile(a, 90)) if a else None,
                 "n": len(a)}
 
-    return {"scenario": str(scenario), "recordings": recordings, "vehicles": n, "seconds": time.perf_counter() - t0,
+    return {"scenario": str(scenario), "recordings": recordings, "traffic_scale": traffic_scale, "vehicles": n, "seconds": time.perf_counter() - t0,
             "position_error_5s": q(err5), "position_error_10s": q(err10), "speed_jsd": js_divergence(h_sim, h_rec),
             "travel_time_error": q(tt_err),
             "throughput": {"per_entry": {e: {"recorded": a, "sumo": b} for e, (a, b) in busy.items()},
@@ -105,6 +111,8 @@ def measure(scenario: Path, recordings: list[int]) -> dict:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("scenes", nargs="+", help="SCENARIO:RECORDINGS, e.g. out/FT:0-4")
+    ap.add_argument("--traffic-scale", type=float, nargs="+", default=[1.0],
+                    help="factors of the recorded demand, each measured (e.g. 1 1.5 2)")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     results = []
@@ -112,21 +120,23 @@ def main(argv: list[str] | None = None) -> int:
         scen, _, recs = item.rpartition(":")
         if not scen:
             scen, recs = item, "0"
-        results.append(measure(Path(scen), parse_numbers(recs, "recordings", 999, "0-4")))
-    print("| scene | vehicles | pos. err 5 s (med / p90, m) | 10 s | speed JSD | travel time err (med / p90) "
+        for f in args.traffic_scale:
+            results.append(measure(Path(scen), parse_numbers(recs, "recordings", 999, "0-4"), f))
+    print("| scene | F | vehicles | pos. err 5 s (med / p90, m) | 10 s | speed JSD | travel time err (med / p90) "
           "| worst throughput err | overlap pairs | waiting |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in results:
         p5, p10, tt = r["position_error_5s"], r["position_error_10s"], r["travel_time_error"]
         worst = r["throughput"]["worst_relative"]
-        print(f"| {Path(r['scenario']).name} {','.join(map(str, r['recordings']))} | {r['vehicles']} "
+        print(f"| {Path(r['scenario']).name} {','.join(map(str, r['recordings']))} | {r['traffic_scale']:g} | {r['vehicles']} "
               f"| {p5['median']:.2f} / {p5['p90']:.2f} | {p10['median']:.2f} / {p10['p90']:.2f} | {r['speed_jsd']:.3f} "
               f"| {100 * tt['median']:+.1f} % / {100 * tt['p90']:+.1f} % "
               f"| {'-' if worst is None else f'{100 * worst:.1f} %'} | {r['overlaps']['pairs']} | {r['waiting_at_end']} |")
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"command": "python benchmarks/sumo_traffic_realism.py " + " ".join(
-            args.scenes), "results": results}, indent=1))
+        cmd = " ".join(["python benchmarks/sumo_traffic_realism.py", *args.scenes, "--traffic-scale",
+                        *(f"{f:g}" for f in args.traffic_scale), "--json", str(args.json)])
+        args.json.write_text(json.dumps({"command": cmd, "results": results}, indent=1))
     return 0
 
 

@@ -77,3 +77,21 @@ def test_evaluations_in_sumo_traffic_are_a_table_group_of_their_own() -> None:
     assert group_of({"experiment": "A", "reactive": False}) == "A (replay)"
     with pytest.raises(ConfigError, match="reactive=False"):
         EvalConfig(str(SCN), "A", "idm", sumo_traffic=True)
+
+
+def test_traffic_scale_adds_copies_of_recorded_vehicles_that_all_get_in() -> None:
+    """``traffic_scale`` 1.5 on the synthetic recording 000: half as many vehicles again, each copying
+    a recorded one's route, entry place and speed at another's entry time (the same for the same
+    seed); every one enters and arrives, and no two boxes overlap."""
+    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
+    plain = sim.drive_traffic(0)["vehicles"]
+    run = sim.drive_traffic(0, traffic_scale=1.5, seed=3)
+    rows = run["vehicles"]
+    assert len(rows) == len(plain) + round(0.5 * len(plain))
+    assert sum(r["copy"] > 0 for r in rows) == round(0.5 * len(plain))
+    assert all(r["entered_sumo_s"] is not None and r["arrived_s"] is not None for r in rows)
+    assert not run["overlaps"]
+    again = sim.drive_traffic(0, traffic_scale=1.5, seed=3)["vehicles"]
+    assert [(r["track"], r["copy"], r["arrived_s"]) for r in again] == [(r["track"], r["copy"], r["arrived_s"]) for r in rows]
+    with pytest.raises(ConfigError, match="traffic_scale=0.5"):
+        sim.drive_traffic(0, traffic_scale=0.5)

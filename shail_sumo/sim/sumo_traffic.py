@@ -35,16 +35,20 @@ SUMO_LANE_CHANGE_MODE = 1621
 DESIRED_SPEED_FACTOR = 2.0
 
 
-def _vid(rec, k: int) -> str:
-    return str(int(rec.track_ids[k]))
+def _vid(rec, key: int) -> str:
+    """The SUMO id of a driven vehicle: its track id, and for an extra vehicle of ``traffic_scale``
+    (``key`` past the recording's tracks) the id of the track it copies with ``.N``."""
+    m = len(rec.track_ids)
+    tid = str(int(rec.track_ids[key % m]))
+    return tid if key < m else f"{tid}.{key // m}"
 
 
 class SumoTraffic:
     """SUMO-driven traffic's methods of :class:`~shail_sumo.sim.cosim.CoSimulation` (they use its
     state: ``rec``, ``reactive``, ``_pending``, ``_release``, the ego's pose)."""
 
-    def drive_traffic(self, recording: int, last_frame: int | None = None,
-                      trajectories: bool = False) -> dict[str, object]:
+    def drive_traffic(self, recording: int, last_frame: int | None = None, trajectories: bool = False,
+                      traffic_scale: float = 1.0, seed: int = 0) -> dict[str, object]:
         """SUMO-driven traffic alone (``sumo_traffic=True``; no ego): every routed vehicle of
         ``recording`` enters at its first recorded frame, pose and speed, and SUMO drives it to its
         route's end (or until ``last_frame``, default: the recording's end plus 60 s); a vehicle
@@ -52,7 +56,13 @@ class SumoTraffic:
         id, route, recorded entry and exit times, when it entered SUMO and SUMO's arrival time (s;
         None: still driving or waiting at the end), with ``trajectories`` also its simulated
         ``t``, ``x``, ``y`` (centre) and ``v`` per step; ``overlaps``: the (track, track) pairs whose
-        boxes overlapped at some step, and ``overlap_steps`` how many steps had any."""
+        boxes overlapped at some step, and ``overlap_steps`` how many steps had any.
+
+        ``traffic_scale`` F > 1: (F - 1) times as many extra vehicles, each with the route, entry
+        place and speed of a recorded vehicle and the entry time of another, both drawn at random
+        (``seed``); their rows have ``copy`` > 0 (the recorded vehicles' 0)."""
+        if not traffic_scale >= 1.0:
+            raise ConfigError(f"traffic_scale={traffic_scale}: give a factor of the recorded demand >= 1, e.g. 2")
         if not self.config.sumo_traffic:
             raise ConfigError("drive_traffic() needs CoSimConfig(sumo_traffic=True, reactive=False)")
         if recording not in self.data:
@@ -70,10 +80,15 @@ class SumoTraffic:
         self._prefix = f"r{recording}_"
         self._pending = []
         self._pose, self._ego_len, self._ego_wid = (math.inf, math.inf, 0.0), 0.0, 0.0  # no ego
+        m = len(rec.track_ids)
         entry: dict[int, list[int]] = {}
-        for k in range(len(rec.track_ids)):
-            if k not in self._skip:
-                entry.setdefault(int(rec.first_frame[k]), []).append(k)
+        routed = [k for k in range(m) if k not in self._skip]
+        for k in routed:
+            entry.setdefault(int(rec.first_frame[k]), []).append(k)
+        rng = np.random.default_rng(seed)
+        n_extra = int(round((traffic_scale - 1.0) * len(routed)))
+        for n, (src, when) in enumerate(zip(rng.choice(routed, n_extra).tolist(), rng.choice(routed, n_extra).tolist())):
+            entry.setdefault(int(rec.first_frame[when]), []).append(src + m * (n + 1))  # a key past the tracks
         end = rec.frame_end + 600 if last_frame is None else int(last_frame)
         arrived: dict[str, float] = {}
         entered: dict[int, float] = {}
@@ -82,11 +97,12 @@ class SumoTraffic:
         overlap_steps = 0
         f = rec.frame0
         while f <= end and (f <= rec.frame_end or self.reactive or self._pending):
-            for k in entry.get(f, ()):
-                if self._driven_entry_blocked(k, f):
-                    self._pending.append(k)  # it enters once there is room
+            for key in entry.get(f, ()):
+                f0 = int(rec.first_frame[key % m])  # its track's entry (an extra vehicle enters at f)
+                if self._driven_entry_blocked(key, f0):
+                    self._pending.append(key)  # it enters once there is room
                     continue
-                self._drive(k, f)
+                self._drive(key, f0)
             if self._pending:
                 self._enter_pending_driven(f)
             t.simulationStep()
@@ -94,10 +110,10 @@ class SumoTraffic:
                 arrived[vid] = round(f * DT, 1)
             self._read_driven()
             group = list(self.reactive.values())
-            for r in group:
-                entered.setdefault(r.k, round(f * DT, 1))
+            for key, r in self.reactive.items():
+                entered.setdefault(key, round(f * DT, 1))
                 if trajectories:
-                    traj.setdefault(r.k, []).append((round(f * DT, 1), r.pose[0], r.pose[1], r.v))
+                    traj.setdefault(key, []).append((round(f * DT, 1), r.pose[0], r.pose[1], r.v))
             if len(group) > 1:
                 i, j = overlaps_pairs(np.array([r.pose[:2] for r in group]), np.array([r.pose[2] for r in group]),
                                       np.array([r.length for r in group]), np.array([r.width for r in group]))
@@ -106,26 +122,32 @@ class SumoTraffic:
                 overlap_steps += bool(len(i))
             f += 1
         out = []
-        for k in sorted(k for ks in entry.values() for k in ks):
+        for key in sorted(key for keys in entry.values() for key in keys):
+            k = key % m
             tid = int(rec.track_ids[k])
-            row: dict[str, object] = {"track": tid, "route": list(rec.vehicles[tid].route),
-                                      "entered_s": round(int(rec.first_frame[k]) * DT, 1),
-                                      "recorded_exit_s": round(int(rec.last_frame[k]) * DT, 1),
-                                      "entered_sumo_s": entered.get(k), "arrived_s": arrived.get(_vid(rec, k))}
+            due = next(f for f, keys in entry.items() if key in keys)
+            row: dict[str, object] = {"track": tid, "copy": key // m, "route": list(rec.vehicles[tid].route),
+                                      "entered_s": round(due * DT, 1),
+                                      "recorded_exit_s": round((int(rec.last_frame[k]) + due - int(rec.first_frame[k]))
+                                                               * DT, 1),
+                                      "entered_sumo_s": entered.get(key), "arrived_s": arrived.get(_vid(rec, key))}
             if trajectories:
-                tt, xx, yy, vv = (np.array(c) for c in zip(*traj.get(k, [(math.nan,) * 4])))
+                tt, xx, yy, vv = (np.array(c) for c in zip(*traj.get(key, [(math.nan,) * 4])))
                 row.update(t=tt, x=xx, y=yy, v=vv)
             out.append(row)
         self.close()
         return {"vehicles": out, "overlaps": sorted(overlaps), "overlap_steps": overlap_steps}
 
-    def _drive(self, k: int, f: int) -> None:
-        """SUMO-driven traffic: vehicle ``k`` enters SUMO at its recorded pose and speed of frame ``f``
-        and joins the vehicles SUMO drives (from the next step: SUMO's default speed and
-        lane-change modes; its arc length on its recorded path follows its speed)."""
+    def _drive(self, key: int, f: int) -> None:
+        """SUMO-driven traffic: vehicle ``key`` (a track index; past the tracks an extra vehicle of
+        ``traffic_scale`` copying track ``key % tracks``) enters SUMO at the track's recorded pose and
+        speed of frame ``f`` and joins the vehicles SUMO drives (from the next step: SUMO's default
+        speed and lane-change modes; its arc length on its recorded path follows its speed)."""
         rec = self.rec
+        m = len(rec.track_ids)
+        k = key % m
         j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
-        vid = _vid(rec, k)
+        vid = _vid(rec, key)
         x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
         veh = self.t.vehicle
         tid = int(rec.track_ids[k])
@@ -133,34 +155,38 @@ class SumoTraffic:
                 departPos="base", departSpeed=f"{v:.2f}")
         veh.setSpeedMode(vid, 0)  # placed where it is recorded, at its recorded speed
         veh.setLaneChangeMode(vid, 0)
-        self._in_sumo.add(k)
+        self._in_sumo.add(key)
         self._move(vid, x, y, h, float(rec.length[k]))
         veh.setSpeed(vid, v)
         # its own desired speed, not the lanes' limit: SUMO's desired speed is min(maxSpeed, lane
         # speed x speedFactor); the factor lifts the limit above every recorded speed
         veh.setMaxSpeed(vid, float(rec.desired_speed[k]))
         veh.setSpeedFactor(vid, DESIRED_SPEED_FACTOR)
-        path = rec.path(int(rec.track_ids[k]))
+        path = rec.path(tid)
         jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
-        info = rec.vehicles.get(int(rec.track_ids[k]))
-        self.reactive[k] = _Reactive(k, path, float(path.s_at_frame[jj]), v, vid=vid, length=float(rec.length[k]),
-                                     width=float(rec.width[k]),
-                                     min_gap=float(info.vtype.get("minGap", 2.5)) if info else 2.5,
-                                     track_id=int(rec.track_ids[k]), pose=(x, y, h))
-        self._hide(k)
+        info = rec.vehicles.get(tid)
+        self.reactive[key] = _Reactive(k, path, float(path.s_at_frame[jj]), v, vid=vid, length=float(rec.length[k]),
+                                       width=float(rec.width[k]),
+                                       min_gap=float(info.vtype.get("minGap", 2.5)) if info else 2.5,
+                                       track_id=tid if key < m else -key, pose=(x, y, h))
+        if key < m:
+            self._hide(k)
         self._release.append(vid)
 
-    def _driven_entry_blocked(self, k: int, f: int) -> bool:
-        """SUMO-driven traffic: whether vehicle ``k`` cannot enter at its recorded pose of frame ``f``:
+    def _driven_entry_blocked(self, key: int, f: int) -> bool:
+        """SUMO-driven traffic: whether vehicle ``key`` (as :meth:`_drive` has it) cannot enter at its
+        track's recorded pose of frame ``f``:
         a vehicle still waiting to enter has its entry within 10 m (they enter in order), or the ego
         or a SUMO-driven vehicle stands where it would be, or within the distance it needs to stop
         from its recorded speed braking with 4.5 m/s^2 (plus 2 m) ahead of it."""
         rec = self.rec
+        m = len(rec.track_ids)
+        k = key % m
         j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
         x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
         for q in self._pending:
-            i = int(rec.trk_start[q])
-            if q != k and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
+            i = int(rec.trk_start[q % m])
+            if q != key and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
                 return True
         group = list(self.reactive.values())
         xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
@@ -178,7 +204,7 @@ class SumoTraffic:
         rec = self.rec
         waiting, self._pending = self._pending, []
         for k in waiting:  # self._pending holds those before it still waiting
-            f0 = int(rec.first_frame[k])
+            f0 = int(rec.first_frame[k % len(rec.track_ids)])
             if self._driven_entry_blocked(k, f0):
                 self._pending.append(k)
                 continue
