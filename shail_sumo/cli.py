@@ -403,7 +403,7 @@ def cmd_export_fcd(args: argparse.Namespace) -> int:
     if not 0 <= args.recording <= 999:
         raise InputError(f"--recording {args.recording}: give a recording number 0-999")
     cfg = EvalConfig(str(args.scenario), model=model, reactive=reactive(args), sumo_traffic=sumo_traffic(args),
-                     run_dir=run, test_recordings=(args.recording,))
+                     traffic_scale=args.traffic_scale, run_dir=run, test_recordings=(args.recording,))
     rec = load_recording(args.scenario, args.recording)
     if args.ego is not None:
         rec.index_of(args.ego)

@@ -75,6 +75,10 @@ def add_traffic(p: argparse.ArgumentParser, sumo: bool = True) -> None:
                         "vehicle's are handed over to SUMO car following and yield; replay: every other vehicle "
                         "replays its recording" + ("; sumo: every other vehicle enters at its recorded time, "
                                                    "place and speed and SUMO drives it" if sumo else ""))
+    if sumo:
+        p.add_argument("--traffic-scale", type=float, default=1.0, metavar="F",
+                       help="with --traffic sumo: F times the recorded demand (extra vehicles copying recorded "
+                            "ones' routes, entry places and speeds at other recorded entry times)")
     p.add_argument("--no-reactive", action="store_true", help=argparse.SUPPRESS)  # --traffic replay
 
 
@@ -179,7 +183,7 @@ def eval_config(args: argparse.Namespace) -> EvalConfig:
 
         recordings = tuple(parse_recordings(args.recordings))
     cfg = EvalConfig(str(args.scenario), args.experiment, model, reactive(args), sumo_traffic=sumo_traffic(args),
-                     max_egos=args.max_egos, run_dir=run, test_recordings=recordings)
+                     traffic_scale=args.traffic_scale, max_egos=args.max_egos, run_dir=run, test_recordings=recordings)
     return cfg
 
 

@@ -95,3 +95,36 @@ def test_traffic_scale_adds_copies_of_recorded_vehicles_that_all_get_in() -> Non
     assert [(r["track"], r["copy"], r["arrived_s"]) for r in again] == [(r["track"], r["copy"], r["arrived_s"]) for r in rows]
     with pytest.raises(ConfigError, match="traffic_scale=0.5"):
         sim.drive_traffic(0, traffic_scale=0.5)
+
+
+def test_env_at_twice_the_demand_lets_in_twice_the_vehicles_and_the_cli_checks_the_factor(tmp_path) -> None:
+    """In an episode at ``traffic_scale`` 2, about twice as many vehicles enter after its start as at
+    the recorded demand (the episode starts with the recorded vehicles of its first frame)."""
+    from shared_data import cli_in_process
+
+    from shail_sumo.envs.shail_env import ShailSumoEnv
+
+    entered = {}
+    for f in (1.0, 2.0):
+        env = ShailSumoEnv(SCN, [0], cosim=CoSimConfig(**TRAFFIC_MODES["sumo"], traffic_scale=f))
+        entered[f] = 0
+        try:
+            for ego in (20, 40, 60, 80):
+                env.reset(seed=0, options={"ego": ego})
+                sim = env.unwrapped.sim
+                at_start, seen = set(sim.reactive), set()
+                for _ in range(300):
+                    *_, te, tr, _ = env.step(np.zeros(1, np.float32))
+                    seen |= set(sim.reactive)
+                    # extra vehicles are on their tracks' paths for the safety layer too
+                    assert len(sim.prediction_scene().other_path) == sim.last.snapshot.n
+                    if te or tr:
+                        break
+                entered[f] += len(seen - at_start)
+        finally:
+            env.close()
+    assert entered[1.0] >= 10 and 1.6 * entered[1.0] <= entered[2.0] <= 2.4 * entered[1.0], entered
+    with pytest.raises(ConfigError, match="traffic_scale=2"):
+        CoSimConfig(traffic_scale=2.0)
+    bad = cli_in_process("evaluate", "--model", "idm", "--scenario", SCN, "--traffic-scale", "2", "--out", tmp_path / "o")
+    assert bad.returncode == 2 and "--traffic sumo" in bad.stderr and not (tmp_path / "o").exists()

@@ -40,8 +40,10 @@ class EvalConfig:
     experiment: str = "A"
     model: str = "expert"  # expert | idm | sumo | bc, gail, hail, shail (with run_dir)
     reactive: bool = True
-    #: SUMO drives the other vehicles (``--traffic sumo``; with ``reactive=False``)
+    #: SUMO drives the other vehicles (``--traffic sumo``; with ``reactive=False``), at
+    #: ``traffic_scale`` times the recorded demand (``--traffic-scale``)
     sumo_traffic: bool = False
+    traffic_scale: float = 1.0
     time_limit_s: float = 100.0
     max_egos: int | None = None
     seed: int = 0
@@ -66,6 +68,9 @@ class EvalConfig:
         if self.sumo_traffic and self.reactive:
             raise ConfigError("EvalConfig sumo_traffic=True with reactive=True: SUMO-driven traffic replaces the "
                               "reactive replay; pass reactive=False")
+        if not self.traffic_scale >= 1.0 or (self.traffic_scale != 1.0 and not self.sumo_traffic):
+            raise ConfigError(f"--traffic-scale {self.traffic_scale}: give a factor >= 1 of the recorded demand, "
+                              "with --traffic sumo")
         if self.test_recordings is not None:
             recs = tuple(self.test_recordings)
             if not recs or len(set(recs)) != len(recs) or not all(isinstance(r, int) and 0 <= r <= 999 for r in recs):
@@ -215,9 +220,12 @@ def episode_setup(cfg: EvalConfig, model: str) -> tuple:
     """In this process: the low-level env of ``cfg`` and ``ego -> (EpisodeRecord, decision rows)``
     running one deterministic episode of ``model`` (loaded from ``cfg.run_dir`` for learned ones)."""
     from shail_sumo.envs.shail_env import ShailSumoEnv
+    from shail_sumo.sim.cosim import TRAFFIC_MODES, CoSimConfig
 
+    cosim = CoSimConfig(**TRAFFIC_MODES["sumo"], traffic_scale=cfg.traffic_scale) if cfg.sumo_traffic else None
     env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
-                       ego_driver="sumo" if model == "sumo" else "path", traffic="sumo" if cfg.sumo_traffic else None)
+                       ego_driver="sumo" if model == "sumo" else "path", traffic="sumo" if cfg.sumo_traffic else None,
+                       cosim=cosim)
     rec = cfg.recording
     if model == "expert":
         return env, lambda ego: run_episode(env, _expert_agent, ego, rec)
@@ -287,6 +295,7 @@ def reusable_expert_episodes(cfg: EvalConfig, source: Path) -> dict[tuple[int, i
     for what, mine, theirs in (("scenario", Path(cfg.scenario).resolve(), Path(src_scn).resolve()),
                                ("reactive", cfg.reactive, src_reactive),
                                ("sumo_traffic", cfg.sumo_traffic, bool(src.get("sumo_traffic", False))),
+                               ("traffic_scale", float(cfg.traffic_scale), float(src.get("traffic_scale", 1.0))),
                                ("time_limit_s", float(cfg.time_limit_s), src_limit)):
         if mine != theirs:
             raise InputError(f"--expert-from {source}: it evaluated {what}={theirs}, this evaluation uses "

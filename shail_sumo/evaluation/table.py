@@ -40,7 +40,8 @@ def group_of(eval_config: dict) -> str:
     :data:`REPLAY` appended when it ran in pure replay, :data:`SUMO_TRAFFIC` in SUMO-driven traffic."""
     exp = eval_config.get("tested_on") or eval_config["experiment"]
     if eval_config.get("sumo_traffic", False):
-        return exp + SUMO_TRAFFIC
+        scale = float(eval_config.get("traffic_scale", 1.0))
+        return exp + (SUMO_TRAFFIC if scale == 1.0 else f" (SUMO traffic x {scale:g})")
     return exp if eval_config.get("reactive", True) else exp + REPLAY
 
 

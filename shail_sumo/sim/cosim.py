@@ -71,7 +71,7 @@ from shail_sumo.sim.cosim_types import TRAFFIC_MODES, CoSimConfig, StepResult, _
 from shail_sumo.sim.data import RecordingData, load_recording, scenario_manifest
 from shail_sumo.sim.path import A_MAX, DT, RecordedPath, step_dynamics
 from shail_sumo.sim.session import GuiConfig, SimulationError, SumoSession
-from shail_sumo.sim.sumo_traffic import SumoTraffic
+from shail_sumo.sim.sumo_traffic import SumoTraffic, extra_vehicles
 
 _DEG = 180.0 / math.pi
 #: moveToXY's keepRoute for every placed vehicle (replayed, handed over, the path-driven ego): 1 maps
@@ -191,6 +191,9 @@ class CoSimulation(SumoTraffic):
         self.reactive.clear()
         self._pending: list[int] = []  # vehicles waiting to enter until their entry is clear, in order
         self._release: list[str] = []  # SUMO-driven traffic placed this step: SUMO drives them from the next
+        #: SUMO-driven traffic's extra vehicles (traffic_scale > 1), by entry frame
+        self._extra_due = (extra_vehicles(rec, self.config.traffic_scale, self.config.traffic_seed)
+                           if self.config.traffic_scale > 1.0 else {})
         self._garrays_key = None  # track indices of another recording mean other vehicles
         self._minor_link.clear()  # the same vehicle id is another track in another recording
         self.handover_total = 0
@@ -278,7 +281,7 @@ class CoSimulation(SumoTraffic):
         ks = rk[visible]
         s = rec.row_s[sl][visible]
         if self.reactive:
-            ks = np.concatenate([ks, np.fromiter(self.reactive, np.int64, len(self.reactive))])
+            ks = np.concatenate([ks, np.array([r.k for r in self.reactive.values()], np.int64)])
             s = np.concatenate([s, [r.s for r in self.reactive.values()]])
         if len(ks) != snap.n:  # the snapshot's rows are gathered in this order (gather_scene)
             raise RuntimeError(f"prediction scene has {len(ks)} vehicles, the snapshot {snap.n}")
@@ -372,6 +375,8 @@ class CoSimulation(SumoTraffic):
             self._add(k)
             if reactive and self._enters_into_conflict(k, f):
                 present.discard(k)  # now placed by its state, below
+        if driven and self._extra_due:
+            self._enter_extra(f)
         if self._pending:
             self._enter_pending_driven(f) if driven else self._enter_pending(f)
         try:
@@ -459,20 +464,22 @@ class CoSimulation(SumoTraffic):
         if not keep.any():
             return ()
         rk = rec.row_track[self._rows]
+        # per row its track (an extra vehicle of traffic_scale: a key past the tracks, never recorded)
         ks = np.concatenate([rk[~self._hidden[rk]], np.fromiter(self.reactive, np.int64, len(self.reactive))])
+        m = len(rec.track_ids)
         out = []
         for a, b in zip(i[keep].tolist(), j[keep].tolist()):
             ka, kb = int(ks[a]), int(ks[b])
             boxes = []
             for k in (ka, kb):
-                if rec.first_frame[k] <= f <= rec.last_frame[k]:
+                if k < m and rec.first_frame[k] <= f <= rec.last_frame[k]:
                     r = rec.trk_start[k] + f - rec.first_frame[k]
                     boxes.append((rec.trk_x[r], rec.trk_y[r], rec.trk_h[r], rec.length[k], rec.width[k]))
             if len(boxes) == 2:
                 x, y, h, ln, wd = (np.array(c) for c in zip(*boxes))
                 if len(overlaps_pairs(np.column_stack([x, y]), h, ln, wd)[0]):
                     continue  # the recording has the two touching as well
-            out.append((int(rec.track_ids[ka]), int(rec.track_ids[kb])))
+            out.append((int(snap.ids[a]), int(snap.ids[b])))
         return tuple(out)
 
     def _replayed_pairs(self) -> int:

@@ -57,6 +57,11 @@ class CoSimConfig:
     #: and when it is first recorded in the episode, at its recorded speed, on its matched route, and
     #: from the next step on SUMO's car following, junction right of way and lane changes move it
     sumo_traffic: bool = False
+    #: with ``sumo_traffic``: F times the recorded demand (``--traffic-scale``): (F - 1) times as many
+    #: extra vehicles, each copying a recorded vehicle's route, entry place and speed at another's
+    #: entry time, drawn once per recording with ``traffic_seed``
+    traffic_scale: float = 1.0
+    traffic_seed: int = 0
 
     @property
     def traffic(self) -> str:
@@ -66,6 +71,9 @@ class CoSimConfig:
     def __post_init__(self) -> None:
         if self.ego_driver not in ("path", "sumo"):
             raise ConfigError(f"ego_driver={self.ego_driver!r}: use 'path' or 'sumo'")
+        if not self.traffic_scale >= 1.0 or (self.traffic_scale != 1.0 and not self.sumo_traffic):
+            raise ConfigError(f"CoSimConfig traffic_scale={self.traffic_scale}: give a factor >= 1 of the recorded "
+                              "demand, with sumo_traffic=True (--traffic sumo --traffic-scale 2)")
         if self.sumo_traffic and self.reactive:
             raise ConfigError("CoSimConfig sumo_traffic=True with reactive=True: SUMO-driven traffic replaces the "
                               "reactive replay; pass reactive=False (or CoSimConfig(**TRAFFIC_MODES['sumo']))")

@@ -43,6 +43,21 @@ def _vid(rec, key: int) -> str:
     return tid if key < m else f"{tid}.{key // m}"
 
 
+def extra_vehicles(rec, traffic_scale: float, seed: int) -> dict[int, list[int]]:
+    """``traffic_scale`` F's extra vehicles of a recording: (F - 1) times as many as it has routed
+    tracks, each copying a routed track's route, entry place and speed (drawn at random with
+    ``seed``) and entering at another's entry frame (drawn too). Returns entry frame -> keys (a key
+    past the tracks: ``track index + tracks x n``, n = 1, 2, ...)."""
+    m = len(rec.track_ids)
+    routed = [k for k in range(m) if k not in rec.unrouted]
+    rng = np.random.default_rng([seed, rec.recording])
+    n_extra = int(round((traffic_scale - 1.0) * len(routed)))
+    out: dict[int, list[int]] = {}
+    for n, (src, when) in enumerate(zip(rng.choice(routed, n_extra).tolist(), rng.choice(routed, n_extra).tolist())):
+        out.setdefault(int(rec.first_frame[when]), []).append(src + m * (n + 1))
+    return out
+
+
 class SumoTraffic:
     """SUMO-driven traffic's methods of :class:`~shail_sumo.sim.cosim.CoSimulation` (they use its
     state: ``rec``, ``reactive``, ``_pending``, ``_release``, the ego's pose)."""
@@ -58,9 +73,8 @@ class SumoTraffic:
         ``t``, ``x``, ``y`` (centre) and ``v`` per step; ``overlaps``: the (track, track) pairs whose
         boxes overlapped at some step, and ``overlap_steps`` how many steps had any.
 
-        ``traffic_scale`` F > 1: (F - 1) times as many extra vehicles, each with the route, entry
-        place and speed of a recorded vehicle and the entry time of another, both drawn at random
-        (``seed``); their rows have ``copy`` > 0 (the recorded vehicles' 0)."""
+        ``traffic_scale`` F > 1: the extra vehicles of :func:`extra_vehicles` (``seed``); their rows
+        have ``copy`` > 0 (the recorded vehicles' 0)."""
         if not traffic_scale >= 1.0:
             raise ConfigError(f"traffic_scale={traffic_scale}: give a factor of the recorded demand >= 1, e.g. 2")
         if not self.config.sumo_traffic:
@@ -85,10 +99,8 @@ class SumoTraffic:
         routed = [k for k in range(m) if k not in self._skip]
         for k in routed:
             entry.setdefault(int(rec.first_frame[k]), []).append(k)
-        rng = np.random.default_rng(seed)
-        n_extra = int(round((traffic_scale - 1.0) * len(routed)))
-        for n, (src, when) in enumerate(zip(rng.choice(routed, n_extra).tolist(), rng.choice(routed, n_extra).tolist())):
-            entry.setdefault(int(rec.first_frame[when]), []).append(src + m * (n + 1))  # a key past the tracks
+        for f, keys in extra_vehicles(rec, traffic_scale, seed).items():
+            entry.setdefault(f, []).extend(keys)
         end = rec.frame_end + 600 if last_frame is None else int(last_frame)
         arrived: dict[str, float] = {}
         entered: dict[int, float] = {}
@@ -209,6 +221,17 @@ class SumoTraffic:
                 self._pending.append(k)
                 continue
             self._drive(k, f0)
+
+    def _enter_extra(self, f: int) -> None:
+        """SUMO-driven traffic at ``traffic_scale`` > 1: the extra vehicles due at frame ``f`` enter
+        (or wait for room)."""
+        m = len(self.rec.track_ids)
+        for key in self._extra_due.get(f, ()):
+            f0 = int(self.rec.first_frame[key % m])
+            if self._driven_entry_blocked(key, f0):
+                self._pending.append(key)
+            else:
+                self._drive(key, f0)
 
     def _read_driven(self) -> None:
         """After a step: the SUMO-driven traffic's states (front bumper -> centre), those placed this
