@@ -6,9 +6,10 @@
 #
 #   bash benchmarks/sumo_traffic_table.sh [JOBS]        # JOBS evaluations at once (default 2)
 #
-# Needs the converted scene out/FT (shail-sumo convert-scenario). Evaluations go to runs/modes/sumo/, the
-# table of all three modes (Markdown) to runs/modes/table_sumo.md and its JSON to
-# docs/results_sumo_traffic.json. Evaluations already done (their summary.json exists) are kept.
+# Needs the converted scene out/FT (shail-sumo convert-scenario). Evaluations go to runs/modes/sumo/; the
+# table of all three modes (Markdown; the replay and reactive rows from docs/results_traffic_modes.json) to
+# runs/modes/table_sumo.md and its JSON to docs/results_sumo_traffic.json. Evaluations already done (their
+# summary.json exists) are kept.
 set -euo pipefail
 JOBS=${1:-2}
 BIN=${BIN:-.venv/bin/shail-sumo}
@@ -30,6 +31,5 @@ for e in A B; do
 done
 (grep -v -F -f <(for d in "$OUT"/sumo/*; do [ -f "$d/summary.json" ] && echo "--out $d"; done; echo "@@none@@") "$jobs_file" || true) |
   xargs -P "$JOBS" -I{} sh -c '{} > /dev/null 2>&1 && echo "done: {}" | sed "s/.*--out /done: /" || echo "FAILED: {}"'
-$BIN table $OUT/sumo/eval_* $(ls -d $OUT/replay/eval_* $OUT/reactive/eval_* 2>/dev/null) --json docs/results_sumo_traffic.json \
-  > $OUT/table_sumo.md
+$BIN table $OUT/sumo/eval_* --merge docs/results_traffic_modes.json --json docs/results_sumo_traffic.json > $OUT/table_sumo.md
 cat $OUT/table_sumo.md
