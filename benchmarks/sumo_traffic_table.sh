@@ -17,18 +17,11 @@ BIN=${BIN:-.venv/bin/shail-sumo}
 OUT=runs/modes
 jobs_file=$(mktemp)
 trap 'rm -f "$jobs_file"' EXIT
+. "$(dirname "$0")/model_evals.sh"
 for e in A B; do
   [ -f $OUT/sumo/eval_${e}_expert/summary.json ] || \
     $BIN evaluate --experiment $e --model expert --scenario out/FT --traffic sumo --out $OUT/sumo/eval_${e}_expert > /dev/null
-  from="--expert-from $OUT/sumo/eval_${e}_expert"
-  for m in idm sumo; do
-    echo "$BIN evaluate --experiment $e --model $m --scenario out/FT --traffic sumo $from --out $OUT/sumo/eval_${e}_$m" >> "$jobs_file"
-  done
-  for run in shail_smooth2M gail hail_smooth; do
-    for s in 1 2 3 4 5; do
-      echo "$BIN evaluate --experiment $e --run docs/runs/${run}_${e}_$s --scenario out/FT --traffic sumo $from --out $OUT/sumo/eval_${e}_${run}_$s" >> "$jobs_file"
-    done
-  done
+  model_evals $e $OUT/sumo "--traffic sumo" shail_smooth2M gail hail_smooth >> "$jobs_file"
 done
 for f in 1.5 2; do  # SHAIL 2M in denser traffic than recorded
   for e in A B; do

@@ -22,17 +22,10 @@ for mode in replay reactive; do
   done
   echo "$BIN evaluate --experiment B --model expert --scenario out/EP --recordings 0-4 --traffic $mode --out $OUT/$mode/zs_EP_expert" >> "$experts_file"
 done
+. "$(dirname "$0")/model_evals.sh"
 for mode in replay reactive; do
   for e in A B; do
-    from="--expert-from $OUT/$mode/eval_${e}_expert"
-    for m in idm sumo; do
-      echo "$BIN evaluate --experiment $e --model $m --scenario out/FT --traffic $mode $from --out $OUT/$mode/eval_${e}_$m" >> "$jobs_file"
-    done
-    for run in gail hail_smooth shail_smooth2M; do
-      for s in 1 2 3 4 5; do
-        echo "$BIN evaluate --experiment $e --run docs/runs/${run}_${e}_$s --scenario out/FT --traffic $mode $from --out $OUT/$mode/eval_${e}_${run}_$s" >> "$jobs_file"
-      done
-    done
+    model_evals $e $OUT/$mode "--traffic $mode" gail hail_smooth shail_smooth2M >> "$jobs_file"
   done
 done
 for mode in replay reactive; do  # the zero-shot test last: the longest evaluations
