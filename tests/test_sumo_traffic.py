@@ -34,6 +34,62 @@ def test_sumo_traffic_stops_behind_and_yields_to_an_ego_standing_in_the_ring() -
     assert not any(driven[e] for e in rear + side)
 
 
+def _first_minor_link(t, route: list[str]) -> tuple[str | None, str | None]:
+    """The first edge of ``route`` whose link to the next one is minor (it must yield there), and the
+    junction of that link (its internal lanes' prefix, e.g. ':n2')."""
+    for a, b in zip(route, route[1:]):
+        for lk in t.lane.getLinks(f"{a}_0"):
+            if lk[0].rsplit("_", 1)[0] == b:
+                if not lk[1]:
+                    return a, lk[4].split("_")[0]
+                break
+    return None, None
+
+
+@pytest.mark.integration
+def test_an_ego_waiting_at_its_ring_entry_is_passed_by_the_ring_traffic() -> None:
+    """The ego yields at its entry (a minor link): it stops at the stop line and waits 15 s. SUMO's
+    ring traffic has the right of way there and does not yield to it: the ring vehicles pass the
+    entry's junction at speed (none below 3 m/s), and nobody hits the waiting ego."""
+    sim = CoSimulation(SCN, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
+    waited = passing = 0
+    try:
+        rec = sim.data[0]
+        for ego in rec.egos()[:40]:
+            ego = int(ego)
+            sim.reset(0, ego)
+            veh, vid = sim.t.vehicle, str(ego)
+            edge, junction = _first_minor_link(sim.t, list(rec.vehicles[ego].route))
+            if edge is None:
+                continue
+            stop_at = sim.t.lane.getLength(f"{edge}_0") - 1.0
+            braking, held, speeds, hit = False, 0, {}, False
+            for _ in range(600):
+                if not braking and vid in veh.getIDList():
+                    d = veh.getDrivingDistance(vid, edge, stop_at, 0)
+                    braking = 0 <= d < sim.ego_v ** 2 / 8.0 + 1.5  # stops there braking with 4 m/s^2
+                res = sim.step(-4.0 if braking else 0.0)
+                if res.collision.ego_collided:
+                    hit = True
+                    break
+                if braking and sim.ego_v == 0.0:
+                    held += 1
+                    for r in sim.reactive.values():
+                        if veh.getLaneID(r.vid).startswith(junction + "_"):
+                            speeds.setdefault(r.track_id, []).append(r.v)
+                    if held >= 150:
+                        break
+            if not held:
+                continue  # it ran into a queue before its entry (it does not follow): not the case
+            assert not hit, f"ego {ego} was hit while it waited at its entry"
+            waited += 1
+            passing += len(speeds)
+            assert all(min(v) > 3.0 for v in speeds.values()), (ego, {k: min(v) for k, v in speeds.items()})
+    finally:
+        sim.close()
+    assert waited >= 15 and passing >= 30, (waited, passing)
+
+
 def test_drive_traffic_reproduces_the_recorded_arrivals_per_exit() -> None:
     """Every vehicle entering at its recorded time, place and speed and driven by SUMO leaves by its
     route's exit: per recording and exit with five or more recorded departures, SUMO's arrivals within
