@@ -70,7 +70,7 @@ class SumoTraffic:
         whose entry is taken waits until there is room. Returns ``vehicles``: per vehicle its track
         id, route, recorded entry and exit times, when it entered SUMO and SUMO's arrival time (s;
         None: still driving or waiting at the end), with ``trajectories`` also its simulated
-        ``t``, ``x``, ``y`` (centre) and ``v`` per step; ``overlaps``: the (track, track) pairs whose
+        ``t``, ``x``, ``y`` (centre), ``h`` (heading) and ``v`` per step; ``overlaps``: the (track, track) pairs whose
         boxes overlapped at some step, and ``overlap_steps`` how many steps had any.
 
         ``traffic_scale`` F > 1: the extra vehicles of :func:`extra_vehicles` (``seed``); their rows
@@ -125,7 +125,7 @@ class SumoTraffic:
             for key, r in self.reactive.items():
                 entered.setdefault(key, round(f * DT, 1))
                 if trajectories:
-                    traj.setdefault(key, []).append((round(f * DT, 1), r.pose[0], r.pose[1], r.v))
+                    traj.setdefault(key, []).append((round(f * DT, 1), r.pose[0], r.pose[1], r.pose[2], r.v))
             if len(group) > 1:
                 i, j = overlaps_pairs(np.array([r.pose[:2] for r in group]), np.array([r.pose[2] for r in group]),
                                       np.array([r.length for r in group]), np.array([r.width for r in group]))
@@ -144,8 +144,8 @@ class SumoTraffic:
                                                                * DT, 1),
                                       "entered_sumo_s": entered.get(key), "arrived_s": arrived.get(_vid(rec, key))}
             if trajectories:
-                tt, xx, yy, vv = (np.array(c) for c in zip(*traj.get(key, [(math.nan,) * 4])))
-                row.update(t=tt, x=xx, y=yy, v=vv)
+                tt, xx, yy, hh, vv = (np.array(c) for c in zip(*traj.get(key, [(math.nan,) * 5])))
+                row.update(t=tt, x=xx, y=yy, h=hh, v=vv)
             out.append(row)
         self.close()
         return {"vehicles": out, "overlaps": sorted(overlaps), "overlap_steps": overlap_steps}
