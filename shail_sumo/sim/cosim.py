@@ -376,7 +376,7 @@ class CoSimulation(SumoTraffic):
             if reactive and self._enters_into_conflict(k, f):
                 present.discard(k)  # now placed by its state, below
         if driven and self._extra_due:
-            self._enter_extra(f)
+            self._enter_due(f)
         if self._pending:
             self._enter_pending_driven(f) if driven else self._enter_pending(f)
         try:
@@ -617,24 +617,30 @@ class CoSimulation(SumoTraffic):
         rec = self.rec
         j = int(rec.trk_start[k])
         x, y, h = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j])
+        # the ego where the recording has it: the recording has the entry clear
+        return self._entry_taken(k, x, y, (x, y, h, float(rec.length[k]) + 4.0, float(rec.width[k]) + 0.4),
+                                 self._ego_off_schedule())
+
+    def _entry_taken(self, key: int, x: float, y: float, box: tuple[float, float, float, float, float],
+                     with_ego: bool) -> bool:
+        """Whether vehicle ``key`` (a track index; past the tracks an extra vehicle of
+        ``traffic_scale``) cannot enter at (``x``, ``y``): a vehicle still waiting to enter has its
+        entry within 10 m (they enter in order), or a controlled vehicle (handed over or driven by
+        SUMO; with ``with_ego`` the ego too) meets ``box`` (centre x, y, heading, length, width)."""
+        rec = self.rec
+        m = len(rec.track_ids)
         for q in self._pending:
-            i = int(rec.trk_start[q])
-            if q != k and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
+            i = int(rec.trk_start[q % m])
+            if q != key and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
                 return True
-        group = list(self.reactive.values())
-        if not self._ego_off_schedule():  # where the recording has it: the recording has the entry clear
-            xy = np.array([r.pose[:2] for r in group]).reshape(-1, 2)
-            hd = np.array([r.pose[2] for r in group])
-            ln, wd = np.array([r.length for r in group]), np.array([r.width for r in group])
-        else:
-            xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
-            hd = np.array([self._pose[2]] + [r.pose[2] for r in group])
-            ln = np.array([self._ego_len] + [r.length for r in group])
-            wd = np.array([self._ego_wid] + [r.width for r in group])
-        if not len(xy):
+        others = [(self._pose, self._ego_len, self._ego_wid)] if with_ego else []
+        others += [(r.pose, r.length, r.width) for r in self.reactive.values()]
+        if not others:
             return False
-        return box_meets_any(x, y, h, float(rec.length[k]) + 4.0, float(rec.width[k]) + 0.4, xy[:, 0], xy[:, 1], hd,
-                             ln, wd, PENETRATION_TOL)
+        xy = np.array([p[:2] for p, _, _ in others])
+        hd = np.array([p[2] for p, _, _ in others])
+        ln, wd = np.array([o[1] for o in others]), np.array([o[2] for o in others])
+        return box_meets_any(*box, xy[:, 0], xy[:, 1], hd, ln, wd, PENETRATION_TOL)
 
     def _ego_off_schedule(self) -> bool:
         """Whether the ego is away from its recorded place and speed (beyond :data:`LAG_BAND` /
@@ -666,12 +672,15 @@ class CoSimulation(SumoTraffic):
     def _hand_over(self, k: int, path: RecordedPath, s: float, v: float) -> None:
         """From now on vehicle ``k`` moves by its (s, v) state along its path, not by the recording."""
         rec = self.rec
-        info = rec.vehicles.get(int(rec.track_ids[k]))
-        min_gap = float(info.vtype.get("minGap", 2.5)) if info else 2.5
         self.reactive[k] = _Reactive(k, path, s, v, vid=vids_of(rec, k), length=float(rec.length[k]),
-                                     width=float(rec.width[k]), min_gap=min_gap,
+                                     width=float(rec.width[k]), min_gap=self._min_gap(k),
                                      track_id=int(rec.track_ids[k]), pose=path.pose(s))
         self._hide(k)
+
+    def _min_gap(self, k: int) -> float:
+        """Track ``k``'s vType minGap (IDM's s0; 2.5 m where it has none)."""
+        info = self.rec.vehicles.get(int(self.rec.track_ids[k]))
+        return float(info.vtype.get("minGap", 2.5)) if info else 2.5
 
     def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None) -> np.ndarray:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other

@@ -21,8 +21,7 @@ import math
 import numpy as np
 
 from shail_sumo.errors import ConfigError, InputError
-from shail_sumo.features.reactive import box_meets_any
-from shail_sumo.features.safety import PENETRATION_TOL, overlaps_pairs
+from shail_sumo.features.safety import overlaps_pairs
 from shail_sumo.sim.cosim_types import _Reactive
 from shail_sumo.sim.path import DT
 
@@ -108,13 +107,9 @@ class SumoTraffic:
         overlaps: set[tuple[int, int]] = set()
         overlap_steps = 0
         f = rec.frame0
+        self._extra_due = entry  # every vehicle enters as an extra one of an episode does
         while f <= end and (f <= rec.frame_end or self.reactive or self._pending):
-            for key in entry.get(f, ()):
-                f0 = int(rec.first_frame[key % m])  # its track's entry (an extra vehicle enters at f)
-                if self._driven_entry_blocked(key, f0):
-                    self._pending.append(key)  # it enters once there is room
-                    continue
-                self._drive(key, f0)
+            self._enter_due(f)
             if self._pending:
                 self._enter_pending_driven(f)
             t.simulationStep()
@@ -134,10 +129,11 @@ class SumoTraffic:
                 overlap_steps += bool(len(i))
             f += 1
         out = []
-        for key in sorted(key for keys in entry.values() for key in keys):
+        due_at = {key: f for f, keys in entry.items() for key in keys}
+        for key in sorted(due_at):
             k = key % m
             tid = int(rec.track_ids[k])
-            due = next(f for f, keys in entry.items() if key in keys)
+            due = due_at[key]
             row: dict[str, object] = {"track": tid, "copy": key // m, "route": list(rec.vehicles[tid].route),
                                       "entered_s": round(due * DT, 1),
                                       "recorded_exit_s": round((int(rec.last_frame[k]) + due - int(rec.first_frame[k]))
@@ -176,10 +172,8 @@ class SumoTraffic:
         veh.setSpeedFactor(vid, DESIRED_SPEED_FACTOR)
         path = rec.path(tid)
         jj = min(max(f - int(rec.first_frame[k]), 0), len(path.s_at_frame) - 1)
-        info = rec.vehicles.get(tid)
         self.reactive[key] = _Reactive(k, path, float(path.s_at_frame[jj]), v, vid=vid, length=float(rec.length[k]),
-                                       width=float(rec.width[k]),
-                                       min_gap=float(info.vtype.get("minGap", 2.5)) if info else 2.5,
+                                       width=float(rec.width[k]), min_gap=self._min_gap(k),
                                        track_id=tid if key < m else -key, pose=(x, y, h))
         if key < m:
             self._hide(k)
@@ -192,23 +186,13 @@ class SumoTraffic:
         or a SUMO-driven vehicle stands where it would be, or within the distance it needs to stop
         from its recorded speed braking with 4.5 m/s^2 (plus 2 m) ahead of it."""
         rec = self.rec
-        m = len(rec.track_ids)
-        k = key % m
+        k = key % len(rec.track_ids)
         j = int(rec.trk_start[k]) + f - int(rec.first_frame[k])
         x, y, h, v = float(rec.trk_x[j]), float(rec.trk_y[j]), float(rec.trk_h[j]), float(rec.trk_v[j])
-        for q in self._pending:
-            i = int(rec.trk_start[q % m])
-            if q != key and math.hypot(rec.trk_x[i] - x, rec.trk_y[i] - y) < 10.0:
-                return True
-        group = list(self.reactive.values())
-        xy = np.array([self._pose[:2]] + [r.pose[:2] for r in group])
-        hd = np.array([self._pose[2]] + [r.pose[2] for r in group])
-        ln = np.array([self._ego_len] + [r.length for r in group])
-        wd = np.array([self._ego_wid] + [r.width for r in group])
         ahead = v * v / (2.0 * 4.5) + 2.0
         cx, cy = x + 0.5 * (ahead - 2.0) * math.cos(h), y + 0.5 * (ahead - 2.0) * math.sin(h)
-        return box_meets_any(cx, cy, h, float(rec.length[k]) + ahead + 2.0, float(rec.width[k]) + 0.4, xy[:, 0],
-                             xy[:, 1], hd, ln, wd, PENETRATION_TOL)
+        return self._entry_taken(key, x, y, (cx, cy, h, float(rec.length[k]) + ahead + 2.0,
+                                             float(rec.width[k]) + 0.4), True)
 
     def _enter_pending_driven(self, f: int) -> None:
         """SUMO-driven traffic: let in, in order, the vehicles waiting at their entries whose entry
@@ -222,9 +206,10 @@ class SumoTraffic:
                 continue
             self._drive(k, f0)
 
-    def _enter_extra(self, f: int) -> None:
-        """SUMO-driven traffic at ``traffic_scale`` > 1: the extra vehicles due at frame ``f`` enter
-        (or wait for room)."""
+    def _enter_due(self, f: int) -> None:
+        """SUMO-driven traffic: the vehicles due at frame ``f`` (``_extra_due``: in an episode the
+        extra vehicles of ``traffic_scale``, in :meth:`drive_traffic` every vehicle) enter at their
+        track's first recorded pose, or wait for room."""
         m = len(self.rec.track_ids)
         for key in self._extra_due.get(f, ()):
             f0 = int(self.rec.first_frame[key % m])
