@@ -18,11 +18,14 @@ import json
 import os
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
 from shail_sumo.errors import ConfigError
+
+if TYPE_CHECKING:
+    from shail_sumo.sim.cosim_types import CoSimConfig
 
 EXPERIMENT_TEST_RECORDING = {"A": 0, "B": 4, "C": 4}
 #: the training recordings of each experiment (C: of every training scene)
@@ -65,17 +68,18 @@ class EvalConfig:
             raise ConfigError("a learned model needs its training run: pass --run RUN_DIR")
         if self.time_limit_s <= 0:
             raise ConfigError(f"time_limit_s={self.time_limit_s} must be > 0")
-        if self.sumo_traffic and self.reactive:
-            raise ConfigError("EvalConfig sumo_traffic=True with reactive=True: SUMO-driven traffic replaces the "
-                              "reactive replay; pass reactive=False")
-        if not self.traffic_scale >= 1.0 or (self.traffic_scale != 1.0 and not self.sumo_traffic):
-            raise ConfigError(f"--traffic-scale {self.traffic_scale}: give a factor >= 1 of the recorded demand, "
-                              "with --traffic sumo")
+        self.cosim()  # the traffic settings are checked where they are defined
         if self.test_recordings is not None:
             recs = tuple(self.test_recordings)
             if not recs or len(set(recs)) != len(recs) or not all(isinstance(r, int) and 0 <= r <= 999 for r in recs):
                 raise ConfigError(f"test_recordings={self.test_recordings!r}: give distinct recording numbers 0-999")
             object.__setattr__(self, "test_recordings", recs)
+
+    def cosim(self) -> CoSimConfig:
+        """The co-simulation's traffic settings of this evaluation (:class:`CoSimConfig` checks them)."""
+        from shail_sumo.sim.cosim_types import CoSimConfig
+
+        return CoSimConfig(reactive=self.reactive, sumo_traffic=self.sumo_traffic, traffic_scale=self.traffic_scale)
 
     @property
     def recordings(self) -> tuple[int, ...]:
@@ -220,12 +224,9 @@ def episode_setup(cfg: EvalConfig, model: str) -> tuple:
     """In this process: the low-level env of ``cfg`` and ``ego -> (EpisodeRecord, decision rows)``
     running one deterministic episode of ``model`` (loaded from ``cfg.run_dir`` for learned ones)."""
     from shail_sumo.envs.shail_env import ShailSumoEnv
-    from shail_sumo.sim.cosim import TRAFFIC_MODES, CoSimConfig
 
-    cosim = CoSimConfig(**TRAFFIC_MODES["sumo"], traffic_scale=cfg.traffic_scale) if cfg.sumo_traffic else None
     env = ShailSumoEnv(cfg.scenario, [cfg.recording], reactive=cfg.reactive, time_limit_s=cfg.time_limit_s,
-                       ego_driver="sumo" if model == "sumo" else "path", traffic="sumo" if cfg.sumo_traffic else None,
-                       cosim=cosim)
+                       ego_driver="sumo" if model == "sumo" else "path", cosim=cfg.cosim())
     rec = cfg.recording
     if model == "expert":
         return env, lambda ego: run_episode(env, _expert_agent, ego, rec)
