@@ -271,7 +271,21 @@ def test_the_free_prediction_is_how_the_simulation_moves_a_handed_over_vehicle()
             assert s_new <= max(cap, s) and s_new >= s  # never ahead of the schedule, never backwards
             s = s_new
             path.append(min(s, p.length))
-        assert np.allclose(pose, np.column_stack(p.poses(np.array(path))), atol=1e-9)
+        assert np.array_equal(pose, np.column_stack(p.poses(np.array(path))))  # bit for bit
+
+
+def test_the_forward_search_finds_the_binary_searchs_segment_and_path_pose_is_recorded_path_pose() -> None:
+    from shail_sumo.features.reactive import _walk, path_pose
+
+    rng = np.random.default_rng(5)
+    for _ in range(100):
+        p = _random_path(rng)
+        xs = np.sort(rng.uniform(-1.0, p.length + 1.0, 40))
+        j = K._locate(float(xs[0]), p.s)
+        for x in xs.tolist():
+            j = _walk(j, x, p.s)
+            assert j == K._locate(x, p.s)
+            assert path_pose(p.s, p.x, p.y, p.heading, x) == p.pose(x)
 
 
 def test_path_conflicts_see_leaders_and_crossers_but_not_followers() -> None:
@@ -311,3 +325,14 @@ def test_path_conflicts_see_leaders_and_crossers_but_not_followers() -> None:
     minor = path_conflicts(p.s, p.x, p.y, p.heading, 24.0, 12.0, 4.5, 1.8, ahead, np.concatenate([me, cross]), ok[:2],
                            speed[:2], size[0][:2], size[1][:2], ht, 0, 0.3, 0.0, 0.5, False)
     assert np.isfinite(minor[1, 0])  # on a minor link it yields
+    from shail_sumo.features.reactive import _centre_boxes, _path_conflicts
+
+    pair = np.concatenate([me, cross])
+    for may_pass, passed in ((True, True), (False, False)):  # only passing first makes the right of way count
+        res, was_passed = _path_conflicts(p.s, p.x, p.y, p.heading, 24.0, 12.0, 4.5, 1.8, ahead, pair, ok[:2],
+                                          speed[:2], size[0][:2], size[1][:2], _centre_boxes(pair, ok[:2]), ht, 0,
+                                          0.3, 0.0, 0.5, may_pass)
+        assert was_passed == passed and np.array_equal(res, fast if may_pass else minor)
+    res, was_passed = _path_conflicts(p.s, p.x, p.y, p.heading, 10.0, 5.0, 4.5, 1.8, ahead, o_pose, ok, speed, *size,
+                                      _centre_boxes(o_pose, ok), ht, 0, 0.3, 0.0, 0.5, True)
+    assert not was_passed  # the crosser binds: the same with or without the right of way

@@ -33,6 +33,17 @@ DV_BAND = 1.0
 
 
 @njit(cache=True, nogil=True)
+def _walk(j: int, x: float, xp: np.ndarray) -> int:
+    """:func:`_locate` of ``x`` in ``xp`` (strictly ascending) searched forward from ``j``, the
+    segment of a value no larger than ``x`` (-1: before the start): the same index, found in a few
+    steps along a sequence of ascending ``x``."""
+    n = xp.shape[0]
+    while j + 1 < n and xp[j + 1] <= x:
+        j += 1
+    return j
+
+
+@njit(cache=True, nogil=True)
 def _band(x: float, band: float) -> float:
     if x > band:
         return x - band
@@ -78,6 +89,18 @@ def predict_on_path(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarr
     return out, on
 
 
+@njit(cache=True, nogil=True)
+def future_on_schedule(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s_frames: np.ndarray,
+                       v_frames: np.ndarray, j: int, s_now: float, v_now: float, hf: np.ndarray, dt: float,
+                       lag_band: float, dv_band: float) -> tuple[np.ndarray, np.ndarray, bool]:
+    """:func:`predict_on_path` of a controlled vehicle at frame index ``j`` of its recorded
+    schedule (``s_frames``/``v_frames``, :func:`schedule_at`), and whether it is off that schedule
+    (lag or speed deficit beyond its band) now."""
+    s_rec, v_rec, sched = schedule_at(s_frames, v_frames, j, hf)
+    pose, on = predict_on_path(ps, px, py, ph, s_now, v_now, s_rec, v_rec, sched, hf, dt, lag_band, dv_band)
+    return pose, on, abs(s_rec - s_now) > lag_band or abs(v_rec - v_now) > dv_band
+
+
 #: a handed-over vehicle's free driving: it approaches the speed recorded at its place (at least
 #: FREE_MIN_SPEED) with FREE_ACCEL / FREE_DECEL (m/s, m/s^2)
 FREE_ACCEL = 3.0
@@ -90,9 +113,13 @@ def free_speed(s: float, v: float, s_frames: np.ndarray, v_frames: np.ndarray, d
     """A handed-over vehicle's speed after one step (``dt``) of free driving from arc length ``s`` and
     speed ``v``: towards the speed recorded where it is (first passage of ``s`` in the recorded arc
     lengths per frame ``s_frames``, speeds ``v_frames``)."""
-    n = s_frames.shape[0]
-    k = np.searchsorted(s_frames, s)
-    vf = max(v_frames[min(k, n - 1)], FREE_MIN_SPEED)
+    return _free_speed_at(np.searchsorted(s_frames, s), v, v_frames, dt)
+
+
+@njit(cache=True, nogil=True)
+def _free_speed_at(k: int, v: float, v_frames: np.ndarray, dt: float) -> float:
+    """:func:`free_speed` with the first passage ``k`` (``np.searchsorted(s_frames, s)``) found."""
+    vf = max(v_frames[min(k, v_frames.shape[0] - 1)], FREE_MIN_SPEED)
     if vf > v:
         return min(vf, v + FREE_ACCEL * dt)
     return max(vf, v - FREE_DECEL * dt)
@@ -175,6 +202,38 @@ def advance_all(s: np.ndarray, v: np.ndarray, ks: np.ndarray, j_next: np.ndarray
 
 
 @njit(cache=True, nogil=True)
+def path_pose(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s: float) -> tuple[float, float, float]:
+    """``RecordedPath.pose``: (x, y, heading) at arc length ``s``, clamped to the path; the same
+    arithmetic, so the same numbers."""
+    n = ps.shape[0]
+    if s <= 0.0 or n == 1:
+        return px[0], py[0], ph[0]
+    if s >= ps[n - 1]:
+        return px[n - 1], py[n - 1], ph[n - 1]
+    i = _locate(s, ps)
+    s0 = ps[i]
+    u = (s - s0) / (ps[i + 1] - s0)
+    return px[i] + u * (px[i + 1] - px[i]), py[i] + u * (py[i + 1] - py[i]), ph[i] + u * (ph[i + 1] - ph[i])
+
+
+@njit(cache=True, nogil=True)
+def advance_all_poses(s: np.ndarray, v: np.ndarray, ks: np.ndarray, j_next: np.ndarray, s_off: np.ndarray,
+                      s_all: np.ndarray, v_all: np.ndarray, cons: np.ndarray, rows: np.ndarray,
+                      v_follow: np.ndarray, stop_decel: float, a_max: float, dt: float, offsets: np.ndarray,
+                      points: np.ndarray) -> np.ndarray:
+    """:func:`advance_all`, and where each vehicle then is (:func:`path_pose`; paths packed as in
+    :func:`predict_free_many`): (n, 5) arc length, speed, x, y, heading."""
+    s_new, v_new = advance_all(s, v, ks, j_next, s_off, s_all, v_all, cons, rows, v_follow, stop_decel, a_max, dt)
+    out = np.empty((ks.shape[0], 5))
+    for i in range(ks.shape[0]):
+        k = ks[i]
+        a, b = offsets[k], offsets[k + 1]
+        x, y, h = path_pose(points[0, a:b], points[1, a:b], points[2, a:b], points[3, a:b], s_new[i])
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4] = s_new[i], v_new[i], x, y, h
+    return out
+
+
+@njit(cache=True, nogil=True)
 def predict_free(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s_now: float, v_now: float,
                  s_frames: np.ndarray, v_frames: np.ndarray, j_now: int, hf: np.ndarray,
                  dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -189,15 +248,21 @@ def predict_free(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray,
     nf = s_frames.shape[0]
     s, v = s_now, v_now
     step = 0
+    # s never decreases, so the first passage of s (np.searchsorted(s_frames, s); s_frames is
+    # non-decreasing) and the path segment are searched forward from the last ones
+    k = np.searchsorted(s_frames, s)
+    j = -1
     for h in range(n):
         while step < hf[h]:
             jj = j_now + step + 1
             cap = s_frames[jj] if jj < nf else np.inf
-            s, v = schedule_step(s, v, free_speed(s, v, s_frames, v_frames, dt), cap, dt)
+            while k < nf and s_frames[k] < s:
+                k += 1
+            s, v = schedule_step(s, v, _free_speed_at(k, v, v_frames, dt), cap, dt)
             step += 1
         x = min(s, s_end)
         on[h] = x < s_end - 1e-6
-        j = _locate(x, ps)
+        j = _locate(x, ps) if j < 0 else _walk(j, x, ps)
         out[h, 0] = _interp_at(j, x, ps, px)
         out[h, 1] = _interp_at(j, x, ps, py)
         out[h, 2] = _interp_at(j, x, ps, ph)
@@ -397,10 +462,10 @@ def _first_touch(qx: np.ndarray, qy: np.ndarray, ahead: np.ndarray, lim: float, 
 
 
 @njit(cache=True, nogil=True)
-def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
-                   length: float, width: float, ahead: np.ndarray, o_pose: np.ndarray, o_ok: np.ndarray,
-                   o_speed: np.ndarray, o_len: np.ndarray, o_wid: np.ndarray, ht: np.ndarray, me: int,
-                   margin: float, accel: float, slack: float, may_pass: bool) -> np.ndarray:
+def _path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
+                    length: float, width: float, ahead: np.ndarray, o_pose: np.ndarray, o_ok: np.ndarray,
+                    o_speed: np.ndarray, o_len: np.ndarray, o_wid: np.ndarray, o_box: np.ndarray, ht: np.ndarray,
+                    me: int, margin: float, accel: float, slack: float, may_pass: bool) -> tuple[np.ndarray, bool]:
     """What one vehicle on its recorded path (``ps``..``ph``, at arc length ``s0``, speed ``v``,
     size ``length`` x ``width``) must respect ahead: per other vehicle ``o`` (row ``me`` is itself)
     with poses ``o_pose`` (n_o, H, 3) at the times ``ht`` (``ht[0] = 0``: now) where ``o_ok``, its
@@ -411,11 +476,14 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
     binds. An occupation now always binds; a future one binds unless ``may_pass`` (the vehicle has
     the right of way there) and it could pass the point first (accelerating with ``accel`` from
     ``v``, at constant speed for ``accel`` 0, its rear past ``o``'s width, ``slack`` seconds before
-    ``o`` arrives). Vehicles behind it heading its way (followers) never bind.
-    Returns (n_o, 2): gap, leader speed."""
+    ``o`` arrives). Vehicles behind it heading its way (followers) never bind. ``o_box`` (n_o, 4):
+    the least and greatest x and y of each other's centres where ``o_ok`` (:func:`_centre_boxes`).
+    Returns (n_o, 2): gap, leader speed; and whether a future occupation was passed by
+    ``may_pass`` (else the result is the same without it)."""
     n_o = o_pose.shape[0]
     n_h = ht.shape[0]
     out = np.empty((n_o, 2))
+    passed = False
     s_end = ps[ps.shape[0] - 1]
     sc = min(max(s0, 0.0), s_end)
     j0 = _locate(sc, ps)
@@ -433,6 +501,7 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
     qh = np.empty(n_a)
     n_p = ps.shape[0]
     xe, ye, he = px[n_p - 1], py[n_p - 1], ph[n_p - 1]
+    j = _locate(max(s0 + ahead[0], 0.0), ps) if n_a else -1
     for i in range(n_a):
         x = max(s0 + ahead[i], 0.0)
         if x > s_end:
@@ -440,7 +509,7 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
             qy[i] = ye + (x - s_end) * math.sin(he)
             qh[i] = he
             continue
-        j = _locate(x, ps)
+        j = _walk(j, x, ps)  # the look-ahead ascends
         qx[i] = _interp_at(j, x, ps, px)
         qy[i] = _interp_at(j, x, ps, py)
         qh[i] = _interp_at(j, x, ps, ph)
@@ -456,6 +525,8 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
             if dx * c0 + dy * s0_ < 0.0 and math.cos(o_pose[o, 0, 2] - h0) > 0.5:
                 continue  # a follower
         o_r = 0.5 * math.hypot(o_len[o], o_wid[o])
+        if o_box[o, 1] < bx0 - o_r or o_box[o, 0] > bx1 + o_r or o_box[o, 3] < by0 - o_r or o_box[o, 2] > by1 + o_r:
+            continue  # the test below fails at every time
         for h in range(n_h):
             if not o_ok[o, h]:
                 continue
@@ -474,32 +545,64 @@ def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarra
                 else:
                     t_clear = d_clear / v if v > 0.1 else np.inf
                 if ht[h] > t_clear + slack:
+                    passed = True
                     break  # it passes that point before the other arrives
             out[o, 0] = gap
             out[o, 1] = max(0.0, o_speed[o, h] * math.cos(oh - qh[i]))
             break
-    return out
+    return out, passed
 
 
 @njit(cache=True, nogil=True)
-def conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
-                  offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
-                  ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
-                  may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
-                  hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
-                  trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
-                  width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
-                  slack: float) -> np.ndarray:
+def path_conflicts(ps: np.ndarray, px: np.ndarray, py: np.ndarray, ph: np.ndarray, s0: float, v: float,
+                   length: float, width: float, ahead: np.ndarray, o_pose: np.ndarray, o_ok: np.ndarray,
+                   o_speed: np.ndarray, o_len: np.ndarray, o_wid: np.ndarray, ht: np.ndarray, me: int,
+                   margin: float, accel: float, slack: float, may_pass: bool) -> np.ndarray:
+    """What one vehicle on its recorded path must respect ahead (:func:`_path_conflicts`, which
+    documents the arguments): (n_o, 2) gap, leader speed."""
+    return _path_conflicts(ps, px, py, ph, s0, v, length, width, ahead, o_pose, o_ok, o_speed, o_len, o_wid,
+                           _centre_boxes(o_pose, o_ok), ht, me, margin, accel, slack, may_pass)[0]
+
+
+@njit(cache=True, nogil=True)
+def _centre_boxes(pose: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """Per vehicle the least and greatest x, y of its centres ``pose`` (n, H, 3) where ``ok``
+    (n, 4: x min, x max, y min, y max; an empty box where none is)."""
+    box = np.empty((pose.shape[0], 4))
+    for o in range(pose.shape[0]):
+        box[o, 0], box[o, 1], box[o, 2], box[o, 3] = np.inf, -np.inf, np.inf, -np.inf
+        for h in range(pose.shape[1]):
+            if ok[o, h]:
+                box[o, 0] = min(box[o, 0], pose[o, h, 0])
+                box[o, 1] = max(box[o, 1], pose[o, h, 0])
+                box[o, 2] = min(box[o, 2], pose[o, h, 1])
+                box[o, 3] = max(box[o, 3], pose[o, h, 1])
+    return box
+
+
+@njit(cache=True, nogil=True)
+def _conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
+                   offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
+                   ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
+                   may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
+                   hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
+                   trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
+                   width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
+                   slack: float) -> tuple[np.ndarray, np.ndarray]:
     """:func:`path_conflicts` of every handed-over vehicle (tracks ``ks`` at ``s``, ``v``, frame
     indices ``j``, sizes ``r_len``/``r_wid``, ``may_pass`` each) against every other vehicle at the
     frames ``frame + hf``: the ego by its prediction (``e_pose``/``e_on``, size, speed), the
     handed-over ones by :func:`predict_free`, the replayed ones of the frame (rows ``start:stop``
     whose track is not ``hidden``) by their recorded futures. Paths and schedules packed as in
     :func:`predict_free_many`. Returns (n, 1 + n + replayed, 2): gap and leader speed, others in
-    that order."""
+    that order; and per handed-over vehicle whether ``may_pass`` changed its result
+    (:func:`_path_conflicts`)."""
     n_r = ks.shape[0]
     n_h = hf.shape[0]
-    r_pose, r_on = predict_free_many(offsets, points, s_off, s_all, v_all, ks, s, v, j, hf, dt)
+    if n_r > 1:
+        r_pose, r_on = predict_free_many(offsets, points, s_off, s_all, v_all, ks, s, v, j, hf, dt)
+    else:  # a lone handed-over vehicle's own prediction is never looked at (path_conflicts skips ``me``)
+        r_pose, r_on = np.zeros((n_r, n_h, 3)), np.zeros((n_r, n_h), np.bool_)
     rk, p_pose, p_ok, p_speed = replayed_futures(start, stop, row_track, hidden, frame, hf, first_frame, last_frame,
                                                  trk_start, trk_x, trk_y, trk_h, trk_v)
     n_p = rk.shape[0]
@@ -524,14 +627,53 @@ def conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: flo
         o_speed[1 + n_r + i] = p_speed[i]
         o_len[1 + n_r + i], o_wid[1 + n_r + i] = length[rk[i]], width[rk[i]]
     ht = hf * dt
+    o_box = _centre_boxes(o_pose, o_ok)
     out = np.empty((n_r, n_o, 2))
+    passed = np.zeros(n_r, np.bool_)
     for i in range(n_r):
         k = ks[i]
         a, b = offsets[k], offsets[k + 1]
-        out[i] = path_conflicts(points[0, a:b], points[1, a:b], points[2, a:b], points[3, a:b], s[i], v[i], r_len[i],
-                                r_wid[i], ahead, o_pose, o_ok, o_speed, o_len, o_wid, ht, 1 + i, margin, accel, slack,
-                                may_pass[i])
-    return out
+        out[i], passed[i] = _path_conflicts(points[0, a:b], points[1, a:b], points[2, a:b], points[3, a:b], s[i], v[i],
+                                            r_len[i], r_wid[i], ahead, o_pose, o_ok, o_speed, o_len, o_wid, o_box,
+                                            ht, 1 + i, margin, accel, slack, may_pass[i])
+    return out, passed
+
+
+@njit(cache=True, nogil=True)
+def conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
+                  offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
+                  ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
+                  may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
+                  hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
+                  trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
+                  width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
+                  slack: float) -> np.ndarray:
+    """:func:`path_conflicts` of every handed-over vehicle against every other vehicle
+    (:func:`_conflicts_all`, which documents the arguments): (n, 1 + n + replayed, 2) gap and leader
+    speed."""
+    return _conflicts_all(e_pose, e_on, e_len, e_wid, e_v, offsets, points, s_off, s_all, v_all, ks, s, v, j, r_len,
+                          r_wid, may_pass, start, stop, row_track, hidden, frame, hf, first_frame, last_frame,
+                          trk_start, trk_x, trk_y, trk_h, trk_v, length, width, ahead, dt, margin, accel, slack)[0]
+
+
+@njit(cache=True, nogil=True)
+def conflicts_binding(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
+                      offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray,
+                      v_all: np.ndarray, ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray,
+                      r_len: np.ndarray, r_wid: np.ndarray, may_pass: np.ndarray, start: int, stop: int,
+                      row_track: np.ndarray, hidden: np.ndarray, frame: int, hf: np.ndarray, first_frame: np.ndarray,
+                      last_frame: np.ndarray, trk_start: np.ndarray, trk_x: np.ndarray, trk_y: np.ndarray,
+                      trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray, width: np.ndarray, ahead: np.ndarray,
+                      dt: float, margin: float, accel: float, slack: float) -> tuple:
+    """:func:`conflicts_all` and its :func:`binding_constraints` in one call: (cons, rows, cols,
+    passed), ``passed`` per vehicle whether ``may_pass`` changed its constraints (so that the caller
+    needs to know ``may_pass`` only for those)."""
+    cons, passed = _conflicts_all(e_pose, e_on, e_len, e_wid, e_v, offsets, points, s_off, s_all, v_all, ks, s, v, j,
+                                  r_len, r_wid, may_pass, start, stop, row_track, hidden, frame, hf, first_frame,
+                                  last_frame, trk_start, trk_x, trk_y, trk_h, trk_v, length, width, ahead, dt, margin,
+                                  accel, slack)
+    rows, cols = binding_constraints(cons)
+    return cons, rows, cols, passed
 
 
 @njit(cache=True, nogil=True)

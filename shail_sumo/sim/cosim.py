@@ -50,13 +50,12 @@ from shail_sumo.features.kernels import (
 from shail_sumo.features.reactive import (
     DV_BAND,
     LAG_BAND,
-    advance_all,
-    binding_constraints,
+    advance_all_poses,
     box_meets_any,
     conflicts_all,
+    conflicts_binding,
+    future_on_schedule,
     handover_all,
-    predict_on_path,
-    schedule_at,
 )
 from shail_sumo.features.safety import (
     PENETRATION_TOL,
@@ -200,6 +199,7 @@ class CoSimulation(SumoTraffic):
         self.rec = rec
         self._frame_moves = self._frames_cache.setdefault(recording, {})
         self.ego_k = k
+        self._ego_first_frame = int(rec.first_frame[k])
         self.ego_id = int(ego_id)
         self.ego_path = rec.path(self.ego_id)
         _, v0 = rec.expert_for(self.ego_id)
@@ -555,10 +555,8 @@ class CoSimulation(SumoTraffic):
             e_pose[:, 0], e_pose[:, 1], e_pose[:, 2] = self._ego_prediction(hf * DT)
             return e_pose, np.ones(len(hf), bool), False
         p = self.ego_path
-        s_rec, v_rec, sched = schedule_at(p.s_at_frame, p.speed_at_frame, f - int(self.rec.first_frame[self.ego_k]), hf)
-        e_pose, e_on = predict_on_path(p.s, p.x, p.y, p.heading, self.ego_s, self.ego_v, s_rec, v_rec, sched, hf, DT,
-                                       LAG_BAND, DV_BAND)
-        return e_pose, e_on, abs(s_rec - self.ego_s) > LAG_BAND or abs(v_rec - self.ego_v) > DV_BAND
+        return future_on_schedule(p.s, p.x, p.y, p.heading, p.s_at_frame, p.speed_at_frame,
+                                  f - self._ego_first_frame, self.ego_s, self.ego_v, hf, DT, LAG_BAND, DV_BAND)
 
     def _group_arrays(self) -> dict:
         """The handed-over vehicles in their order, their track indices, track ids (array and
@@ -682,11 +680,15 @@ class CoSimulation(SumoTraffic):
         info = self.rec.vehicles.get(int(self.rec.track_ids[k]))
         return float(info.vtype.get("minGap", 2.5)) if info else 2.5
 
-    def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None) -> np.ndarray:
+    def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None,
+                   may_pass: np.ndarray | None = None) -> np.ndarray | tuple:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
         vehicle, the ego and the handed-over ones by their predictions, the replayed ones by their
         recorded futures, over ``horizon_s`` from frame ``f`` (:func:`conflicts_all`); ``s_now`` and
-        ``v_now``: the handed-over vehicles' arc lengths and speeds, when the caller has them."""
+        ``v_now``: the handed-over vehicles' arc lengths and speeds, when the caller has them. Each
+        vehicle may pass a point first where it has the right of way (:meth:`_approaches_minor_link`);
+        given ``may_pass`` instead, the result is :func:`conflicts_binding`'s (the binding
+        constraints too, and where ``may_pass`` changed them)."""
         rec = self.rec
         sl = self._rows
         hf = self._hf_conf
@@ -696,15 +698,18 @@ class CoSimulation(SumoTraffic):
         if s_now is None:
             s_now = np.array([r.s for r in group])
             v_now = np.array([r.v for r in group])
-        may_pass = np.array([not self._approaches_minor_link(r.vid) for r in group])
+        binding = may_pass is not None
+        if not binding:
+            may_pass = np.array([not self._approaches_minor_link(r.vid) for r in group])
         offsets, points = rec.flat_paths
         s_off, s_all, v_all = rec.flat_schedules
         cfg = self.config
-        return conflicts_all(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_v, offsets, points, s_off, s_all,
-                             v_all, ks, s_now, v_now, f - rec.first_frame[ks], g["length"], g["width"], may_pass,
-                             sl.start, sl.stop, rec.row_track, self._hidden, f, hf, rec.first_frame, rec.last_frame,
-                             rec.trk_start, rec.trk_x, rec.trk_y, rec.trk_h, rec.trk_v, rec.length, rec.width,
-                             self._ahead, DT, 0.3, cfg.pass_accel, cfg.pass_slack_s)
+        kernel = conflicts_binding if binding else conflicts_all
+        return kernel(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_v, offsets, points, s_off, s_all, v_all, ks,
+                      s_now, v_now, f - rec.first_frame[ks], g["length"], g["width"], may_pass, sl.start, sl.stop,
+                      rec.row_track, self._hidden, f, hf, rec.first_frame, rec.last_frame, rec.trk_start, rec.trk_x,
+                      rec.trk_y, rec.trk_h, rec.trk_v, rec.length, rec.width, self._ahead, DT, 0.3, cfg.pass_accel,
+                      cfg.pass_slack_s)
 
     def _approaches_minor_link(self, vid: str) -> bool:
         """Whether SUMO has the vehicle on a lane whose link into the next junction, within the
@@ -741,15 +746,22 @@ class CoSimulation(SumoTraffic):
         group, ks = g["group"], g["ks"]
         s_now = np.array([r.s for r in group])
         v_now = np.array([r.v for r in group])
-        cons = self._conflicts(self.frame, s_now, v_now)
-        rows, cols = binding_constraints(cons)
+        # first as if every vehicle had the right of way; SUMO is asked where that changed anything
+        may_pass = np.ones(len(group), bool)
+        cons, rows, cols, passed = self._conflicts(self.frame, s_now, v_now, may_pass)
+        if passed.any():
+            minor = [i for i in np.flatnonzero(passed).tolist() if self._approaches_minor_link(group[i].vid)]
+            if minor:
+                may_pass[minor] = False
+                cons, rows, cols, _ = self._conflicts(self.frame, s_now, v_now, may_pass)
         follow = self.t.vehicle.getFollowSpeed
         # SUMO's car-following models take the gap net of minGap (IDM's s0); libsumo's getFollowSpeed
         # needs a lane, which every placed vehicle has (KEEP_ROUTE)
         v_follow = np.array([follow(group[i].vid, group[i].v, max(cons[i, o, 0] - group[i].min_gap, 0.0),
                                     cons[i, o, 1], cfg.leader_decel) for i, o in zip(rows.tolist(), cols.tolist())])
         s_off, s_all, v_all = rec.flat_schedules
-        s_new, v_new = advance_all(s_now, v_now, ks, self.frame + 1 - rec.first_frame[ks], s_off, s_all, v_all, cons,
-                                   rows, v_follow.reshape(-1), cfg.stop_decel, A_MAX, DT)
-        for r, s1, v1 in zip(group, s_new.tolist(), v_new.tolist()):
-            r.move(s1, v1, (v1 - r.v) / DT)
+        offsets, points = rec.flat_paths
+        new = advance_all_poses(s_now, v_now, ks, self.frame + 1 - rec.first_frame[ks], s_off, s_all, v_all, cons,
+                                rows, v_follow.reshape(-1), cfg.stop_decel, A_MAX, DT, offsets, points)
+        for r, (s1, v1, x1, y1, h1) in zip(group, new.tolist()):
+            r.move(s1, v1, (v1 - r.v) / DT, (x1, y1, h1))

@@ -105,9 +105,11 @@ class _Reactive:
     def __post_init__(self) -> None:
         self.row = (*self.pose, self.v, self.length, self.width)
 
-    def move(self, s: float, v: float, a: float) -> None:
+    def move(self, s: float, v: float, a: float, pose: tuple[float, float, float] | None = None) -> None:
+        """To arc length ``s`` with speed ``v`` and acceleration ``a``; ``pose``: ``path.pose(s)``
+        when the caller has it."""
         self.s, self.v, self.a = s, v, a
-        self.pose = pose = self.path.pose(s)
+        self.pose = pose = self.path.pose(s) if pose is None else pose
         self.row = (*pose, v, self.length, self.width)
 
 
