@@ -121,6 +121,15 @@ class RightOfWay:
 
 
 @dataclass(frozen=True)
+class AllWayStop:
+    """An ``all_way_stop`` regulatory element: every vehicle on one of its ``lanelets`` (its
+    ``yield`` members, the approaches with a stop line) stops, then goes in the order of arrival."""
+
+    id: int
+    lanelets: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class LaneletMap:
     """Everything the converter needs from a Lanelet2 map."""
 
@@ -134,6 +143,7 @@ class LaneletMap:
     skipped: Mapping[str, int]  # what was skipped and why, counted
     #: defects of regulatory elements that cost a member or an element, not the map (one line each)
     warnings: tuple[str, ...] = ()
+    all_way_stops: tuple[AllWayStop, ...] = ()
 
     def counts(self) -> dict[str, int]:
         return {
@@ -234,6 +244,7 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
     speed_of_reg: dict[int, float] = {}
     traffic_signs: dict[int, str] = {}
     rows: list[RightOfWay] = []
+    stops: list[tuple[int, tuple[int, ...]]] = []
     warnings: list[str] = []
     lanelet_ids = {int(r.get("id")) for r, _ in raw_lanelets}
 
@@ -270,6 +281,9 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
                                    tuple(members["ref_line"])))
         else:
             traffic_signs[rid] = sub
+            if sub == "all_way_stop":
+                stops.append((rid, tuple(int(m.get("ref")) for m in r.iterfind("member")
+                                         if m.get("role") == "yield" and m.get("type", "relation") == "relation")))
             if sub == "speed_limit":
                 v = _parse_speed(tags.get("sign_type", ""))
                 if v is not None:
@@ -312,7 +326,15 @@ def read_lanelet_map(path: str | os.PathLike[str], origin: Origin = Origin(), st
         RightOfWay(r.id, tuple(x for x in r.priority if x in lanelets), tuple(x for x in r.yield_ if x in lanelets), r.ref_lines)
         for r in rows
     ]
-    return LaneletMap(p, origin, node_xy, ways, lanelets, tuple(rows), traffic_signs, dict(skipped), tuple(warnings))
+    all_way = []
+    for rid, members in stops:
+        kept = tuple(x for x in members if x in lanelets)
+        if kept:
+            all_way.append(AllWayStop(rid, kept))
+        else:
+            warnings.append(f"{p.name}: all_way_stop element {rid} names no vehicle lanelet as 'yield'; ignored")
+    return LaneletMap(p, origin, node_xy, ways, lanelets, tuple(rows), traffic_signs, dict(skipped), tuple(warnings),
+                      tuple(all_way))
 
 
 def _reversed(w: Way) -> Way:

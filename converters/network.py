@@ -535,7 +535,54 @@ def _emit(
         pts = np.concatenate(pts_list)
         centre = pts.mean(axis=0)
         nodes[nid] = {"x": float(centre[0]), "y": float(centre[1]), "kind": node_kind[nid], "points": pts}
+    for stop in m.all_way_stops:
+        for nid in _all_way_stop_nodes(stop.lanelets, where, pieces, edges, nodes, node_id):
+            nodes[nid]["type"] = "allway_stop"
+            nodes[nid].setdefault("all_way_stop", []).append(stop.id)
     return NetworkBuild(units, where, pieces, node_of, edges, connections, nodes, row_out, succ)
+
+
+#: an all-way stop's junction lies at most this far (m) past a stop line whose own junction only
+#: splits the approach (one incoming edge: nothing to stop for there)
+ALL_WAY_STOP_REACH = 30.0
+
+
+def _all_way_stop_nodes(lanelets: Sequence[int], where: dict[int, tuple[int, int]], pieces: list[list[Piece]],
+                        edges: dict[str, dict], nodes: dict[str, dict], node_id: Callable[[object], str]) -> set[str]:
+    """The junctions an all-way stop governs: where each of its ``lanelets`` (the approaches with a
+    stop line) ends, or, where that junction only splits the approach (one incoming edge), the first
+    junctions downstream where streams meet (two or more incoming edges), within
+    :data:`ALL_WAY_STOP_REACH` of the stop line."""
+    incoming: dict[str, set[str]] = defaultdict(set)
+    outgoing: dict[str, list[str]] = defaultdict(list)
+    for eid, e in edges.items():
+        incoming[e["to"]].add(eid)
+        outgoing[e["from"]].append(eid)
+
+    def length(eid: str) -> float:
+        return float(np.sum(np.hypot(*np.diff(edges[eid]["shape"], axis=0).T)))
+
+    found: set[str] = set()
+    for lid in lanelets:
+        if lid not in where:
+            continue
+        ui = where[lid][0]
+        last = pieces[ui][-1]
+        start = node_id(("J", ui, last.index)) if last.junction else edges[last.edge_id]["to"]
+        meeting: set[str] = set()
+        frontier, seen = [(start, 0.0)], {start}
+        while frontier:
+            nid, dist = frontier.pop()
+            if len(incoming[nid]) > 1 or nid == start and not outgoing[nid]:
+                meeting.add(nid)
+                continue
+            for eid in outgoing[nid]:
+                to, d = edges[eid]["to"], dist + length(eid)
+                if d <= ALL_WAY_STOP_REACH and to not in seen:
+                    seen.add(to)
+                    frontier.append((to, d))
+        found.update(n for n in (meeting or {start}) if nodes[n]["kind"] == "junction")
+    return found
 
 
 def _trace(

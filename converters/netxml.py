@@ -56,7 +56,7 @@ def write_plain_xml(build: NetworkBuild, prefix: Path, prohibitions: Sequence[Pr
     elements after the connections); returns the paths."""
     nod = etree.Element("nodes")
     for nid, n in build.nodes.items():
-        attrs = {"id": nid, "x": f"{n['x']:.3f}", "y": f"{n['y']:.3f}", "type": "priority"}
+        attrs = {"id": nid, "x": f"{n['x']:.3f}", "y": f"{n['y']:.3f}", "type": n.get("type", "priority")}
         if n["kind"] == "junction":
             attrs["shape"] = _fmt_shape(_hull(n["points"]))
             attrs["rightOfWay"] = "edgePriority"

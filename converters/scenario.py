@@ -250,6 +250,7 @@ def _convert_into(req: ConvertRequest, work: Path, say: Progress) -> dict:
             "right_of_way": [_jsonable(r) for r in build.right_of_way],
             "right_of_way_warnings": list(build.right_of_way_warnings),
             **({"right_of_way_kept_roads": list(build.kept_roads)} if build.kept_roads else {}),
+            "all_way_stops": _all_way_stop_records(lmap, build),
             "inferred_connections": _inferred_records(build, used_by, turned_by),
             "netconvert_warnings": warnings,
             "edges": {eid: [ln.lanelet for ln in lanes] for eid, lanes in net.edges.items()},
@@ -346,6 +347,14 @@ def _turns(results: dict[int, list[MatchResult]], build, net: SumoNet) -> tuple[
     turns = [MidRoadTurn(la, float(np.median([t[0] for t in v])), lb, float(np.median([t[1] for t in v])), v[0][2])
              for (la, lb), v in sorted(found.items())]
     return turns, by
+
+
+def _all_way_stop_records(lmap, build) -> list[dict]:
+    """Per ``all_way_stop`` element of the map: its approach lanelets and the junctions it makes
+    SUMO ``allway_stop`` junctions (every vehicle stops there, then goes in the order of arrival)."""
+    return [{"id": s.id, "lanelets": list(s.lanelets),
+             "junctions": sorted(nid for nid, n in build.nodes.items() if s.id in n.get("all_way_stop", ()))}
+            for s in lmap.all_way_stops]
 
 
 def _inferred_records(build, used_by: dict[tuple, list[str]], turned_by: dict[tuple[int, int], list[str]]) -> list[dict]:

@@ -281,6 +281,10 @@ def print_summary(manifest: dict, out: Path) -> None:
               f"{net['counts']['connections']} connections; right of way {row_ok}/{len(rows)} elements carried"
               + (f" ({explicit} with explicit prohibitions)" if explicit else "")
               + f"; {len(net['netconvert_warnings'])} netconvert warnings (in manifest.json)")
+    for stop in net.get("all_way_stops", []):
+        where = ", ".join(stop["junctions"]) or "no junction (its approaches end nowhere shared)"
+        con.print(f"all-way stop {stop['id']} (lanelets {', '.join(map(str, stop['lanelets']))}): "
+                  f"SUMO allway_stop junction {where}")
     kept = net.get("right_of_way_kept_roads", [])
     if kept:
         con.print(f"junctions kept apart for the right of way: the short roads of lanelets "

@@ -132,6 +132,16 @@ class TinyMap:
             self.lanelets[lid].regs.append(rid)
         return rid
 
+    def all_way_stop(self, yield_: Sequence[int], ref_lines: Sequence[int]) -> int:
+        """An all_way_stop element over the approach lanelets ``yield_`` (stop lines ``ref_lines``);
+        it is also added to the regulatory elements of its lanelets."""
+        rid = self._take("reg")
+        members = [("way", r, "ref_line") for r in ref_lines] + [("relation", y, "yield") for y in yield_]
+        self.relations[rid] = RelationSpec(members, (("subtype", "all_way_stop"), ("type", "regulatory_element")))
+        for lid in yield_:
+            self.lanelets[lid].regs.append(rid)
+        return rid
+
     def area(self, outer: Sequence[int], subtype: str = "keepout") -> int:
         aid = self._take("area")
         self.relations[aid] = RelationSpec([("way", w, "outer") for w in outer],
@@ -460,15 +470,17 @@ CROSS_ARM = 60.0  # approaches and exits reach this far from the centre (m)
 CROSS_WIDTH = 3.5
 
 
-def crossroads() -> tuple[TinyMap, CrossroadsIds]:
+def crossroads(all_way_stop: bool = False) -> tuple[TinyMap, CrossroadsIds]:
     """A four-arm junction whose two priority roads cross each other, the GL pattern: priority road 1
     runs west -> east, priority road 2 south -> north (through lanes, passages ``w_e`` and ``s_n``). The
     west and south approaches have a second, left-turn lane beside the through lane (one SUMO edge
     carries lanelets of both roles); each left turn yields to the other priority road, the east and
     north approaches (straight on) yield too: four yielding lanes with stop lines. The yields go round
     (the west approach yields to the south one, the south approach to the west one), which one
-    priority per edge cannot say. Lanes 3.5 m, right-hand traffic, junction box 24 m. Returns the map
-    and its lanelet ids."""
+    priority per edge cannot say. Lanes 3.5 m, right-hand traffic, junction box 24 m. With
+    ``all_way_stop`` the junction is an all-way stop instead (one element over all six approach lanes,
+    no right_of_way elements; ``right_of_way`` then holds that element's id). Returns the map and
+    its lanelet ids."""
     m = TinyMap("crossroads")
     c = np.array(CROSS_CENTRE)
     w, h, arm = CROSS_WIDTH, CROSS_HALF, CROSS_ARM
@@ -521,7 +533,8 @@ def crossroads() -> tuple[TinyMap, CrossroadsIds]:
         lw, rw = m.ways[m.lanelets[lid].left].nodes, m.ways[m.lanelets[lid].right].nodes
         return m.way([m.node(m.nodes[lw[-1]]), m.node(m.nodes[rw[-1]])], VIRTUAL)
 
-    rows = (
+    approaches = (w_through, w_left, s_through, s_left, e_in, n_in)
+    rows = (m.all_way_stop(approaches, [stop(lid) for lid in approaches]),) if all_way_stop else (
         m.right_of_way(priority=[s_n], yield_=[w_left], ref_line=stop(w_left)),
         m.right_of_way(priority=[w_e], yield_=[s_left], ref_line=stop(s_left)),
         m.right_of_way(priority=[s_n], yield_=[e_in], ref_line=stop(e_in)),

@@ -155,3 +155,46 @@ def test_an_element_whose_lanelet_no_connection_follows_is_warned(tmp_path: Path
     said = " ".join(capsys.readouterr().out.split())
     assert f"right of way not carried: right_of_way {element}: yield lanelet {side}" in said
     assert "right of way 1/2 elements carried" in said
+
+
+def test_an_all_way_stop_becomes_a_sumo_allway_stop_junction_where_every_vehicle_halts(tmp_path: Path) -> None:
+    """A four-arm junction under one all_way_stop element (Lanelet2's all-way stop: every approach
+    has a stop line): SUMO's ``allway_stop`` junction, so every link waits for its foes in the order of
+    arrival (state ``w``), the manifest and the summary name it, and a vehicle driving through halts
+    at the stop line before it enters, although nothing else is on the road."""
+    from shail_sumo.sim.session import SumoSession
+
+    m, ids = mf.crossroads(all_way_stop=True)
+    osm = m.write(tmp_path)
+    out = tmp_path / "scenario"
+    manifest = _convert(osm, out, "allway")
+    (stop,) = manifest["network"]["all_way_stops"]
+    assert stop["id"] == ids.right_of_way[0] and len(stop["junctions"]) == 1
+    assert sorted(stop["lanelets"]) == sorted([ids.w_through, ids.w_left, ids.s_through, ids.s_left, ids.e_in,
+                                               ids.n_in])
+    (junction,) = stop["junctions"]
+    root = etree.parse(str(out / "allway.net.xml")).getroot()
+    assert root.find(f"junction[@id='{junction}']").get("type") == "allway_stop"
+    states = {c.get("state") for c in root.iterfind("connection") if not c.get("from").startswith(":")
+              and root.find(f"edge[@id='{c.get('from')}']").get("to") == junction}
+    assert states == {"w"}
+    assert not any(j.get("type") == "allway_stop" for j in root.iterfind("junction") if j.get("id") != junction)
+    # SUMO halts a lone vehicle at the stop line, then lets it through
+    to_node = {e.get("id"): e.get("to") for e in root.iterfind("edge") if not e.get("id").startswith(":")}
+    w_edge = next(e for e in to_node if str(ids.w_through) in e.split("+"))
+    with SumoSession(out / "allway.net.xml") as s:
+        t = s.traci
+        route = list(t.simulation.findRoute(w_edge, str(ids.e_out)).edges)
+        (approach,) = [e for e in route if to_node[e] == junction]
+        t.route.add("r", route)
+        t.vehicle.add("v", "r", departSpeed="10", departLane="0")
+        speeds, passed = [], False
+        for _ in range(400):
+            t.simulationStep()
+            if "v" not in t.vehicle.getIDList():
+                break
+            road = t.vehicle.getRoadID("v")
+            if road == approach:
+                speeds.append(t.vehicle.getSpeed("v"))
+            passed |= road == str(ids.e_out)
+    assert passed and speeds and min(speeds) < 0.1 < max(speeds)

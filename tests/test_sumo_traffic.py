@@ -4,6 +4,7 @@ speed and SUMO drives it; on the embedded synthetic roundabout."""
 from __future__ import annotations
 
 import collections
+import json
 
 import numpy as np
 import pytest
@@ -184,3 +185,20 @@ def test_env_at_twice_the_demand_lets_in_twice_the_vehicles_and_the_cli_checks_t
         CoSimConfig(traffic_scale=2.0)
     bad = cli_in_process("evaluate", "--model", "idm", "--scenario", SCN, "--traffic-scale", "2", "--out", tmp_path / "o")
     assert bad.returncode == 2 and "--traffic sumo" in bad.stderr and not (tmp_path / "o").exists()
+
+
+def test_sumo_traffic_on_the_all_way_stop_intersection_lets_every_recorded_vehicle_in_and_out(shared_scenario) -> None:
+    """EP0 000 in SUMO-driven traffic: the map's all-way stop is a SUMO ``allway_stop`` junction, and
+    vehicles placed at their recorded entry on a passage that leads off their route (tracks 21, 23,
+    24, 27 enter inside the upstream junction on the passage to the right-turn lane, with a solid
+    line to the lane they need) are put on the passage their route goes on from: every recorded
+    vehicle enters, and those four arrive at their route's end."""
+    scenario = shared_scenario("DR_USA_Intersection_EP0", [0])
+    manifest = json.loads((scenario / "manifest.json").read_text())
+    (stop,) = manifest["network"]["all_way_stops"]
+    assert stop["junctions"]
+    sim = CoSimulation(scenario, [0], CoSimConfig(**TRAFFIC_MODES["sumo"]))
+    res = sim.drive_traffic(0)
+    assert all(v["entered_sumo_s"] is not None for v in res["vehicles"])
+    arrived = {v["track"] for v in res["vehicles"] if v["arrived_s"] is not None}
+    assert {21, 23, 24, 27} <= arrived

@@ -2,7 +2,8 @@
 :class:`~shail_sumo.sim.cosim.CoSimulation` that lets SUMO drive every other vehicle.
 
 A vehicle enters where and when it is first recorded in the episode, at its recorded speed, on its
-matched route (placed once with ``moveToXY``); from the next step on SUMO drives it with its default
+matched route (placed once with ``moveToXY``; on a lane or junction passage its route goes on from,
+:meth:`SumoTraffic._onto_continuing_lane`); from the next step on SUMO drives it with its default
 speed and lane-change modes (car following, the network's right of way, lane changes) at its own
 desired speed (:attr:`~shail_sumo.sim.data.RecordingData.desired_speed`) until it arrives. A vehicle
 whose entry is taken waits, as SUMO inserts vehicles. Its state is read back after every step.
@@ -218,6 +219,41 @@ class SumoTraffic:
             else:
                 self._drive(key, f0)
 
+    def _onto_continuing_lane(self, vid: str) -> None:
+        """A vehicle placed on a lane from which its route does not go on (its recorded pose lies
+        nearer to a lane that leads elsewhere, and a solid line or the junction keeps it from
+        changing lanes): onto the nearest lane from which it does, at the same place along it (on a
+        road, the same edge's; in a junction, another passage from the same edge into its next one)."""
+        t = self.t
+        veh = t.vehicle
+        lane = veh.getLaneID(vid)
+        if not lane:
+            return
+        best = veh.getBestLanes(vid)
+        going = {b[0] for b in best if b[4]}
+        if not going:
+            return
+        pos = veh.getLanePosition(vid)
+        if lane.startswith(":"):  # a junction's passage: those from the edge before it into a going lane
+            edge = veh.getRoute(vid)[veh.getRouteIndex(vid)]
+            options = [link[4] for i in range(t.edge.getLaneNumber(edge)) for link in t.lane.getLinks(f"{edge}_{i}")
+                       if link[0] in going and link[4]]
+        else:
+            if lane in going or not any(b[0] == lane for b in best):
+                return
+            options = sorted(going)
+        if not options or lane in options:
+            return
+        x, y = veh.getPosition(vid)
+
+        def miss(candidate: str) -> float:
+            cx, cy = t.simulation.convert2D(candidate.rsplit("_", 1)[0], min(pos, t.lane.getLength(candidate)),
+                                            int(candidate.rsplit("_", 1)[1]))
+            return math.hypot(cx - x, cy - y)
+
+        target = min(options, key=miss)
+        veh.moveTo(vid, target, min(pos, t.lane.getLength(target) - 0.01))
+
     def _read_driven(self) -> None:
         """After a step: the SUMO-driven traffic's states (front bumper -> centre), those placed this
         step handed to SUMO, and those that arrived at their route's end dropped."""
@@ -226,6 +262,7 @@ class SumoTraffic:
             veh.setSpeed(vid, -1.0)  # SUMO's own speed from now on
             veh.setSpeedMode(vid, SUMO_SPEED_MODE)
             veh.setLaneChangeMode(vid, SUMO_LANE_CHANGE_MODE)
+            self._onto_continuing_lane(vid)
         self._release.clear()
         ids = set(veh.getIDList())
         for k, r in list(self.reactive.items()):
