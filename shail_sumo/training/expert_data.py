@@ -130,7 +130,7 @@ def expert_data(scenario: str | os.PathLike[str], recording: int, observation: s
                                   z["collided"], np.full(len(z["act"]), recording, np.int64))
     data = generate_expert_data(scenario, recording, observation, time_limit_s)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp.npz")
+    tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp.npz")  # its own: evaluations run side by side
     np.savez(tmp, obs=data.obs, act=data.act, ego=data.ego, step=data.step, episode_start=data.episode_start,
              episode_ego=data.episode_ego, collided=data.collided, meta=np.array(json.dumps(meta, sort_keys=True)))
     tmp.replace(path)
