@@ -24,6 +24,7 @@ from shail_sumo.commands import (
     train_command,
 )
 from shail_sumo.errors import ShailSumoError
+from shail_sumo.paths import run_path
 
 DESCRIPTION = """\
 shail-sumo converts INTERACTION drone recordings (Lanelet2 maps and vehicle tracks) into SUMO
@@ -665,8 +666,9 @@ def _add_render(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ego", type=int, required=True, metavar="ID", help="track id of the ego")
     p.add_argument("--models", default="expert,idm", metavar="LIST",
                    help="baselines to draw: expert, idm, sumo (comma separated; '' for none)")
-    p.add_argument("--run", type=Path, action="append", default=[], help="a training run to draw (repeatable; "
-                                                                         "default: none)")
+    p.add_argument("--run", type=run_path, action="append", default=[], help="a training run to draw (repeatable; "
+                                                                             "'pretrained': the shipped SHAIL; "
+                                                                             "default: none)")
     p.add_argument("--out", type=Path, metavar="GIF",
                    help="the GIF (the strip goes beside it as .png); needed unless --gui")
     p.add_argument("--gui", action="store_true", help="watch the episode live in sumo-gui instead of writing files")

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Iterator, TypeVar
 
 from shail_sumo.errors import InputError
+from shail_sumo.paths import run_path
 
 if TYPE_CHECKING:
     from shail_sumo.evaluation.evaluate import EvalConfig
@@ -100,7 +101,8 @@ def add_model_source(p: argparse.ArgumentParser, required: bool, extra: tuple[st
                      help="expert: the recorded accelerations; idm: the paper's IDM; sumo: SUMO drives the ego"
                           + ("; idle: zero acceleration" if "idle" in extra else "")
                           + (f" (default: {default})" if default else ""))
-    src.add_argument("--run", type=Path, help="a training run directory (shail-sumo train): bc, gail, hail or shail")
+    src.add_argument("--run", type=run_path, help="a training run directory (shail-sumo train): bc, gail, hail or "
+                                                  "shail; 'pretrained': the SHAIL policy shipped with the package")
     return src
 
 

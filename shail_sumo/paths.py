@@ -14,6 +14,16 @@ SYNTHETIC_SCENE = "SYN_Roundabout"
 #: Its converted scenario, committed.
 SYNTHETIC_SCENARIO = REPO_ROOT / "sumo_nets" / SYNTHETIC_SCENE
 DATA_ROOT_ENV = "SHAIL_SUMO_DATA_ROOT"
+#: The pretrained SHAIL run shipped with the package (``--run pretrained``): its config.json, the
+#: policy, and README.md with how it was trained and how it scores per scene.
+PRETRAINED_RUN = Path(__file__).resolve().parent / "pretrained" / "shail"
+PRETRAINED_NAME = "pretrained"
+
+
+def run_path(text: str) -> Path:
+    """A ``--run`` argument: a training run directory, or ``pretrained`` for :data:`PRETRAINED_RUN`
+    (a directory of that name is given as ``./pretrained``)."""
+    return PRETRAINED_RUN if text == PRETRAINED_NAME else Path(text)
 
 
 def default_data_root() -> Path:
