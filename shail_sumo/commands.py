@@ -257,7 +257,7 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, metavar="N", help="random seed")
     p.add_argument("--out", type=Path, metavar="DIR",
                    help="run directory (config.json, the policy; gail, hail, shail: status, checkpoint/, tensorboard/)")
-    add_traffic(p, sumo=False)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
+    add_traffic(p)  # gail, hail, shail: the traffic they train in (bc learns from the recordings alone)
 
 
 def command_parser(command: str) -> argparse.ArgumentParser:
@@ -335,7 +335,7 @@ def hail_config(args: argparse.Namespace) -> HAILConfig:
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
     return HAILConfig(safe=args.model == "shail", predictor=args.predictor,
                       early_termination=not args.no_early_termination, family=args.options, seed=args.seed,
-                      recordings=tuple(recs), reactive=reactive(args),
+                      recordings=tuple(recs), reactive=reactive(args), **_traffic_options(args),
                       **({"total_steps": args.steps} if args.steps else {}), **_worker_options(args),
                       **({"speeds": args.speeds} if args.speeds else {}))
 
@@ -346,8 +346,13 @@ def gail_config(args: argparse.Namespace) -> GAILConfig:
     from shail_sumo.training.gail import GAILConfig
 
     recs = EXPERIMENT_TRAIN_RECORDINGS[args.experiment]
-    return GAILConfig(seed=args.seed, recordings=tuple(recs), reactive=reactive(args),
+    return GAILConfig(seed=args.seed, recordings=tuple(recs), reactive=reactive(args), **_traffic_options(args),
                       **({"total_steps": args.steps} if args.steps else {}), **_worker_options(args))
+
+
+def _traffic_options(args: argparse.Namespace) -> dict[str, object]:
+    """``--traffic sumo`` and ``--traffic-scale`` as config fields."""
+    return {"sumo_traffic": sumo_traffic(args), "traffic_scale": args.traffic_scale}
 
 
 def _worker_options(args: argparse.Namespace) -> dict[str, int]:

@@ -202,3 +202,31 @@ def test_sumo_traffic_on_the_all_way_stop_intersection_lets_every_recorded_vehic
     assert all(v["entered_sumo_s"] is not None for v in res["vehicles"])
     arrived = {v["track"] for v in res["vehicles"] if v["arrived_s"] is not None}
     assert {21, 23, 24, 27} <= arrived
+
+
+@pytest.mark.integration
+def test_training_runs_in_sumo_traffic_and_its_run_records_it(tmp_path) -> None:
+    """``train --traffic sumo``: the training workers drive in SUMO-driven traffic (at
+    ``--traffic-scale`` times the demand), and the run's config says so, for ``--resume``."""
+    from shared_data import cli_in_process
+    from shail_sumo.training.vec import training_venv
+
+    venv = training_venv([str(SYNTHETIC_SCENARIO)], [0], 2, 0, 5.0, reactive=False, sumo_traffic=True,
+                         traffic_scale=1.5)
+    try:
+        assert venv.get_attr("traffic") == ["sumo", "sumo"]
+        venv.reset()
+        for _ in range(20):
+            venv.step(np.full((2, 1), 0.2, np.float32))
+    finally:
+        venv.close()
+    run = tmp_path / "gail"
+    res = cli_in_process("train", "--model", "gail", "--steps", "256", "--envs", "2", "--traffic", "sumo",
+                         "--traffic-scale", "1.5", "--scenario", SYNTHETIC_SCENARIO, "--out", run)
+    assert res.returncode == 0, res.stderr
+    cfg = json.loads((run / "config.json").read_text())
+    assert cfg["gail"]["sumo_traffic"] is True and cfg["gail"]["traffic_scale"] == 1.5
+    assert cfg["gail"]["reactive"] is False
+    bad = cli_in_process("train", "--model", "gail", "--steps", "256", "--traffic-scale", "2", "--scenario",
+                         SYNTHETIC_SCENARIO, "--out", tmp_path / "bad")
+    assert bad.returncode == 2 and "traffic_scale" in bad.stderr and not (tmp_path / "bad").exists()

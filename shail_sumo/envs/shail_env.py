@@ -147,6 +147,11 @@ class ShailSumoEnv(gym.Env):
         """The converted scenario this env simulates."""
         return str(self.sim.scenario)
 
+    @property
+    def traffic(self) -> str:
+        """What the other vehicles do: ``"replay"``, ``"reactive"`` or ``"sumo"``."""
+        return self.sim.config.traffic
+
     # ------------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)

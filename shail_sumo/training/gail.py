@@ -8,7 +8,7 @@
   environment step with the current discriminator by a VecEnv wrapper.
 * Generator: SB3 PPO (MLP 40-40 tanh like the reference's policy, separate value net) on
   ``SubprocVecEnv`` workers (libsumo runs one simulation per process), in the reactive world unless
-  ``reactive=False``.
+  ``reactive=False`` (pure replay, or with ``sumo_traffic`` SUMO-driven traffic).
 * Logs to TensorBoard (SB3's logger plus ``gail/*`` discriminator scalars).
 """
 
@@ -54,6 +54,10 @@ class GAILConfig:
     recordings: tuple[int, ...] = field(default=(0,))
     reactive: bool = True  # the traffic: the reactive world (True) or pure replay
     checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
+    #: SUMO drives the other vehicles (``--traffic sumo``; with ``reactive=False``), at
+    #: ``traffic_scale`` times the recorded demand
+    sumo_traffic: bool = False
+    traffic_scale: float = 1.0
 
     def __post_init__(self) -> None:
         check_adversarial_config(self)
@@ -72,6 +76,11 @@ def check_adversarial_config(cfg) -> None:
         raise ConfigError(f"{owner} gamma={cfg.gamma}, gae_lambda={cfg.gae_lambda} must lie in (0, 1]")
     if not cfg.recordings:
         raise ConfigError(f"{owner}.recordings is empty; give the training recordings, e.g. (0,)")
+    if cfg.sumo_traffic and cfg.reactive:
+        raise ConfigError(f"{owner}: sumo_traffic=True drives every other vehicle by SUMO; set reactive=False with it")
+    if not cfg.traffic_scale >= 1.0 or (cfg.traffic_scale != 1.0 and not cfg.sumo_traffic):
+        raise ConfigError(f"{owner}.traffic_scale={cfg.traffic_scale}: give a factor >= 1 of the recorded demand, "
+                          "and only with sumo_traffic=True (--traffic sumo)")
 
 
 def make_discriminator(obs_dim: int, hidden: int):
@@ -183,7 +192,8 @@ def train_gail(scenario: str | Sequence[str], expert: ExpertData, cfg: GAILConfi
 
     run_dir, state = ck.start_run(run_dir, resume)
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
-                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s, reactive=cfg.reactive)
+                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s, reactive=cfg.reactive,
+                         sumo_traffic=cfg.sumo_traffic, traffic_scale=cfg.traffic_scale)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
     at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}

@@ -80,6 +80,10 @@ class HAILConfig:
     recordings: tuple[int, ...] = field(default=(0,))
     checkpoint_every: int = 5  # rollouts between checkpoints (RUN/checkpoint; train --resume RUN)
     reactive: bool = True  # the traffic: the reactive world (True) or pure replay
+    #: SUMO drives the other vehicles (``--traffic sumo``; with ``reactive=False``), at
+    #: ``traffic_scale`` times the recorded demand
+    sumo_traffic: bool = False
+    traffic_scale: float = 1.0
 
     def __post_init__(self) -> None:
         check_adversarial_config(self)
@@ -238,7 +242,8 @@ def train_hail(scenario: str | Sequence[str], expert: ExpertData, cfg: HAILConfi
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
                          cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s,
-                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs, reactive=cfg.reactive)
+                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs, reactive=cfg.reactive,
+                         sumo_traffic=cfg.sumo_traffic, traffic_scale=cfg.traffic_scale)
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc, cfg, np.random.default_rng(cfg.seed + 7919))
     options = cfg.option_set()
