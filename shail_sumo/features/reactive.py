@@ -581,14 +581,14 @@ def _centre_boxes(pose: np.ndarray, ok: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True)
-def _conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
-                   offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
-                   ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
-                   may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
-                   hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
-                   trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
-                   width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
-                   slack: float) -> tuple[np.ndarray, np.ndarray]:
+def conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
+                  offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
+                  ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
+                  may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
+                  hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
+                  trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
+                  width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
+                  slack: float) -> tuple[np.ndarray, np.ndarray]:
     """:func:`path_conflicts` of every handed-over vehicle (tracks ``ks`` at ``s``, ``v``, frame
     indices ``j``, sizes ``r_len``/``r_wid``, ``may_pass`` each) against every other vehicle at the
     frames ``frame + hf``: the ego by its prediction (``e_pose``/``e_on``, size, speed), the
@@ -640,23 +640,6 @@ def _conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: fl
 
 
 @njit(cache=True, nogil=True)
-def conflicts_all(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
-                  offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray, v_all: np.ndarray,
-                  ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray, r_len: np.ndarray, r_wid: np.ndarray,
-                  may_pass: np.ndarray, start: int, stop: int, row_track: np.ndarray, hidden: np.ndarray, frame: int,
-                  hf: np.ndarray, first_frame: np.ndarray, last_frame: np.ndarray, trk_start: np.ndarray,
-                  trk_x: np.ndarray, trk_y: np.ndarray, trk_h: np.ndarray, trk_v: np.ndarray, length: np.ndarray,
-                  width: np.ndarray, ahead: np.ndarray, dt: float, margin: float, accel: float,
-                  slack: float) -> np.ndarray:
-    """:func:`path_conflicts` of every handed-over vehicle against every other vehicle
-    (:func:`_conflicts_all`, which documents the arguments): (n, 1 + n + replayed, 2) gap and leader
-    speed."""
-    return _conflicts_all(e_pose, e_on, e_len, e_wid, e_v, offsets, points, s_off, s_all, v_all, ks, s, v, j, r_len,
-                          r_wid, may_pass, start, stop, row_track, hidden, frame, hf, first_frame, last_frame,
-                          trk_start, trk_x, trk_y, trk_h, trk_v, length, width, ahead, dt, margin, accel, slack)[0]
-
-
-@njit(cache=True, nogil=True)
 def conflicts_binding(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid: float, e_v: float,
                       offsets: np.ndarray, points: np.ndarray, s_off: np.ndarray, s_all: np.ndarray,
                       v_all: np.ndarray, ks: np.ndarray, s: np.ndarray, v: np.ndarray, j: np.ndarray,
@@ -668,10 +651,10 @@ def conflicts_binding(e_pose: np.ndarray, e_on: np.ndarray, e_len: float, e_wid:
     """:func:`conflicts_all` and its :func:`binding_constraints` in one call: (cons, rows, cols,
     passed), ``passed`` per vehicle whether ``may_pass`` changed its constraints (so that the caller
     needs to know ``may_pass`` only for those)."""
-    cons, passed = _conflicts_all(e_pose, e_on, e_len, e_wid, e_v, offsets, points, s_off, s_all, v_all, ks, s, v, j,
-                                  r_len, r_wid, may_pass, start, stop, row_track, hidden, frame, hf, first_frame,
-                                  last_frame, trk_start, trk_x, trk_y, trk_h, trk_v, length, width, ahead, dt, margin,
-                                  accel, slack)
+    cons, passed = conflicts_all(e_pose, e_on, e_len, e_wid, e_v, offsets, points, s_off, s_all, v_all, ks, s, v, j,
+                                 r_len, r_wid, may_pass, start, stop, row_track, hidden, frame, hf, first_frame,
+                                 last_frame, trk_start, trk_x, trk_y, trk_h, trk_v, length, width, ahead, dt, margin,
+                                 accel, slack)
     rows, cols = binding_constraints(cons)
     return cons, rows, cols, passed
 

@@ -52,7 +52,6 @@ from shail_sumo.features.reactive import (
     LAG_BAND,
     advance_all_poses,
     box_meets_any,
-    conflicts_all,
     conflicts_binding,
     future_on_schedule,
     handover_all,
@@ -599,7 +598,7 @@ class CoSimulation(SumoTraffic):
         """A vehicle just handed over at its entry: no faster than lets it stop short of what
         stands on or will occupy its path."""
         r = self.reactive[k]
-        cons = self._conflicts(f)[-1]
+        cons = self._conflicts(f)[0][-1]
         ok = np.isfinite(cons[:, 0])
         if ok.any():
             v_safe = np.sqrt(2 * 4.5 * np.maximum(cons[ok, 0] - 1.0, 0.0)) + cons[ok, 1]
@@ -681,14 +680,14 @@ class CoSimulation(SumoTraffic):
         return float(info.vtype.get("minGap", 2.5)) if info else 2.5
 
     def _conflicts(self, f: int, s_now: np.ndarray | None = None, v_now: np.ndarray | None = None,
-                   may_pass: np.ndarray | None = None) -> np.ndarray | tuple:
+                   may_pass: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Per handed-over vehicle (in their order): :func:`path_conflicts` against every other
         vehicle, the ego and the handed-over ones by their predictions, the replayed ones by their
-        recorded futures, over ``horizon_s`` from frame ``f`` (:func:`conflicts_all`); ``s_now`` and
-        ``v_now``: the handed-over vehicles' arc lengths and speeds, when the caller has them. Each
-        vehicle may pass a point first where it has the right of way (:meth:`_approaches_minor_link`);
-        given ``may_pass`` instead, the result is :func:`conflicts_binding`'s (the binding
-        constraints too, and where ``may_pass`` changed them)."""
+        recorded futures, over ``horizon_s`` from frame ``f``, with the binding constraints
+        (:func:`conflicts_binding`: cons, rows, cols, and where ``may_pass`` changed them); ``s_now``
+        and ``v_now``: the handed-over vehicles' arc lengths and speeds, when the caller has them.
+        ``may_pass``: per vehicle whether it may pass a point first where it has the right of way;
+        by default SUMO is asked (:meth:`_approaches_minor_link`)."""
         rec = self.rec
         sl = self._rows
         hf = self._hf_conf
@@ -698,18 +697,16 @@ class CoSimulation(SumoTraffic):
         if s_now is None:
             s_now = np.array([r.s for r in group])
             v_now = np.array([r.v for r in group])
-        binding = may_pass is not None
-        if not binding:
+        if may_pass is None:
             may_pass = np.array([not self._approaches_minor_link(r.vid) for r in group])
         offsets, points = rec.flat_paths
         s_off, s_all, v_all = rec.flat_schedules
         cfg = self.config
-        kernel = conflicts_binding if binding else conflicts_all
-        return kernel(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_v, offsets, points, s_off, s_all, v_all, ks,
-                      s_now, v_now, f - rec.first_frame[ks], g["length"], g["width"], may_pass, sl.start, sl.stop,
-                      rec.row_track, self._hidden, f, hf, rec.first_frame, rec.last_frame, rec.trk_start, rec.trk_x,
-                      rec.trk_y, rec.trk_h, rec.trk_v, rec.length, rec.width, self._ahead, DT, 0.3, cfg.pass_accel,
-                      cfg.pass_slack_s)
+        return conflicts_binding(e_pose, e_on, self._ego_len, self._ego_wid, self.ego_v, offsets, points, s_off, s_all,
+                                 v_all, ks, s_now, v_now, f - rec.first_frame[ks], g["length"], g["width"], may_pass,
+                                 sl.start, sl.stop, rec.row_track, self._hidden, f, hf, rec.first_frame,
+                                 rec.last_frame, rec.trk_start, rec.trk_x, rec.trk_y, rec.trk_h, rec.trk_v, rec.length,
+                                 rec.width, self._ahead, DT, 0.3, cfg.pass_accel, cfg.pass_slack_s)
 
     def _approaches_minor_link(self, vid: str) -> bool:
         """Whether SUMO has the vehicle on a lane whose link into the next junction, within the
