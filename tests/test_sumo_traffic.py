@@ -211,8 +211,8 @@ def test_training_runs_in_sumo_traffic_and_its_run_records_it(tmp_path) -> None:
     from shared_data import cli_in_process
     from shail_sumo.training.vec import training_venv
 
-    venv = training_venv([str(SYNTHETIC_SCENARIO)], [0], 2, 0, 5.0, reactive=False, sumo_traffic=True,
-                         traffic_scale=1.5)
+    venv = training_venv([str(SYNTHETIC_SCENARIO)], [0], 2, 0, 5.0,
+                         cosim=CoSimConfig(**TRAFFIC_MODES["sumo"], traffic_scale=1.5))
     try:
         assert venv.get_attr("traffic") == ["sumo", "sumo"]
         venv.reset()

@@ -23,6 +23,7 @@ import numpy as np
 
 from shail_sumo.checks import check_int, check_number
 from shail_sumo.errors import ConfigError
+from shail_sumo.sim.cosim_types import CoSimConfig
 from shail_sumo.training.expert_data import ExpertData
 
 
@@ -76,11 +77,12 @@ def check_adversarial_config(cfg) -> None:
         raise ConfigError(f"{owner} gamma={cfg.gamma}, gae_lambda={cfg.gae_lambda} must lie in (0, 1]")
     if not cfg.recordings:
         raise ConfigError(f"{owner}.recordings is empty; give the training recordings, e.g. (0,)")
-    if cfg.sumo_traffic and cfg.reactive:
-        raise ConfigError(f"{owner}: sumo_traffic=True drives every other vehicle by SUMO; set reactive=False with it")
-    if not cfg.traffic_scale >= 1.0 or (cfg.traffic_scale != 1.0 and not cfg.sumo_traffic):
-        raise ConfigError(f"{owner}.traffic_scale={cfg.traffic_scale}: give a factor >= 1 of the recorded demand, "
-                          "and only with sumo_traffic=True (--traffic sumo)")
+    traffic_cosim(cfg)  # the traffic settings are checked where they are defined
+
+
+def traffic_cosim(cfg) -> CoSimConfig:
+    """The co-simulation's traffic settings of a GAIL or HAIL config (:class:`CoSimConfig` checks them)."""
+    return CoSimConfig(reactive=cfg.reactive, sumo_traffic=cfg.sumo_traffic, traffic_scale=cfg.traffic_scale)
 
 
 def make_discriminator(obs_dim: int, hidden: int):
@@ -192,8 +194,7 @@ def train_gail(scenario: str | Sequence[str], expert: ExpertData, cfg: GAILConfi
 
     run_dir, state = ck.start_run(run_dir, resume)
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
-                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s, reactive=cfg.reactive,
-                         sumo_traffic=cfg.sumo_traffic, traffic_scale=cfg.traffic_scale)
+                         cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s, cosim=traffic_cosim(cfg))
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc)
     at = {"steps": state["steps"] if state else 0, "rollouts": state["rollouts"] if state else 0}

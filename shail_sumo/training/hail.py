@@ -35,7 +35,7 @@ from shail_sumo.errors import ConfigError
 from shail_sumo.features.option_safety import PredictorConfig
 from shail_sumo.features.options import OptionSet
 from shail_sumo.training.expert_data import ExpertData
-from shail_sumo.training.gail import check_adversarial_config, count_episode_ends, log_episode_ends
+from shail_sumo.training.gail import check_adversarial_config, count_episode_ends, log_episode_ends, traffic_cosim
 
 #: the safety predictors a run can use (the ablations' variants included)
 PREDICTORS = {
@@ -242,8 +242,7 @@ def train_hail(scenario: str | Sequence[str], expert: ExpertData, cfg: HAILConfi
     opt_kwargs = {**cfg.env_kwargs(), "step_infos": False, "end_is_truncation": cfg.end_is_truncation}
     venv = training_venv(scenario_list(scenario), cfg.recordings, cfg.n_envs,
                          cfg.seed + (state["rollouts"] if state else 0), cfg.time_limit_s,
-                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs, reactive=cfg.reactive,
-                         sumo_traffic=cfg.sumo_traffic, traffic_scale=cfg.traffic_scale)
+                         wrapper_class=make_options_env, wrapper_kwargs=opt_kwargs, cosim=traffic_cosim(cfg))
     disc = Discriminator(venv.observation_space.shape[0], cfg, expert, cfg.seed)
     env = _reward_wrapper(venv, disc, cfg, np.random.default_rng(cfg.seed + 7919))
     options = cfg.option_set()

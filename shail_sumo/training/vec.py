@@ -11,9 +11,12 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from shail_sumo.errors import ConfigError
+
+if TYPE_CHECKING:
+    from shail_sumo.sim.cosim_types import CoSimConfig
 
 
 def scenario_list(scenario: str | os.PathLike[str] | Sequence[str | os.PathLike[str]]) -> list[str]:
@@ -36,25 +39,23 @@ def scenario_value(scenarios: Sequence[str]) -> str | list[str]:
 
 def training_venv(scenarios: Sequence[str], recordings: Sequence[int], n_envs: int, seed: int, time_limit_s: float,
                   wrapper_class: Callable | None = None, wrapper_kwargs: dict | None = None, reactive: bool = True,
-                  sumo_traffic: bool = False, traffic_scale: float = 1.0):
-    """``n_envs`` forked ``SubprocVecEnv`` workers of ``ShailSumoEnv`` (the reactive world, pure
-    replay with ``reactive=False``, or with ``sumo_traffic`` SUMO-driven traffic at ``traffic_scale``
-    times the recorded demand), worker
+                  cosim: CoSimConfig | None = None):
+    """``n_envs`` forked ``SubprocVecEnv`` workers of ``ShailSumoEnv`` (the reactive world, or pure
+    replay with ``reactive=False``; ``cosim``: the co-simulation's settings instead, e.g. SUMO-driven
+    traffic), worker
     ``i`` on ``scenarios[i % len(scenarios)]``; seeded as ``make_vec_env(..., seed=seed)``."""
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     from shail_sumo.envs.shail_env import ShailSumoEnv
-    from shail_sumo.sim.cosim_types import TRAFFIC_MODES, CoSimConfig
 
     if len(scenarios) > n_envs:
         raise ConfigError(f"{len(scenarios)} training scenarios need at least as many workers (n_envs={n_envs})")
 
     def make(rank: int) -> Callable:
         kwargs = {"scenario": str(scenarios[rank % len(scenarios)]), "recordings": list(recordings),
-                  "reactive": reactive, "time_limit_s": time_limit_s}
-        if sumo_traffic:
-            kwargs.update(traffic="sumo", cosim=CoSimConfig(**TRAFFIC_MODES["sumo"], traffic_scale=traffic_scale))
+                  "reactive": reactive if cosim is None else cosim.reactive, "time_limit_s": time_limit_s,
+                  "cosim": cosim}
 
         def init():
             env = ShailSumoEnv(**kwargs)
